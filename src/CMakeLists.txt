@@ -1,0 +1,15 @@
+# Modules point downward only (DESIGN.md §7): cli -> cache, field -> mesh -> geometry.
+
+add_library(overcoat_geometry STATIC geometry/triangle_closest_point.cpp)
+target_link_libraries(overcoat_geometry PUBLIC Eigen3::Eigen)
+
+add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/mesh_validation.cpp)
+target_link_libraries(overcoat_mesh PUBLIC overcoat_geometry PRIVATE assimp::assimp)
+
+add_library(overcoat_field STATIC
+  field/canvas_field.cpp field/pseudonormals.cpp field/mesh_distance.cpp field/sculpt_index.cpp
+  field/proxy_field.cpp field/sphere_trace.cpp field/canvas_scene.cpp)
+target_link_libraries(overcoat_field PUBLIC overcoat_mesh TBB::tbb PRIVATE embree)
+
+add_subdirectory(cache)
+add_subdirectory(cli)

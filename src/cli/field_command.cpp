@@ -1,0 +1,50 @@
+// `overcoat field MESH --points FILE [--json]`: exact field value and gradient at points.
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_command.h"
+#include "cli/points_file.h"
+#include "field/canvas_scene.h"
+
+namespace overcoat::cli {
+
+CommandRegistration registerFieldCommand(CLI::App& parent) {
+  struct Options {
+    std::string source;
+    std::string points;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* app = parent.add_subcommand("field", "Sample the exact canvas field (value and gradient) at points");
+  app->add_option("MESH", opt->source, "Proxy mesh file")->required();
+  app->add_option("--points", opt->points, "Text file with one 'x y z' per line (world units)")->required();
+  app->add_flag("--json", opt->json, R"(Print {"samples":[{"p":[x,y,z],"value":v,"gradient":[gx,gy,gz]},...]})");
+  return {app, [opt]() {
+            const std::vector<Vec3> points = readPointsFile(opt->points);
+            CanvasScene scene;
+            const Proxy& proxy = scene.addProxy("proxy", opt->source);
+            std::vector<FieldSample> samples;
+            proxy.field->sampleBatch(points, samples);
+            if (opt->json) {
+              nlohmann::json list = nlohmann::json::array();
+              for (std::size_t i = 0; i < points.size(); ++i) {
+                const Vec3& p = points[i];
+                const Vec3& g = samples[i].gradient;
+                list.push_back({{"p", {p.x(), p.y(), p.z()}}, {"value", samples[i].value}, {"gradient", {g.x(), g.y(), g.z()}}});
+              }
+              std::cout << nlohmann::json{{"samples", list}}.dump() << "\n";
+            } else {
+              for (std::size_t i = 0; i < points.size(); ++i) {
+                const Vec3& p = points[i];
+                const Vec3& g = samples[i].gradient;
+                std::printf("%.17g %.17g %.17g  %.17g  %.17g %.17g %.17g\n", p.x(), p.y(), p.z(), samples[i].value,
+                            g.x(), g.y(), g.z());
+              }
+            }
+            return 0;
+          }};
+}
+
+}  // namespace overcoat::cli

@@ -1,0 +1,72 @@
+#pragma once
+// Exact signed distance to a triangle mesh: closest point through Embree's BVH point query,
+// sign from the closest feature's angle-weighted pseudonormal (paper 3.3.4, DESIGN.md §2).
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "field/pseudonormals.h"
+#include "geometry/triangle_closest_point.h"
+#include "mesh/triangle_mesh.h"
+
+namespace overcoat {
+
+struct MeshDistanceResult {
+  double signedDistance = 0.0;  // world units, negative inside
+  Vec3 closestPoint = Vec3::Zero();
+  Vec3 gradient = Vec3::Zero();  // unit; sign * (x - c)/|x - c|, or the pseudonormal on the surface
+  std::uint32_t triangle = 0;    // index into the mesh given to the constructor
+  TriangleFeature feature = TriangleFeature::Face;
+};
+
+// Owns the Embree scene, the pseudonormals and a coarse grid of distance upper bounds.
+// Queries are thread-safe and allocate nothing.
+class MeshDistance {
+ public:
+  // Builds the BVH over the mesh's non-degenerate triangles. Throws ArgumentError if the
+  // mesh has no non-degenerate triangle.
+  explicit MeshDistance(TriangleMesh mesh);
+  ~MeshDistance();
+  MeshDistance(const MeshDistance&) = delete;
+  MeshDistance& operator=(const MeshDistance&) = delete;
+
+  // Signed distance and gradient at pWorld. `upperBound` (world units) is any known upper
+  // bound on the unsigned distance; it shrinks the search (the coarse grid supplies one
+  // when none is given).
+  MeshDistanceResult query(const Vec3& pWorld,
+                           double upperBound = std::numeric_limits<double>::infinity()) const;
+
+  // Same result, by testing every triangle: the reference for tests and benchmarks.
+  MeshDistanceResult queryBruteForce(const Vec3& pWorld) const;
+
+  // An upper bound on the unsigned distance at pWorld from the coarse grid (world units).
+  double coarseUpperBound(const Vec3& pWorld) const;
+
+  const TriangleMesh& mesh() const { return mesh_; }
+  const Pseudonormals& pseudonormals() const { return normals_; }
+  Aabb bounds() const { return bounds_; }
+
+ private:
+  struct Embree;
+  friend struct MeshDistanceQuery;
+
+  MeshDistanceResult finish(const Vec3& p, std::uint32_t tri, const TriangleClosestPoint& cp) const;
+  void buildBoundGrid();
+
+  TriangleMesh mesh_;
+  std::vector<std::uint32_t> live_;  // non-degenerate triangles; Embree primID indexes this
+  Pseudonormals normals_;
+  Aabb bounds_;
+  double lengthScale_ = 1.0;  // bbox diagonal, world units
+  std::unique_ptr<Embree> embree_;
+
+  // Coarse grid of exact unsigned distances at its nodes (world units).
+  Aabb gridBox_;
+  Eigen::Vector3i gridNodes_ = Eigen::Vector3i::Zero();
+  Vec3 gridSpacing_ = Vec3::Ones();
+  std::vector<float> gridDistance_;
+};
+
+}  // namespace overcoat

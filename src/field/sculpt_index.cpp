@@ -1,0 +1,143 @@
+#include "field/sculpt_index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "field/sculpt_kernel.h"
+#include "geometry/triangle_closest_point.h"
+#include "util/error.h"
+
+namespace overcoat {
+namespace {
+
+constexpr int kCoordBits = 21;
+constexpr int kCoordOffset = 1 << (kCoordBits - 1);
+
+// Distance from p to the polyline segment `segment` of `s`, and the closest point.
+double segmentDistance(const Vec3& p, const SculptStroke& s, std::uint32_t segment, Vec3& closest) {
+  const Vec3& a = s.pointsWorld[segment];
+  const Vec3& b = s.pointsWorld.size() > 1 ? s.pointsWorld[segment + 1] : a;
+  closest = a + closestParameterOnSegment(p, a, b) * (b - a);
+  return (p - closest).norm();
+}
+
+// Adds stroke s's contribution, given its closest centerline point q at distance r.
+void accumulate(SculptEvaluation& e, const Vec3& p, const SculptStroke& s, double r, const Vec3& q) {
+  if (r >= s.radius) {
+    e.supportDistance = std::min(e.supportDistance, r - s.radius);
+    return;
+  }
+  e.value += s.amplitude * sculptKernel(r, s.radius);
+  if (r > 0.0) e.gradient += s.amplitude * sculptKernelDerivative(r, s.radius) * (p - q) / r;
+  e.lipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);
+  ++e.contributing;
+}
+
+}  // namespace
+
+SculptIndex::SculptIndex(double cellSize) : cellSize_(cellSize) {
+  if (!(cellSize > 0.0) || !std::isfinite(cellSize))
+    throw ArgumentError("SculptIndex", "cell size must be positive and finite");
+}
+
+void SculptIndex::clear() { cells_.clear(); }
+
+Eigen::Vector3i SculptIndex::cellOf(const Vec3& p) const {
+  Eigen::Vector3i c;
+  for (int k = 0; k < 3; ++k) {
+    const double v = std::floor(p[k] / cellSize_);
+    c[k] = static_cast<int>(std::clamp(v, -double(kCoordOffset - 1), double(kCoordOffset - 1)));
+  }
+  return c;
+}
+
+std::uint64_t SculptIndex::key(int x, int y, int z) const {
+  const auto u = [](int v) { return static_cast<std::uint64_t>(v + kCoordOffset); };
+  return (u(x) << (2 * kCoordBits)) | (u(y) << kCoordBits) | u(z);
+}
+
+void SculptIndex::add(std::uint32_t id, const SculptStroke& stroke) {
+  if (!(stroke.radius > 0.0) || !std::isfinite(stroke.radius))
+    throw ArgumentError("sculpt stroke " + std::to_string(id), "radius must be positive and finite");
+  if (stroke.pointsWorld.empty())
+    throw ArgumentError("sculpt stroke " + std::to_string(id), "has no points");
+  for (const Vec3& p : stroke.pointsWorld)
+    if (!p.allFinite()) throw ArgumentError("sculpt stroke " + std::to_string(id), "has a non-finite point");
+  if (!std::isfinite(stroke.amplitude))
+    throw ArgumentError("sculpt stroke " + std::to_string(id), "amplitude must be finite");
+
+  const std::size_t segments = std::max<std::size_t>(1, stroke.pointsWorld.size() - 1);
+  for (std::uint32_t k = 0; k < segments; ++k) {
+    const Vec3& a = stroke.pointsWorld[k];
+    const Vec3& b = stroke.pointsWorld.size() > 1 ? stroke.pointsWorld[k + 1] : a;
+    Aabb box;
+    box.extend(a);
+    box.extend(b);
+    box = box.expanded(stroke.radius);
+    const Eigen::Vector3i lo = cellOf(box.lo), hi = cellOf(box.hi);
+    for (int z = lo.z(); z <= hi.z(); ++z)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          // Skip cells the capsule cannot reach: distance from the segment to the cell centre
+          // exceeds R plus the cell's half diagonal.
+          const Vec3 centre = (Vec3(x, y, z) + Vec3::Constant(0.5)) * cellSize_;
+          const Vec3 q = a + closestParameterOnSegment(centre, a, b) * (b - a);
+          if ((centre - q).norm() > stroke.radius + 0.8660254037844387 * cellSize_) continue;
+          cells_[key(x, y, z)].push_back({id, k});
+        }
+  }
+}
+
+SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptStroke>& strokes) const {
+  SculptEvaluation e;
+  const Eigen::Vector3i c = cellOf(p);
+  // Every support missing from this cell lies outside it: at least as far as the cell's walls.
+  const Vec3 lo = c.cast<double>() * cellSize_;
+  const Vec3 local = p - lo;
+  e.supportDistance = std::max(0.0, std::min(local.minCoeff(), (Vec3::Constant(cellSize_) - local).minCoeff()));
+
+  const auto it = cells_.find(key(c.x(), c.y(), c.z()));
+  if (it == cells_.end()) return e;
+  const std::vector<Entry>& entries = it->second;
+  // Entries of one stroke are contiguous (strokes are added whole, in id order).
+  for (std::size_t i = 0; i < entries.size();) {
+    const std::uint32_t id = entries[i].stroke;
+    const SculptStroke& s = strokes[id];
+    double best = std::numeric_limits<double>::infinity();
+    Vec3 bestQ = Vec3::Zero();
+    for (; i < entries.size() && entries[i].stroke == id; ++i) {
+      Vec3 q;
+      const double r = segmentDistance(p, s, entries[i].segment, q);
+      if (r < best) {
+        best = r;
+        bestQ = q;
+      }
+    }
+    accumulate(e, p, s, best, bestQ);
+  }
+  return e;
+}
+
+SculptEvaluation SculptIndex::evaluateBruteForce(const Vec3& p, const std::vector<SculptStroke>& strokes) {
+  SculptEvaluation e;
+  e.supportDistance = std::numeric_limits<double>::infinity();
+  for (const SculptStroke& s : strokes) {
+    double best = std::numeric_limits<double>::infinity();
+    Vec3 bestQ = Vec3::Zero();
+    const std::size_t segments = std::max<std::size_t>(1, s.pointsWorld.size() - 1);
+    for (std::uint32_t k = 0; k < segments; ++k) {
+      Vec3 q;
+      const double r = segmentDistance(p, s, k, q);
+      if (r < best) {
+        best = r;
+        bestQ = q;
+      }
+    }
+    accumulate(e, p, s, best, bestQ);
+  }
+  return e;
+}
+
+}  // namespace overcoat

@@ -1,0 +1,27 @@
+#pragma once
+// Proxy mesh import through assimp: OBJ, FBX, PLY, STL, glTF/GLB, OFF and whatever else
+// assimp reads. All meshes of the file are merged with their node transforms applied,
+// coincident vertices welded, then the proxy's own transform applied.
+
+#include <string>
+
+#include "mesh/triangle_mesh.h"
+
+namespace overcoat {
+
+struct MeshImportOptions {
+  Mat4 worldFromMesh = Mat4::Identity();  // the proxy's transform, column-major
+  // Refuse files whose triangle count exceeds this, before allocating for them
+  // (a mesh too large for memory gets a message, not an out-of-memory kill).
+  std::size_t maxTriangles = 20'000'000;
+};
+
+// Reads a mesh file. Throws IoError (missing, a directory, unreadable) or FormatError
+// (malformed, no triangles, NaN/Inf coordinates, too large), naming the file.
+TriangleMesh importMesh(const std::string& path, const MeshImportOptions& options = {});
+
+// Merges vertices with bit-identical coordinates and drops the unused ones. Returns the
+// number of vertices removed. Triangle winding is kept.
+std::size_t weldVertices(TriangleMesh& mesh);
+
+}  // namespace overcoat

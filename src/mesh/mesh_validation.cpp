@@ -1,0 +1,107 @@
+#include "mesh/mesh_validation.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <numeric>
+
+namespace overcoat {
+namespace {
+
+struct DirectedEdge {
+  std::uint32_t lo, hi;  // sorted endpoints: the undirected edge
+  bool forward;          // true when the triangle walks lo -> hi
+};
+
+std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t v) {
+  while (parent[v] != v) v = parent[v] = parent[parent[v]];
+  return v;
+}
+
+}  // namespace
+
+bool isDegenerateTriangle(const TriangleMesh& mesh, std::size_t t, double lengthScale) {
+  const auto& tri = mesh.triangles[t];
+  if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) return true;
+  const Vec3 n = (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0));
+  return n.norm() <= 1e-14 * lengthScale * lengthScale;
+}
+
+MeshReport validateMesh(const TriangleMesh& mesh) {
+  MeshReport r;
+  r.vertices = mesh.vertices.size();
+  r.triangles = mesh.triangles.size();
+  r.bbox = mesh.bounds();
+  const double scale = std::max(r.bbox.diagonal(), 1e-300);
+
+  std::vector<DirectedEdge> edges;
+  edges.reserve(3 * mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (isDegenerateTriangle(mesh, t, scale)) ++r.degenerate;
+    const auto& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      if (a == b) continue;
+      edges.push_back({std::min(a, b), std::max(a, b), a < b});
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
+    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
+  });
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    int forward = 0;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi)
+      forward += edges[j++].forward ? 1 : 0;
+    const std::size_t count = j - i;
+    if (count == 1) ++r.boundaryEdges;
+    if (count > 2) ++r.nonManifoldEdges;
+    if (count == 2 && forward != 1) ++r.misorientedEdges;
+    i = j;
+  }
+  r.closed = !mesh.triangles.empty() && r.boundaryEdges == 0 && r.nonManifoldEdges == 0;
+  r.manifold = r.nonManifoldEdges == 0;
+  r.oriented = r.misorientedEdges == 0;
+  r.signedVolume = signedVolume(mesh);
+  r.outward = r.closed && r.signedVolume > 0.0;
+
+  std::vector<std::uint32_t> parent(mesh.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  std::vector<char> used(mesh.vertices.size(), 0);
+  for (const auto& tri : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) used[tri[k]] = 1;
+    const std::uint32_t r0 = findRoot(parent, tri[0]);
+    parent[findRoot(parent, tri[1])] = r0;
+    parent[findRoot(parent, tri[2])] = r0;
+  }
+  for (std::uint32_t v = 0; v < parent.size(); ++v)
+    if (used[v] && findRoot(parent, v) == v) ++r.components;
+
+  if (!r.closed)
+    r.warnings.push_back("mesh is open: " + std::to_string(r.boundaryEdges) +
+                         " boundary edges; the field's sign may be wrong near the holes");
+  if (!r.manifold)
+    r.warnings.push_back("mesh is not edge-manifold: " + std::to_string(r.nonManifoldEdges) +
+                         " edges shared by three or more triangles; the sign may be wrong there");
+  if (!r.oriented)
+    r.warnings.push_back("mesh is not consistently oriented: " + std::to_string(r.misorientedEdges) +
+                         " edges used twice in the same direction; the sign may be wrong there");
+  if (r.degenerate > 0)
+    r.warnings.push_back(std::to_string(r.degenerate) +
+                         " degenerate triangles (zero area or repeated corner) are ignored by the field");
+  if (r.degenerate == r.triangles)
+    r.warnings.push_back("every triangle is degenerate: the mesh has no surface");
+  return r;
+}
+
+MeshReport prepareProxyMesh(TriangleMesh& mesh) {
+  MeshReport r = validateMesh(mesh);
+  if (r.closed && r.oriented && r.signedVolume < 0.0) {
+    flipOrientation(mesh);
+    r = validateMesh(mesh);
+    r.flipped = true;
+    r.warnings.push_back("mesh was oriented inward; its winding was flipped to face outward");
+  }
+  return r;
+}
+
+}  // namespace overcoat

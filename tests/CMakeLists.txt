@@ -1,0 +1,26 @@
+# Catch2 (v2, Debian's catch2 package) through CTest. One executable per module, its tests
+# beside its layer: tests/<module>/ mirrors src/<module>/.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(overcoat_catch_main OBJECT catch_main.cpp)
+target_link_libraries(overcoat_catch_main PUBLIC Catch2::Catch2)
+
+# overcoat_add_test(NAME SOURCES... LIBS libs...): a test executable whose Catch2 test cases
+# each become one CTest test, labelled with the module name.
+function(overcoat_add_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:overcoat_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    OVERCOAT_CLI="$<TARGET_FILE:overcoat>")
+  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABEL}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(geometry)
+add_subdirectory(mesh)
+add_subdirectory(field)
+add_subdirectory(cache)
+add_subdirectory(cli)
