@@ -3,7 +3,7 @@
 add_library(overcoat_geometry STATIC geometry/triangle_closest_point.cpp)
 target_link_libraries(overcoat_geometry PUBLIC Eigen3::Eigen)
 
-add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/mesh_validation.cpp)
+add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/off_reader.cpp mesh/mesh_validation.cpp)
 target_link_libraries(overcoat_mesh PUBLIC overcoat_geometry PRIVATE assimp::assimp)
 
 add_library(overcoat_field STATIC
@@ -12,4 +12,6 @@ add_library(overcoat_field STATIC
 target_link_libraries(overcoat_field PUBLIC overcoat_mesh TBB::tbb PRIVATE embree)
 
 add_subdirectory(cache)
+add_subdirectory(embed)
+add_subdirectory(paint)
 add_subdirectory(cli)

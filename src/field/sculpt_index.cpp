@@ -25,10 +25,7 @@ double segmentDistance(const Vec3& p, const SculptStroke& s, std::uint32_t segme
 
 // Adds stroke s's contribution, given its closest centerline point q at distance r.
 void accumulate(SculptEvaluation& e, const Vec3& p, const SculptStroke& s, double r, const Vec3& q) {
-  if (r >= s.radius) {
-    e.supportDistance = std::min(e.supportDistance, r - s.radius);
-    return;
-  }
+  if (r >= s.radius) return;
   e.value += s.amplitude * sculptKernel(r, s.radius);
   if (r > 0.0) e.gradient += s.amplitude * sculptKernelDerivative(r, s.radius) * (p - q) / r;
   e.lipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);
@@ -93,11 +90,6 @@ void SculptIndex::add(std::uint32_t id, const SculptStroke& stroke) {
 SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptStroke>& strokes) const {
   SculptEvaluation e;
   const Eigen::Vector3i c = cellOf(p);
-  // Every support missing from this cell lies outside it: at least as far as the cell's walls.
-  const Vec3 lo = c.cast<double>() * cellSize_;
-  const Vec3 local = p - lo;
-  e.supportDistance = std::max(0.0, std::min(local.minCoeff(), (Vec3::Constant(cellSize_) - local).minCoeff()));
-
   const auto it = cells_.find(key(c.x(), c.y(), c.z()));
   if (it == cells_.end()) return e;
   const std::vector<Entry>& entries = it->second;
@@ -122,7 +114,6 @@ SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptSt
 
 SculptEvaluation SculptIndex::evaluateBruteForce(const Vec3& p, const std::vector<SculptStroke>& strokes) {
   SculptEvaluation e;
-  e.supportDistance = std::numeric_limits<double>::infinity();
   for (const SculptStroke& s : strokes) {
     double best = std::numeric_limits<double>::infinity();
     Vec3 bestQ = Vec3::Zero();
@@ -138,6 +129,61 @@ SculptEvaluation SculptIndex::evaluateBruteForce(const Vec3& p, const std::vecto
     accumulate(e, p, s, best, bestQ);
   }
   return e;
+}
+
+SculptStepBound SculptIndex::stepBound(const Vec3& p, const std::vector<SculptStroke>& strokes) const {
+  // Closest distance to each stroke listed in the 27 cells around p. Supports listed in none
+  // of them stay outside the 3x3x3 block: at least a cell away.
+  std::vector<std::pair<std::uint32_t, double>> nearest;
+  const Eigen::Vector3i c = cellOf(p);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const auto it = cells_.find(key(c.x() + dx, c.y() + dy, c.z() + dz));
+        if (it == cells_.end()) continue;
+        for (const Entry& e : it->second) {
+          Vec3 q;
+          nearest.emplace_back(e.stroke, segmentDistance(p, strokes[e.stroke], e.segment, q));
+        }
+      }
+  std::sort(nearest.begin(), nearest.end());
+
+  SculptStepBound b;
+  const Vec3 local = p - c.cast<double>() * cellSize_;
+  b.supportDistance = cellSize_ + std::max(0.0, std::min(local.minCoeff(), (Vec3::Constant(cellSize_) - local).minCoeff()));
+  // Strokes within holdMargin() of their support count as holding p: their Lipschitz term joins
+  // the sum (conservative), so a ray can enter a support instead of crawling towards it.
+  const double margin = holdMargin();
+  for (std::size_t i = 0; i < nearest.size();) {
+    const std::uint32_t id = nearest[i].first;
+    const double r = nearest[i].second;  // sorted: the first entry of a stroke is its closest
+    while (i < nearest.size() && nearest[i].first == id) ++i;
+    const SculptStroke& s = strokes[id];
+    if (r < s.radius + margin)
+      b.lipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);
+    else
+      b.supportDistance = std::min(b.supportDistance, r - s.radius);
+  }
+  return b;
+}
+
+SculptStepBound SculptIndex::stepBoundBruteForce(const Vec3& p, const std::vector<SculptStroke>& strokes,
+                                                 double holdMargin) {
+  SculptStepBound b;
+  b.supportDistance = std::numeric_limits<double>::infinity();
+  for (const SculptStroke& s : strokes) {
+    double best = std::numeric_limits<double>::infinity();
+    const std::size_t segments = std::max<std::size_t>(1, s.pointsWorld.size() - 1);
+    for (std::uint32_t k = 0; k < segments; ++k) {
+      Vec3 q;
+      best = std::min(best, segmentDistance(p, s, k, q));
+    }
+    if (best < s.radius + holdMargin)
+      b.lipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);
+    else
+      b.supportDistance = std::min(b.supportDistance, best - s.radius);
+  }
+  return b;
 }
 
 }  // namespace overcoat

@@ -16,9 +16,14 @@ struct SculptEvaluation {
   double value = 0.0;                // sum_j K_j C(r_j, R_j), field units
   Vec3 gradient = Vec3::Zero();      // sum_j K_j grad C(r_j, R_j)
   double lipschitz = 0.0;            // sum over strokes whose support holds x of |K_j| 3/(2 R_j)
-  double supportDistance = 0.0;      // lower bound on the distance (world units) to every
-                                     // support that does not hold x
   int contributing = 0;              // strokes whose support holds x
+};
+
+// What a sphere-tracing step needs from the sculpts at one point (paper eq. 9).
+struct SculptStepBound {
+  double lipschitz = 0.0;        // sum of |K_j| 3/(2 R_j) over strokes holding x or nearly
+  double supportDistance = 0.0;  // lower bound (world units) on the distance to every support
+                                 // that does not hold x; infinite when there are none
 };
 
 class SculptIndex {
@@ -36,6 +41,17 @@ class SculptIndex {
 
   // Same, by looping over every stroke: the reference for tests.
   static SculptEvaluation evaluateBruteForce(const Vec3& pWorld, const std::vector<SculptStroke>& strokes);
+
+  // Lipschitz sum and support distance at pWorld, from the 3x3x3 cells around it: supports
+  // listed in none of them are at least one cell away. Strokes within a quarter cell of
+  // their support count as holding pWorld (so a tracer enters supports rather than crawling).
+  SculptStepBound stepBound(const Vec3& pWorld, const std::vector<SculptStroke>& strokes) const;
+  // Exact support distance by looping over every stroke, counting strokes within
+  // holdMarginWorld of their support as holding pWorld: the reference for tests.
+  static SculptStepBound stepBoundBruteForce(const Vec3& pWorld, const std::vector<SculptStroke>& strokes,
+                                             double holdMarginWorld);
+  // How near its support a stroke counts as holding a point in stepBound (world units).
+  double holdMargin() const { return 0.25 * cellSize_; }
 
   double cellSize() const { return cellSize_; }
   std::size_t cellCount() const { return cells_.size(); }

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <unordered_map>
 
+#include "mesh/off_reader.h"
 #include "util/error.h"
 
 namespace overcoat {
@@ -40,6 +41,14 @@ void checkReadableFile(const std::string& path) {
   if (!probe) throw IoError(path, "", "cannot be opened for reading");
   if (fs::file_size(path, ec) == 0) throw FormatError(path, "", "file is empty");
 }
+
+bool hasExtension(const std::string& path, const std::string& ext) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == ext;
+}
+
+TriangleMesh importWithAssimp(const std::string& path, const MeshImportOptions& options);
 
 }  // namespace
 
@@ -78,7 +87,18 @@ std::size_t weldVertices(TriangleMesh& mesh) {
 
 TriangleMesh importMesh(const std::string& path, const MeshImportOptions& options) {
   checkReadableFile(path);
+  TriangleMesh mesh = hasExtension(path, ".off") ? readOff(path, options.maxTriangles) : importWithAssimp(path, options);
+  if (mesh.triangles.empty()) throw FormatError(path, "", "contains no triangles");
+  weldVertices(mesh);
+  transformMesh(mesh, options.worldFromMesh);
+  for (const Vec3& v : mesh.vertices)
+    if (!v.allFinite()) throw FormatError(path, "transform", "produces NaN or infinite coordinates");
+  return mesh;
+}
 
+namespace {
+
+TriangleMesh importWithAssimp(const std::string& path, const MeshImportOptions& options) {
   Assimp::Importer importer;
   // Lines and points carry no surface: drop them instead of failing the whole import.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_LINE | aiPrimitiveType_POINT);
@@ -123,13 +143,9 @@ TriangleMesh importMesh(const std::string& path, const MeshImportOptions& option
       mesh.triangles.push_back(t);
     }
   }
-  if (mesh.triangles.empty()) throw FormatError(path, "", "contains no triangles");
-
-  weldVertices(mesh);
-  transformMesh(mesh, options.worldFromMesh);
-  for (const Vec3& v : mesh.vertices)
-    if (!v.allFinite()) throw FormatError(path, "transform", "produces NaN or infinite coordinates");
   return mesh;
 }
+
+}  // namespace
 
 }  // namespace overcoat

@@ -1,1 +1,2 @@
-
+overcoat_add_test(test_mesh SOURCES mesh_import_test.cpp mesh_validation_test.cpp
+  LIBS overcoat_mesh assimp::assimp LABEL mesh)

@@ -1,0 +1,1 @@
+# Stroke embedding (issue 4).

@@ -1,0 +1,1 @@
+# Paintings: input scripts, painting documents (issues 4, 5).

@@ -1,0 +1,156 @@
+#include <assimp/scene.h>
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "test_meshes.h"
+#include "util/error.h"
+
+using namespace overcoat;
+using overcoat::test::dataPath;
+
+namespace {
+
+std::filesystem::path scratchDir() {
+  const auto dir = std::filesystem::temp_directory_path() / ("overcoat_mesh_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST_CASE("every bundled format of the sphere imports to the same welded closed mesh", "[mesh]") {
+  for (const char* name : {"sphere.obj", "sphere.off", "sphere.ply", "sphere.stl", "sphere.gltf"}) {
+    INFO(name);
+    TriangleMesh mesh = importMesh(dataPath(std::string("meshes/") + name));
+    const MeshReport r = prepareProxyMesh(mesh);
+    CHECK(r.vertices == 642);  // STL stores corners per triangle: welding must merge them
+    CHECK(r.triangles == 1280);
+    CHECK(r.closed);
+    CHECK(r.manifold);
+    CHECK(r.oriented);
+    CHECK(r.outward);
+    CHECK_FALSE(r.flipped);
+    CHECK(r.components == 1);
+    CHECK(r.bbox.hi.x() == Approx(1.0).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("FBX and GLB written by assimp import back", "[mesh]") {
+  // Export the OBJ sphere through assimp's own exporters, then import with ours.
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(dataPath("meshes/sphere.obj"), 0);
+  REQUIRE(scene);
+  Assimp::Exporter exporter;
+  const auto dir = scratchDir();
+  for (const auto& [format, ext] : std::vector<std::pair<std::string, std::string>>{{"fbxa", "fbx"}, {"glb2", "glb"}}) {
+    INFO(format);
+    const std::string path = (dir / ("sphere." + ext)).string();
+    REQUIRE(exporter.Export(scene, format, path) == aiReturn_SUCCESS);
+    TriangleMesh mesh = importMesh(path);
+    const MeshReport r = prepareProxyMesh(mesh);
+    CHECK(r.triangles == 1280);
+    CHECK(r.vertices == 642);
+    CHECK(r.closed);
+    CHECK(r.outward);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("the proxy transform is applied, and a mirror keeps the mesh outward", "[mesh]") {
+  MeshImportOptions options;
+  options.worldFromMesh = Mat4::Identity();
+  options.worldFromMesh.topLeftCorner<3, 3>() *= 2.0;
+  options.worldFromMesh(0, 3) = 5.0;
+  TriangleMesh moved = importMesh(dataPath("meshes/sphere.obj"), options);
+  const Aabb b = moved.bounds();
+  CHECK(b.lo.x() == Approx(3.0).epsilon(1e-6));
+  CHECK(b.hi.x() == Approx(7.0).epsilon(1e-6));
+
+  options.worldFromMesh = Mat4::Identity();
+  options.worldFromMesh(0, 0) = -1.0;  // mirror in x
+  TriangleMesh mirrored = importMesh(dataPath("meshes/sphere.obj"), options);
+  CHECK(signedVolume(mirrored) > 0.0);
+}
+
+TEST_CASE("all meshes of a file are merged", "[mesh]") {
+  TriangleMesh mesh = importMesh(dataPath("meshes/two_spheres.obj"));
+  const MeshReport r = validateMesh(mesh);
+  CHECK(r.triangles == 640);
+  CHECK(r.components == 2);
+  CHECK(r.closed);
+}
+
+TEST_CASE("bad mesh files are a clear error naming the file", "[mesh]") {
+  const auto dir = scratchDir();
+  const std::string empty = (dir / "empty.obj").string();
+  writeFile(empty, "");
+  const std::string garbage = (dir / "garbage.stl").string();
+  std::string noise(512, '\0');
+  for (std::size_t i = 0; i < noise.size(); ++i) noise[i] = static_cast<char>((i * 2654435761u) >> 13);
+  writeFile(garbage, noise);
+  const std::string truncated = (dir / "truncated.stl").string();
+  writeFile(truncated, readFile(dataPath("meshes/sphere.stl")).substr(0, 700));
+  const std::string truncatedPly = (dir / "truncated.ply").string();
+  writeFile(truncatedPly, readFile(dataPath("meshes/sphere.ply")).substr(0, 900));
+  const std::string noTriangles = (dir / "points.obj").string();
+  writeFile(noTriangles, "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  const std::string nanCoords = (dir / "nan.off").string();
+  writeFile(nanCoords, "OFF\n3 1 0\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const std::string badIndex = (dir / "badindex.off").string();
+  writeFile(badIndex, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+
+  struct Case {
+    std::string path, needle;
+  };
+  const std::vector<Case> cases = {
+      {(dir / "missing.obj").string(), "no such file"},
+      {dir.string(), "is a directory"},
+      {empty, "empty"},
+      {garbage, ""},
+      {truncated, ""},
+      {truncatedPly, ""},
+      {noTriangles, ""},
+      {nanCoords, ""},
+      {badIndex, ""},
+  };
+  for (const Case& c : cases) {
+    INFO(c.path);
+    try {
+      importMesh(c.path);
+      FAIL("expected an error");
+    } catch (const Error& e) {
+      CHECK(e.file() == c.path);
+      CHECK(std::string(e.what()).find(c.needle) != std::string::npos);
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a mesh over the triangle limit is refused before it is loaded", "[mesh]") {
+  MeshImportOptions options;
+  options.maxTriangles = 100;
+  CHECK_THROWS_AS(importMesh(dataPath("meshes/sphere.obj"), options), FormatError);
+}
+
+TEST_CASE("welding merges bit-identical vertices only", "[mesh]") {
+  TriangleMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 1e-12}};
+  mesh.triangles = {{0, 1, 2}, {3, 5, 4}};
+  CHECK(weldVertices(mesh) == 2);
+  CHECK(mesh.vertices.size() == 4);
+  CHECK(mesh.triangles[1][0] == 1);
+  CHECK(mesh.triangles[1][2] == 2);
+}
