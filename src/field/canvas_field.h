@@ -2,6 +2,7 @@
 // The one interface every field consumer goes through (tracer, embedder, preview).
 // The exact field (ProxyField) and the sparse cache (FieldCache) both implement it.
 
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace overcoat {
 struct FieldQueryHint {
   Vec3 lastPointWorld = Vec3::Zero();
   double lastUnsignedDistance = std::numeric_limits<double>::infinity();  // to the proxy mesh
+  std::uint32_t lastTriangle = 0;  // closest proxy triangle of the last query
   bool valid = false;
 };
 

@@ -32,6 +32,10 @@ struct MeshDistanceQuery {
   bool found = false;
 
   void consider(std::uint32_t tri) {
+    // Most candidates are rejected by their bounding sphere, without the exact test.
+    const MeshDistance::BoundingSphere& bs = self->spheres_[tri];
+    const double toSphere = (p - bs.centre).norm() - bs.radius;
+    if (toSphere > 0.0 && toSphere * toSphere >= bestD2) return;
     const auto& t = self->mesh_.triangles[tri];
     const auto& v = self->mesh_.vertices;
     const TriangleClosestPoint cp = closestPointOnTriangle(p, v[t[0]], v[t[1]], v[t[2]]);
@@ -93,6 +97,7 @@ MeshDistance::MeshDistance(TriangleMesh mesh) : mesh_(std::move(mesh)) {
     if (!isDegenerateTriangle(mesh_, t, lengthScale_)) live_.push_back(static_cast<std::uint32_t>(t));
   if (live_.empty()) throw ArgumentError("MeshDistance", "the mesh has no non-degenerate triangle");
   normals_ = computePseudonormals(mesh_);
+  buildAdjacency();
 
   embree_ = std::make_unique<Embree>();
   embree_->device = rtcNewDevice(nullptr);
@@ -137,11 +142,78 @@ MeshDistanceResult MeshDistance::finish(const Vec3& p, std::uint32_t tri, const 
   return r;
 }
 
-MeshDistanceResult MeshDistance::query(const Vec3& p, double upperBound) const {
+double MeshDistance::triangleDistance(const Vec3& p, std::uint32_t tri) const {
+  const auto& t = mesh_.triangles[tri];
+  return (p - closestPointOnTriangle(p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]]).point).norm();
+}
+
+MeshDistanceResult MeshDistance::query(const Vec3& p, std::uint32_t guessTriangle) const {
+  auto [tri, dist] = coarseSeed(p);
+  if (guessTriangle < mesh_.triangles.size()) {
+    const double guessDist = triangleDistance(p, guessTriangle);
+    if (guessDist < dist) tri = guessTriangle, dist = guessDist;
+  }
+  // A tight starting radius lets Embree cull almost every node.
+  return search(p, descend(p, tri, dist).second);
+}
+
+std::pair<std::uint32_t, double> MeshDistance::descend(const Vec3& p, std::uint32_t tri, double dist) const {
+  if (tri >= mesh_.triangles.size()) return {tri, dist};
+  for (int step = 0; step < 16; ++step) {
+    std::uint32_t next = tri;
+    double nextDist = dist;
+    for (const std::uint32_t n : neighbours_[tri]) {
+      if (n == kNoTriangle) continue;
+      const double d = triangleDistance(p, n);
+      if (d < nextDist) next = n, nextDist = d;
+    }
+    if (next == tri) break;
+    tri = next;
+    dist = nextDist;
+  }
+  return {tri, dist};
+}
+
+void MeshDistance::buildAdjacency() {
+  const std::size_t nt = mesh_.triangles.size();
+  spheres_.resize(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Vec3 c = (mesh_.corner(t, 0) + mesh_.corner(t, 1) + mesh_.corner(t, 2)) / 3.0;
+    double r = 0.0;
+    for (int k = 0; k < 3; ++k) r = std::max(r, (mesh_.corner(t, k) - c).norm());
+    spheres_[t] = {c, r * (1.0 + 1e-12)};
+  }
+  // Triangles sharing an undirected edge are neighbours (the first two on a non-manifold edge).
+  struct EdgeRef {
+    std::uint32_t lo, hi, tri;
+    int k;
+  };
+  std::vector<EdgeRef> refs;
+  refs.reserve(3 * nt);
+  for (std::uint32_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = mesh_.triangles[t][k], b = mesh_.triangles[t][(k + 1) % 3];
+      refs.push_back({std::min(a, b), std::max(a, b), t, k});
+    }
+  std::sort(refs.begin(), refs.end(), [](const EdgeRef& x, const EdgeRef& y) {
+    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
+  });
+  neighbours_.assign(nt, {kNoTriangle, kNoTriangle, kNoTriangle});
+  for (std::size_t i = 0; i + 1 < refs.size(); ++i)
+    if (refs[i].lo == refs[i + 1].lo && refs[i].hi == refs[i + 1].hi) {
+      neighbours_[refs[i].tri][refs[i].k] = refs[i + 1].tri;
+      neighbours_[refs[i + 1].tri][refs[i + 1].k] = refs[i].tri;
+    }
+}
+
+MeshDistanceResult MeshDistance::queryUnseeded(const Vec3& p) const {
+  return search(p, std::numeric_limits<double>::infinity());
+}
+
+MeshDistanceResult MeshDistance::search(const Vec3& p, double seed) const {
   MeshDistanceQuery q{this, p, 0.0};
   const Vec3f pf = p.cast<float>();
   q.slack = (p - pf.cast<double>()).norm() + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff();
-  const double seed = std::min(upperBound, coarseUpperBound(p));
 
   RTCPointQueryContext context;
   for (int attempt = 0; attempt < 2 && !q.found; ++attempt) {
@@ -175,41 +247,43 @@ void MeshDistance::buildBoundGrid() {
     gridNodes_[k] = std::max(2, static_cast<int>(std::ceil(ext[k] / h)) + 1);
     gridSpacing_[k] = ext[k] / (gridNodes_[k] - 1);
   }
-  gridDistance_.assign(static_cast<std::size_t>(gridNodes_.prod()), std::numeric_limits<float>::infinity());
-  std::vector<float> exact(gridDistance_.size());
+  std::vector<std::uint32_t> closest(static_cast<std::size_t>(gridNodes_.prod()));
   tbb::parallel_for(0, gridNodes_.z(), [&](int z) {
-    double previous = std::numeric_limits<double>::infinity();
-    Vec3 previousP = Vec3::Zero();
+    std::uint32_t previous = kNoTriangle;  // neighbouring nodes seed each other
     for (int y = 0; y < gridNodes_.y(); ++y)
       for (int x = 0; x < gridNodes_.x(); ++x) {
         const Vec3 node = gridBox_.lo + Vec3(x, y, z).cwiseProduct(gridSpacing_);
-        const double ub = previous + (node - previousP).norm();
-        previous = std::abs(query(node, ub).signedDistance);
-        previousP = node;
-        // Round up so the stored float is still an upper bound.
-        exact[(static_cast<std::size_t>(z) * gridNodes_.y() + y) * gridNodes_.x() + x] =
-            std::nextafter(static_cast<float>(previous), std::numeric_limits<float>::infinity());
+        const double seed = previous == kNoTriangle ? std::numeric_limits<double>::infinity() : triangleDistance(node, previous);
+        previous = search(node, seed).triangle;
+        closest[(static_cast<std::size_t>(z) * gridNodes_.y() + y) * gridNodes_.x() + x] = previous;
       }
   });
-  gridDistance_ = std::move(exact);
+  gridTriangle_ = std::move(closest);
 }
 
-double MeshDistance::coarseUpperBound(const Vec3& p) const {
-  if (gridDistance_.empty()) return std::numeric_limits<double>::infinity();
-  // Distance is 1-Lipschitz: d(p) <= d(node) + |p - node| for any node; take the best of the
-  // eight corners of p's (clamped) cell.
+double MeshDistance::coarseUpperBound(const Vec3& p) const { return coarseSeed(p).second; }
+
+std::pair<std::uint32_t, double> MeshDistance::coarseSeed(const Vec3& p) const {
+  if (gridTriangle_.empty()) return {kNoTriangle, std::numeric_limits<double>::infinity()};
+  // Any triangle's distance bounds the closest one's; the closest triangles of the eight
+  // corners of p's (clamped) cell are usually at or next to p's own.
   const Vec3 local = (p - gridBox_.lo).cwiseQuotient(gridSpacing_);
   int i0[3];
   for (int k = 0; k < 3; ++k)
     i0[k] = std::clamp(static_cast<int>(std::floor(local[k])), 0, gridNodes_[k] - 2);
   double best = std::numeric_limits<double>::infinity();
+  std::uint32_t bestTri = kNoTriangle;
+  std::uint32_t tried[8];
+  int triedCount = 0;
   for (int c = 0; c < 8; ++c) {
     const int x = i0[0] + (c & 1), y = i0[1] + ((c >> 1) & 1), z = i0[2] + ((c >> 2) & 1);
-    const Vec3 node = gridBox_.lo + Vec3(x, y, z).cwiseProduct(gridSpacing_);
-    const double d = gridDistance_[(static_cast<std::size_t>(z) * gridNodes_.y() + y) * gridNodes_.x() + x];
-    best = std::min(best, d + (p - node).norm());
+    const std::uint32_t tri = gridTriangle_[(static_cast<std::size_t>(z) * gridNodes_.y() + y) * gridNodes_.x() + x];
+    if (std::find(tried, tried + triedCount, tri) != tried + triedCount) continue;
+    tried[triedCount++] = tri;
+    const double d = triangleDistance(p, tri);
+    if (d < best) best = d, bestTri = tri;
   }
-  return best * (1.0 + 1e-9);
+  return {bestTri, best};
 }
 
 }  // namespace overcoat

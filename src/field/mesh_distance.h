@@ -2,7 +2,9 @@
 // Exact signed distance to a triangle mesh: closest point through Embree's BVH point query,
 // sign from the closest feature's angle-weighted pseudonormal (paper 3.3.4, DESIGN.md §2).
 
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -32,16 +34,21 @@ class MeshDistance {
   MeshDistance(const MeshDistance&) = delete;
   MeshDistance& operator=(const MeshDistance&) = delete;
 
-  // Signed distance and gradient at pWorld. `upperBound` (world units) is any known upper
-  // bound on the unsigned distance; it shrinks the search (the coarse grid supplies one
-  // when none is given).
-  MeshDistanceResult query(const Vec3& pWorld,
-                           double upperBound = std::numeric_limits<double>::infinity()) const;
+  // Signed distance and gradient at pWorld. The search radius starts at the distance to the
+  // closest triangles of the coarse grid nodes around pWorld and, if given, to
+  // `guessTriangle` (e.g. the previous query's closest triangle); either way the answer is exact.
+  MeshDistanceResult query(const Vec3& pWorld, std::uint32_t guessTriangle = kNoTriangle) const;
+  static constexpr std::uint32_t kNoTriangle = 0xffffffffu;
+
+  // Same result without any seed radius (Embree's search starts unbounded): the baseline
+  // the coarse grid is measured against.
+  MeshDistanceResult queryUnseeded(const Vec3& pWorld) const;
 
   // Same result, by testing every triangle: the reference for tests and benchmarks.
   MeshDistanceResult queryBruteForce(const Vec3& pWorld) const;
 
-  // An upper bound on the unsigned distance at pWorld from the coarse grid (world units).
+  // An upper bound on the unsigned distance at pWorld (world units): the distance to the
+  // closest triangles of the coarse grid's nodes around it.
   double coarseUpperBound(const Vec3& pWorld) const;
 
   const TriangleMesh& mesh() const { return mesh_; }
@@ -52,6 +59,8 @@ class MeshDistance {
   struct Embree;
   friend struct MeshDistanceQuery;
 
+  // Embree point query with the search radius seeded at `seed` (any upper bound, or inf).
+  MeshDistanceResult search(const Vec3& p, double seed) const;
   MeshDistanceResult finish(const Vec3& p, std::uint32_t tri, const TriangleClosestPoint& cp) const;
   void buildBoundGrid();
 
@@ -62,11 +71,26 @@ class MeshDistance {
   double lengthScale_ = 1.0;  // bbox diagonal, world units
   std::unique_ptr<Embree> embree_;
 
-  // Coarse grid of exact unsigned distances at its nodes (world units).
+  // Unsigned distance from p to triangle `tri`, world units.
+  double triangleDistance(const Vec3& p, std::uint32_t tri) const;
+  // Best of the coarse grid's closest triangles around p: (triangle, its distance to p).
+  std::pair<std::uint32_t, double> coarseSeed(const Vec3& p) const;
+  // Greedy walk across edges from `start` towards p while the distance drops: a tight seed.
+  std::pair<std::uint32_t, double> descend(const Vec3& p, std::uint32_t start, double startDistance) const;
+  void buildAdjacency();
+
+  struct BoundingSphere {
+    Vec3 centre;
+    double radius;
+  };
+  std::vector<BoundingSphere> spheres_;                  // per triangle: cheap rejection
+  std::vector<std::array<std::uint32_t, 3>> neighbours_;  // across edge k, or kNoTriangle
+
+  // Coarse grid holding the closest triangle of each node.
   Aabb gridBox_;
   Eigen::Vector3i gridNodes_ = Eigen::Vector3i::Zero();
   Vec3 gridSpacing_ = Vec3::Ones();
-  std::vector<float> gridDistance_;
+  std::vector<std::uint32_t> gridTriangle_;
 };
 
 }  // namespace overcoat

@@ -1,5 +1,6 @@
 #include "field/proxy_field.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "util/error.h"
@@ -8,16 +9,15 @@ namespace overcoat {
 
 ProxyField::ProxyField(TriangleMesh mesh)
     : distance_(std::make_unique<MeshDistance>(std::move(mesh))),
-      // A cell of 1/32 of the proxy's diagonal: sculpt radii are a few percent of it.
+      // Until strokes say otherwise, a cell of 1/32 of the proxy's diagonal.
       index_(std::max(distance_->bounds().diagonal() / 32.0, 1e-9)) {}
 
 FieldSample ProxyField::sampleProxy(const Vec3& p, FieldQueryHint* hint) const {
-  double upper = std::numeric_limits<double>::infinity();
-  if (hint && hint->valid) upper = hint->lastUnsignedDistance + (p - hint->lastPointWorld).norm();
-  const MeshDistanceResult r = distance_->query(p, upper);
+  const MeshDistanceResult r = distance_->query(p, hint && hint->valid ? hint->lastTriangle : MeshDistance::kNoTriangle);
   if (hint) {
     hint->lastPointWorld = p;
     hint->lastUnsignedDistance = std::abs(r.signedDistance);
+    hint->lastTriangle = r.triangle;
     hint->valid = true;
   }
   return {r.signedDistance, r.gradient};
@@ -63,6 +63,8 @@ std::size_t ProxyField::addSculpt(SculptStroke stroke) {
   index_.add(static_cast<std::uint32_t>(sculpts_.size()), stroke);
   sculptBounds_.extend(stroke.supportBounds());
   sculpts_.push_back(std::move(stroke));
+  // Re-fit the grid to the strokes' radii whenever their number doubles (amortised O(1)).
+  if (sculpts_.size() >= 8 && sculpts_.size() >= 2 * indexedAtFit_) reindex();
   return sculpts_.size() - 1;
 }
 
@@ -75,7 +77,16 @@ SculptStroke ProxyField::removeLastSculpt() {
 }
 
 void ProxyField::reindex() {
-  index_.clear();
+  // Cells of about two sculpt radii keep the candidates per query near the number of
+  // supports that actually overlap there.
+  const double diag = std::max(distance_->bounds().diagonal(), 1e-9);
+  double meanRadius = 0.0;
+  for (const SculptStroke& s : sculpts_) meanRadius += s.radius;
+  const double cell = sculpts_.empty() ? diag / 32.0
+                                       : std::clamp(2.0 * meanRadius / static_cast<double>(sculpts_.size()),
+                                                    diag / 4096.0, diag / 8.0);
+  index_ = SculptIndex(cell);
+  indexedAtFit_ = sculpts_.size();
   sculptBounds_ = Aabb();
   for (std::size_t i = 0; i < sculpts_.size(); ++i) {
     index_.add(static_cast<std::uint32_t>(i), sculpts_[i]);

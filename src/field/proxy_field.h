@@ -44,6 +44,7 @@ class ProxyField final : public CanvasField {
   std::vector<SculptStroke> sculpts_;
   SculptIndex index_;
   Aabb sculptBounds_;
+  std::size_t indexedAtFit_ = 0;  // stroke count when the grid's cell size was last fitted
 };
 
 }  // namespace overcoat

@@ -39,7 +39,10 @@ SculptIndex::SculptIndex(double cellSize) : cellSize_(cellSize) {
     throw ArgumentError("SculptIndex", "cell size must be positive and finite");
 }
 
-void SculptIndex::clear() { cells_.clear(); }
+void SculptIndex::clear() {
+  cells_.clear();
+  large_.clear();
+}
 
 Eigen::Vector3i SculptIndex::cellOf(const Vec3& p) const {
   Eigen::Vector3i c;
@@ -65,6 +68,11 @@ void SculptIndex::add(std::uint32_t id, const SculptStroke& stroke) {
   if (!std::isfinite(stroke.amplitude))
     throw ArgumentError("sculpt stroke " + std::to_string(id), "amplitude must be finite");
 
+  const Aabb support = stroke.supportBounds();
+  if ((support.extent() / cellSize_).maxCoeff() > kMaxCellsPerAxis) {
+    large_.push_back(id);
+    return;
+  }
   const std::size_t segments = std::max<std::size_t>(1, stroke.pointsWorld.size() - 1);
   for (std::uint32_t k = 0; k < segments; ++k) {
     const Vec3& a = stroke.pointsWorld[k];
@@ -89,6 +97,18 @@ void SculptIndex::add(std::uint32_t id, const SculptStroke& stroke) {
 
 SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptStroke>& strokes) const {
   SculptEvaluation e;
+  for (const std::uint32_t id : large_) {
+    const SculptStroke& s = strokes[id];
+    const std::size_t segments = std::max<std::size_t>(1, s.pointsWorld.size() - 1);
+    double best = std::numeric_limits<double>::infinity();
+    Vec3 bestQ = Vec3::Zero();
+    for (std::uint32_t k = 0; k < segments; ++k) {
+      Vec3 q;
+      const double r = segmentDistance(p, s, k, q);
+      if (r < best) best = r, bestQ = q;
+    }
+    accumulate(e, p, s, best, bestQ);
+  }
   const Eigen::Vector3i c = cellOf(p);
   const auto it = cells_.find(key(c.x(), c.y(), c.z()));
   if (it == cells_.end()) return e;
@@ -135,6 +155,13 @@ SculptStepBound SculptIndex::stepBound(const Vec3& p, const std::vector<SculptSt
   // Closest distance to each stroke listed in the 27 cells around p. Supports listed in none
   // of them stay outside the 3x3x3 block: at least a cell away.
   std::vector<std::pair<std::uint32_t, double>> nearest;
+  for (const std::uint32_t id : large_) {
+    const std::size_t segments = std::max<std::size_t>(1, strokes[id].pointsWorld.size() - 1);
+    for (std::uint32_t k = 0; k < segments; ++k) {
+      Vec3 q;
+      nearest.emplace_back(id, segmentDistance(p, strokes[id], k, q));
+    }
+  }
   const Eigen::Vector3i c = cellOf(p);
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)

@@ -55,6 +55,7 @@ class SculptIndex {
 
   double cellSize() const { return cellSize_; }
   std::size_t cellCount() const { return cells_.size(); }
+  std::size_t largeStrokeCount() const { return large_.size(); }
 
  private:
   struct Entry {
@@ -66,6 +67,10 @@ class SculptIndex {
 
   double cellSize_;
   std::unordered_map<std::uint64_t, std::vector<Entry>> cells_;
+  // Strokes whose support spans more than kMaxCellsPerAxis cells: evaluated at every query
+  // instead of filling (R / cell)^3 cells.
+  std::vector<std::uint32_t> large_;
+  static constexpr int kMaxCellsPerAxis = 32;
 };
 
 }  // namespace overcoat

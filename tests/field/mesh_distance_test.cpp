@@ -53,16 +53,15 @@ TEST_CASE("Embree-backed distance equals brute force over all triangles", "[fiel
   }
 }
 
-TEST_CASE("a known upper bound gives the same answer as an unbounded search", "[field]") {
+TEST_CASE("any guessed triangle and the unseeded search give the same answer", "[field]") {
   const MeshDistance distance(test::loadTestMesh("torus.obj"));
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   for (const Vec3& p : testPoints(distance.mesh(), 2000, 5)) {
     const double exact = distance.queryBruteForce(p).signedDistance;
-    // Any bound >= |d| is valid; try tight and loose ones.
-    const double bound = std::abs(exact) * (1.0 + 2.0 * u(rng)) + 1e-12;
-    REQUIRE(distance.query(p, bound).signedDistance == Approx(exact).margin(1e-12));
-    REQUIRE(distance.coarseUpperBound(p) >= std::abs(exact) * (1.0 - 1e-9));
+    const auto guess = static_cast<std::uint32_t>(rng() % distance.mesh().triangles.size());
+    REQUIRE(distance.query(p, guess).signedDistance == Approx(exact).margin(1e-12));
+    REQUIRE(distance.queryUnseeded(p).signedDistance == Approx(exact).margin(1e-12));
+    REQUIRE(distance.coarseUpperBound(p) >= std::abs(exact) * (1.0 - 1e-12));
   }
 }
 

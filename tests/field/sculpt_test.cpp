@@ -123,3 +123,28 @@ TEST_CASE("bad sculpt strokes are refused", "[field][sculpt]") {
   CHECK_THROWS(field.addSculpt(s));
   CHECK(field.sculpts().empty());
 }
+
+TEST_CASE("strokes much larger than a cell are indexed separately and still evaluated", "[field][sculpt]") {
+  std::vector<SculptStroke> strokes = test::randomSculpts(50, 13);
+  SculptStroke big;
+  big.pointsWorld = {{0, 0, 1}, {0, 1, 0}};
+  big.radius = 1.5;  // 150 cells of 0.01
+  big.amplitude = 0.2;
+  strokes.push_back(big);
+  SculptIndex index(0.01);
+  for (std::size_t i = 0; i < strokes.size(); ++i) index.add(static_cast<std::uint32_t>(i), strokes[i]);
+  CHECK(index.largeStrokeCount() >= 1);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1.3, 1.3);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p(u(rng), u(rng), u(rng));
+    const SculptEvaluation fast = index.evaluate(p, strokes);
+    const SculptEvaluation slow = SculptIndex::evaluateBruteForce(p, strokes);
+    REQUIRE(fast.contributing == slow.contributing);
+    REQUIRE(fast.value == Approx(slow.value).margin(1e-12));
+    const SculptStepBound fb = index.stepBound(p, strokes);
+    const SculptStepBound sb = SculptIndex::stepBoundBruteForce(p, strokes, index.holdMargin());
+    REQUIRE(fb.lipschitz == Approx(sb.lipschitz).margin(1e-12));
+    REQUIRE(fb.supportDistance <= sb.supportDistance + 1e-12);
+  }
+}
