@@ -14,4 +14,5 @@ target_link_libraries(overcoat_field PUBLIC overcoat_mesh TBB::tbb PRIVATE embre
 add_subdirectory(cache)
 add_subdirectory(embed)
 add_subdirectory(paint)
+add_subdirectory(render)
 add_subdirectory(cli)

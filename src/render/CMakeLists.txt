@@ -1,0 +1,1 @@
+# Splat renderer (issue 6). Only render, app and cli see GL.
