@@ -1,0 +1,332 @@
+#!/usr/bin/env python3
+"""Writes the bundled demo paintings: proxies and input scripts (format "overcoat-input" v1)
+in data/demos/<painting>/, in the spirit of the paper's Figures 1, 6, 7 and 8.
+
+Each painting has thousands of strokes painted from several cameras, as an artist would:
+short strokes placed where the proxy is seen frontally, following the form, with colours
+that vary over it. Deterministic (fixed seeds). Run: python3 scripts/make_demo_paintings.py
+"""
+import json
+import math
+import os
+import random
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from make_meshes import icosphere, write_obj  # noqa: E402
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "demos")
+WIDTH, HEIGHT, FOV = 1280, 720, 40.0
+
+
+# --- small vector helpers -------------------------------------------------------------
+def add(a, b): return tuple(x + y for x, y in zip(a, b))
+def sub(a, b): return tuple(x - y for x, y in zip(a, b))
+def mul(a, s): return tuple(x * s for x in a)
+def dot(a, b): return sum(x * y for x, y in zip(a, b))
+def cross(a, b): return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+def norm(a): return math.sqrt(dot(a, a))
+def unit(a): return mul(a, 1.0 / norm(a))
+
+
+class Camera:
+    """Same convention as src/embed/camera.h: pixels from the top-left, y down, vertical fov."""
+
+    def __init__(self, name, eye, target, up=(0, 1, 0)):
+        self.name, self.eye, self.target, self.up = name, eye, target, up
+        self.f = unit(sub(target, eye))
+        self.r = unit(cross(self.f, up))
+        self.u = cross(self.r, self.f)
+        self.h = math.tan(math.radians(FOV) / 2)
+        self.aspect = WIDTH / HEIGHT
+
+    def project(self, p):
+        v = sub(p, self.eye)
+        z = dot(v, self.f)
+        if z <= 1e-6:
+            return None
+        x = dot(v, self.r) / (z * self.h * self.aspect)
+        y = dot(v, self.u) / (z * self.h)
+        return ((x + 1) * 0.5 * WIDTH, (1 - y) * 0.5 * HEIGHT)
+
+    def json(self):
+        return {"name": self.name, "eye": list(self.eye), "target": list(self.target), "up": list(self.up),
+                "projection": "perspective", "fov_y_deg": FOV, "width": WIDTH, "height": HEIGHT}
+
+
+def orbit_cameras(target, distance, elevations_azimuths):
+    cams = []
+    for i, (el, az) in enumerate(elevations_azimuths):
+        e, a = math.radians(el), math.radians(az)
+        eye = add(target, (distance * math.cos(e) * math.sin(a), distance * math.sin(e), distance * math.cos(e) * math.cos(a)))
+        cams.append(Camera(f"view{i}", eye, target))
+    return cams
+
+
+# --- meshes ---------------------------------------------------------------------------
+def blob(subdiv, center, radii, rng, noise=0.06):
+    """A rough ellipsoid: an icosphere scaled per axis with low-frequency bumps."""
+    v, f = icosphere(subdiv)
+    phase = [rng.uniform(0, 6.28) for _ in range(3)]
+    out = []
+    for p in v:
+        bump = 1 + noise * (math.sin(3 * p[0] + phase[0]) * math.sin(3 * p[1] + phase[1]) + math.sin(4 * p[2] + phase[2]))
+        out.append(tuple(center[k] + radii[k] * p[k] * bump for k in range(3)))
+    return out, f
+
+
+def tapered_cylinder(base, height, r0, r1, segments=24, rings=8):
+    v, f = [], []
+    for i in range(rings + 1):
+        t = i / rings
+        r = r0 + (r1 - r0) * t
+        for j in range(segments):
+            a = 2 * math.pi * j / segments
+            v.append((base[0] + r * math.cos(a), base[1] + height * t, base[2] + r * math.sin(a)))
+    for i in range(rings):
+        for j in range(segments):
+            a, b = i * segments + j, i * segments + (j + 1) % segments
+            c, d = a + segments, b + segments
+            f += [(a, c, b), (b, c, d)]
+    bottom, top = len(v), len(v) + 1
+    v += [base, (base[0], base[1] + height, base[2])]
+    for j in range(segments):
+        f.append((bottom, j, (j + 1) % segments))
+        f.append((top, rings * segments + (j + 1) % segments, rings * segments + j))
+    return v, f
+
+
+def surface_samples(v, f, count, rng):
+    """Area-weighted random points on the mesh with their (face) normals."""
+    areas, cum = [], 0.0
+    for a, b, c in f:
+        n = cross(sub(v[b], v[a]), sub(v[c], v[a]))
+        cum += norm(n) / 2
+        areas.append(cum)
+    out = []
+    for _ in range(count):
+        x = rng.uniform(0, cum)
+        lo, hi = 0, len(areas) - 1
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if areas[mid] < x:
+                lo = mid + 1
+            else:
+                hi = mid
+        a, b, c = f[lo]
+        s, t = rng.random(), rng.random()
+        if s + t > 1:
+            s, t = 1 - s, 1 - t
+        p = add(v[a], add(mul(sub(v[b], v[a]), s), mul(sub(v[c], v[a]), t)))
+        out.append((p, unit(cross(sub(v[b], v[a]), sub(v[c], v[a])))))
+    return out
+
+
+def best_camera(cams, p, n):
+    """The camera that sees p most frontally, or None if none sees its front."""
+    best, score = None, 0.35
+    for cam in cams:
+        s = dot(n, unit(sub(cam.eye, p)))
+        if s > score:
+            best, score = cam, s
+    return best
+
+
+def screen_polyline(cam, points3d):
+    pts = [cam.project(p) for p in points3d]
+    if any(q is None or not (2 <= q[0] <= WIDTH - 2 and 2 <= q[1] <= HEIGHT - 2) for q in pts):
+        return None
+    return pts
+
+
+def stroke_points(pts2d, pressure=(0.6, 1.0)):
+    n = len(pts2d)
+    out = []
+    for i, (x, y) in enumerate(pts2d):
+        t = i / max(n - 1, 1)
+        out.append([round(x, 2), round(y, 2), round(pressure[0] + (pressure[1] - pressure[0]) * math.sin(math.pi * t), 3)])
+    return out
+
+
+def tangent_frame(n):
+    helper = (0, 1, 0) if abs(n[1]) < 0.9 else (1, 0, 0)
+    t = unit(cross(helper, n))
+    return t, cross(n, t)
+
+
+def colour(base, rng, spread=0.08, alpha=1.0):
+    return [round(min(1, max(0, c + rng.uniform(-spread, spread))), 3) for c in base] + [alpha]
+
+
+def write_painting(name, proxies, cams, actions, description):
+    folder = os.path.join(ROOT, name)
+    os.makedirs(folder, exist_ok=True)
+    entries = []
+    for pname, (v, f) in proxies:
+        write_obj(os.path.join(folder, pname + ".obj"), v, f, f"{name} proxy '{pname}'")
+        entries.append({"name": pname, "file": pname + ".obj"})
+    doc = {"format": "overcoat-input", "version": 1, "description": description,
+           "proxies": entries, "cameras": [c.json() for c in cams], "actions": actions}
+    with open(os.path.join(folder, "input.json"), "w") as out:
+        json.dump(doc, out, separators=(",", ":"))
+    strokes = sum(1 for a in actions if a["type"] == "stroke")
+    sculpts = sum(1 for a in actions if a["type"] == "sculpt")
+    print(f"{name}: {len(proxies)} proxies, {len(cams)} cameras, {strokes} strokes, {sculpts} sculpts")
+
+
+# --- the paintings --------------------------------------------------------------------
+def tree(rng):
+    """Autumn tree (paper Fig. 6): leaves on offset levels around rough canopies, jittered."""
+    canopies = [("canopy_a", blob(3, (0.0, 2.3, 0.0), (1.0, 0.8, 0.9), rng)),
+                ("canopy_b", blob(3, (-1.1, 1.7, 0.3), (0.7, 0.6, 0.6), rng)),
+                ("canopy_c", blob(3, (1.0, 1.8, -0.2), (0.65, 0.55, 0.6), rng))]
+    trunk = ("trunk", tapered_cylinder((0, -0.5, 0), 2.2, 0.22, 0.12))
+    cams = orbit_cameras((0, 1.5, 0), 7.0, [(10, 0), (15, 90), (10, 180), (20, 270), (45, 45)])
+    actions = []
+    palette = [(0.85, 0.35, 0.1), (0.95, 0.6, 0.15), (0.7, 0.2, 0.08), (0.9, 0.75, 0.25), (0.55, 0.3, 0.1)]
+    seed = 1
+    for pname, (v, f) in canopies:
+        for p, n in surface_samples(v, f, 1100, rng):
+            cam = best_camera(cams, p, n)
+            if not cam:
+                continue
+            level = rng.uniform(0.0, 0.12)
+            t, b = tangent_frame(n)
+            ang = rng.uniform(0, 2 * math.pi)
+            d = add(mul(t, math.cos(ang)), mul(b, math.sin(ang)))
+            length = rng.uniform(0.12, 0.22)
+            base = add(p, mul(n, level))
+            pts3 = [add(add(base, mul(d, length * (k / 5 - 0.5))), mul(n, 0.02 * math.sin(math.pi * k / 5))) for k in range(6)]
+            pts2 = screen_polyline(cam, pts3)
+            if not pts2:
+                continue
+            seed += 1
+            shade = 0.75 + 0.25 * max(0.0, n[1])
+            c = rng.choice(palette)
+            actions.append({"type": "stroke", "camera": cam.name, "proxy": pname, "tool": "level_set", "level": round(level, 4),
+                            "jitter": {"amount": 0.03, "per": "stroke", "seed": seed},
+                            "brush": {"color": colour(mul(c, shade), rng), "width_px": rng.choice([6, 8, 10]), "shape": "round"},
+                            "points": stroke_points(pts2)})
+    v, f = trunk[1]
+    for p, n in surface_samples(v, f, 500, rng):
+        cam = best_camera(cams, p, n)
+        if not cam:
+            continue
+        pts3 = [add(p, (0, 0.08 * (k - 2), 0)) for k in range(5)]
+        pts2 = screen_polyline(cam, pts3)
+        if not pts2:
+            continue
+        actions.append({"type": "stroke", "camera": cam.name, "proxy": "trunk", "tool": "level_set", "level": 0.0,
+                        "brush": {"color": colour((0.35, 0.22, 0.12), rng), "width_px": 7, "shape": "flat"},
+                        "points": stroke_points(pts2)})
+    write_painting("tree", canopies + [trunk], cams, actions,
+                   "Autumn tree: leaves on offset levels around three canopy proxies, with jitter; bark on the trunk.")
+
+
+def creature(rng):
+    """Furry bumble bee (paper Fig. 7): hair over the body, feathers for wings and tufts."""
+    body = ("body", blob(3, (0, 0, 0), (0.8, 0.65, 1.1), rng, noise=0.03))
+    head = ("head", blob(3, (0, 0.15, 1.35), (0.5, 0.48, 0.45), rng, noise=0.03))
+    cams = orbit_cameras((0, 0, 0.3), 5.5, [(15, 30), (20, 120), (10, 210), (25, 300), (60, 0)])
+    actions = []
+    for pname, (v, f), count in [("body", body[1], 2600), ("head", head[1], 900)]:
+        for p, n in surface_samples(v, f, count, rng):
+            cam = best_camera(cams, p, n)
+            if not cam:
+                continue
+            length = rng.uniform(0.12, 0.2)
+            # Fur leans backwards (-z) a little, as brushed.
+            lean = unit(add(n, (0, -0.2, -0.35)))
+            pts3 = [add(p, mul(lean, length * k / 4)) for k in range(5)]
+            pts2 = screen_polyline(cam, pts3)
+            if not pts2:
+                continue
+            band = math.sin(p[2] * 7.0) > 0.2 if pname == "body" else False
+            base = (0.08, 0.07, 0.06) if band or pname == "head" else (0.95, 0.75, 0.1)
+            actions.append({"type": "stroke", "camera": cam.name, "proxy": pname, "tool": "hair",
+                            "levels": [0.0, round(length * 0.8, 3)],
+                            "brush": {"color": colour(base, rng, 0.06), "width_px": rng.choice([3, 4]), "shape": "bristle"},
+                            "points": stroke_points(pts2, (1.0, 0.4))})
+    v, f = body[1]
+    for p, n in surface_samples(v, f, 900, rng):
+        if p[1] < 0.3:
+            continue  # wings and tufts on the back
+        cam = best_camera(cams, p, n)
+        if not cam:
+            continue
+        side = 1 if p[0] > 0 else -1
+        d = unit((side, 0.6, -0.3))
+        pts3 = [add(p, mul(d, 0.5 * k / 5)) for k in range(6)]
+        pts2 = screen_polyline(cam, pts3)
+        if not pts2:
+            continue
+        actions.append({"type": "stroke", "camera": cam.name, "proxy": "body", "tool": "feather", "levels": [0.0, 0.35],
+                        "brush": {"color": colour((0.8, 0.88, 0.95), rng, 0.05, 0.6), "width_px": 6, "shape": "round"},
+                        "points": stroke_points(pts2, (0.9, 0.5))})
+    write_painting("creature", [body, head], cams, actions,
+                   "Angry bumble bee: hair tool over body and head, feather tool for wings and tufts.")
+
+
+def head(rng):
+    """Sculpted head (paper Fig. 8): sculpt brows, nose and beard first, then paint."""
+    skull = ("head", blob(4, (0, 0, 0), (0.8, 1.0, 0.85), rng, noise=0.02))
+    cams = orbit_cameras((0, 0, 0), 4.2, [(5, 0), (10, 40), (10, -40), (15, 90), (15, -90), (35, 0)])
+    front = cams[0]
+    actions = []
+
+    def surface_point(x, y):
+        """Front surface point of the (noise-free) ellipsoid at x, y."""
+        z2 = 1 - (x / 0.8) ** 2 - (y / 1.0) ** 2
+        return (x, y, 0.85 * math.sqrt(max(z2, 0.0)))
+
+    def sculpt(points3, height, radius):
+        pts2 = screen_polyline(front, points3)
+        if pts2:
+            actions.append({"type": "sculpt", "camera": front.name, "proxy": "head", "level": 0.0, "height": height,
+                            "radius": radius, "points": stroke_points(pts2, (1.0, 1.0))})
+
+    for side in (-1, 1):  # brows
+        sculpt([surface_point(side * (0.12 + 0.05 * k), 0.28 + 0.02 * math.sin(k)) for k in range(6)], 0.06, 0.12)
+    sculpt([surface_point(0.0, 0.15 - 0.08 * k) for k in range(5)], 0.12, 0.12)  # nose
+    for k in range(8):  # beard mass
+        x = -0.45 + 0.9 * k / 7
+        sculpt([surface_point(x, -0.45 - 0.06 * j) for j in range(4)], 0.08, 0.18)
+    sculpt([surface_point(0.0, -0.1)], -0.03, 0.1)  # mouth, inward
+
+    v, f = skull[1]
+    for p, n in surface_samples(v, f, 3200, rng):
+        cam = best_camera(cams, p, n)
+        if not cam:
+            continue
+        beard = p[1] < -0.35 and p[2] > 0.1
+        t, b = tangent_frame(n)
+        if beard:
+            length = rng.uniform(0.12, 0.25)
+            d = unit(add(n, (0, -1.2, 0)))
+            pts3 = [add(p, mul(d, length * k / 4)) for k in range(5)]
+            tool = {"tool": "hair", "levels": [0.0, round(0.5 * length, 3)]}
+            col, width, shape = colour((0.85, 0.85, 0.82), rng, 0.05), 4, "bristle"
+        else:
+            ang = rng.uniform(0, math.pi)
+            d = add(mul(t, math.cos(ang)), mul(b, math.sin(ang)))
+            pts3 = [add(p, mul(d, 0.1 * (k / 4 - 0.5))) for k in range(5)]
+            tool = {"tool": "level_set", "level": 0.0}
+            shade = 0.8 + 0.2 * max(0.0, n[1])
+            col, width, shape = colour(mul((0.92, 0.7, 0.58), shade), rng, 0.05), 7, "round"
+        pts2 = screen_polyline(cam, pts3)
+        if not pts2:
+            continue
+        actions.append(dict({"type": "stroke", "camera": cam.name, "proxy": "head"}, **tool,
+                            brush={"color": col, "width_px": width, "shape": shape}, points=stroke_points(pts2)))
+    write_painting("head", [skull], cams, actions,
+                   "Sculpted head: brows, nose, mouth and beard sculpted first, then skin and beard painted.")
+
+
+def main():
+    tree(random.Random(6))
+    creature(random.Random(7))
+    head(random.Random(8))
+
+
+if __name__ == "__main__":
+    main()
