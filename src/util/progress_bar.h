@@ -1,0 +1,54 @@
+#pragma once
+// A progress bar on stderr for work that takes more than about a second. Silent when
+// stderr is not a terminal or when the user asked for --quiet; never shown for work that
+// finishes within the first second.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace overcoat {
+
+class ProgressBar {
+ public:
+  // `label` names the work ("embedding", "rendering frames"); `total` counts its steps.
+  ProgressBar(std::string label, std::size_t total, bool quiet)
+      : label_(std::move(label)), total_(total), enabled_(!quiet && ::isatty(STDERR_FILENO)),
+        start_(std::chrono::steady_clock::now()) {}
+  ~ProgressBar() { finish(); }
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+
+  // Reports that `done` of the total steps are complete. Cheap to call often: redraws at
+  // most ten times a second.
+  void update(std::size_t done) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - lastDraw_ < std::chrono::milliseconds(100)) return;
+    lastDraw_ = now;
+    drawn_ = true;
+    const double fraction = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
+    const int filled = static_cast<int>(fraction * kWidth);
+    std::fprintf(stderr, "\r%s [%s%s] %zu/%zu", label_.c_str(), std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, ' ').c_str(), done, total_);
+    std::fflush(stderr);
+  }
+
+  // Clears the line (once); called by the destructor too.
+  void finish() {
+    if (drawn_) std::fprintf(stderr, "\r%s\r", std::string(label_.size() + kWidth + 30, ' ').c_str());
+    drawn_ = false;
+  }
+
+ private:
+  static constexpr int kWidth = 30;
+  std::string label_;
+  std::size_t total_;
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_, lastDraw_{};
+};
+
+}  // namespace overcoat
