@@ -9,6 +9,7 @@
 
 #include "bench_meshes.h"
 #include "bench_timer.h"
+#include "cgal_peer.h"
 #include "field/proxy_field.h"
 #include "mesh/mesh_import.h"
 #include "mesh/mesh_validation.h"
@@ -58,6 +59,10 @@ int main(int argc, char** argv) {
   const std::vector<Vec3> uniform = uniformPoints(distance.bounds().scaled(1.5), count, 1);
   const std::vector<Vec3> near = nearSurfacePoints(mesh, 0.02 * diag, count, 2);
 
+  const double c0 = nowSeconds();
+  const CgalClosestPoint cgal(mesh);
+  std::printf("CGAL AABB tree (peer) built in %.3f s\n", nowSeconds() - c0);
+
   std::printf("\n%-44s %12s %12s\n", "exact signed query (us/query)", "1 thread", "all threads");
   struct Row {
     const char* name;
@@ -67,8 +72,12 @@ int main(int argc, char** argv) {
   for (const Row& row : {Row{"uniform in 1.5x bbox, coarse-grid seed", &uniform, true},
                          Row{"uniform in 1.5x bbox, unseeded Embree", &uniform, false},
                          Row{"within 2% of diagonal, coarse-grid seed", &near, true},
-                         Row{"within 2% of diagonal, unseeded Embree", &near, false}}) {
+                         Row{"within 2% of diagonal, unseeded Embree", &near, false},
+                         Row{"uniform in 1.5x bbox, CGAL closest point", &uniform, false},
+                         Row{"within 2% of diagonal, CGAL closest point", &near, false}}) {
+    const bool isCgal = std::string(row.name).find("CGAL") != std::string::npos;
     const auto q = [&](const Vec3& p) {
+      if (isCgal) return cgal.distance(p);
       return row.seeded ? distance.query(p).signedDistance : distance.queryUnseeded(p).signedDistance;
     };
     double single;

@@ -11,6 +11,7 @@ PACKAGES=(
   catch2
   libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev libegl-dev
   xvfb xauth
+  libcgal-dev libgmp-dev libmpfr-dev gnuplot-nox
 )
 
 missing=()
