@@ -97,7 +97,7 @@ MeshDistance::MeshDistance(TriangleMesh mesh) : mesh_(std::move(mesh)) {
     if (!isDegenerateTriangle(mesh_, t, lengthScale_)) live_.push_back(static_cast<std::uint32_t>(t));
   if (live_.empty()) throw ArgumentError("MeshDistance", "the mesh has no non-degenerate triangle");
   normals_ = computePseudonormals(mesh_);
-  buildAdjacency();
+  buildBoundingSpheres();
 
   embree_ = std::make_unique<Embree>();
   embree_->device = rtcNewDevice(nullptr);
@@ -148,33 +148,14 @@ double MeshDistance::triangleDistance(const Vec3& p, std::uint32_t tri) const {
 }
 
 MeshDistanceResult MeshDistance::query(const Vec3& p, std::uint32_t guessTriangle) const {
-  auto [tri, dist] = coarseSeed(p);
-  if (guessTriangle < mesh_.triangles.size()) {
-    const double guessDist = triangleDistance(p, guessTriangle);
-    if (guessDist < dist) tri = guessTriangle, dist = guessDist;
-  }
-  // A tight starting radius lets Embree cull almost every node.
-  return search(p, descend(p, tri, dist).second);
+  double seed = coarseUpperBound(p);
+  if (guessTriangle < mesh_.triangles.size()) seed = std::min(seed, triangleDistance(p, guessTriangle));
+  // A tight starting radius lets Embree cull most nodes. (A greedy walk across edges to
+  // tighten it further cost more than it saved: measured with callgrind.)
+  return search(p, seed);
 }
 
-std::pair<std::uint32_t, double> MeshDistance::descend(const Vec3& p, std::uint32_t tri, double dist) const {
-  if (tri >= mesh_.triangles.size()) return {tri, dist};
-  for (int step = 0; step < 16; ++step) {
-    std::uint32_t next = tri;
-    double nextDist = dist;
-    for (const std::uint32_t n : neighbours_[tri]) {
-      if (n == kNoTriangle) continue;
-      const double d = triangleDistance(p, n);
-      if (d < nextDist) next = n, nextDist = d;
-    }
-    if (next == tri) break;
-    tri = next;
-    dist = nextDist;
-  }
-  return {tri, dist};
-}
-
-void MeshDistance::buildAdjacency() {
+void MeshDistance::buildBoundingSpheres() {
   const std::size_t nt = mesh_.triangles.size();
   spheres_.resize(nt);
   for (std::size_t t = 0; t < nt; ++t) {
@@ -183,27 +164,6 @@ void MeshDistance::buildAdjacency() {
     for (int k = 0; k < 3; ++k) r = std::max(r, (mesh_.corner(t, k) - c).norm());
     spheres_[t] = {c, r * (1.0 + 1e-12)};
   }
-  // Triangles sharing an undirected edge are neighbours (the first two on a non-manifold edge).
-  struct EdgeRef {
-    std::uint32_t lo, hi, tri;
-    int k;
-  };
-  std::vector<EdgeRef> refs;
-  refs.reserve(3 * nt);
-  for (std::uint32_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = mesh_.triangles[t][k], b = mesh_.triangles[t][(k + 1) % 3];
-      refs.push_back({std::min(a, b), std::max(a, b), t, k});
-    }
-  std::sort(refs.begin(), refs.end(), [](const EdgeRef& x, const EdgeRef& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
-  });
-  neighbours_.assign(nt, {kNoTriangle, kNoTriangle, kNoTriangle});
-  for (std::size_t i = 0; i + 1 < refs.size(); ++i)
-    if (refs[i].lo == refs[i + 1].lo && refs[i].hi == refs[i + 1].hi) {
-      neighbours_[refs[i].tri][refs[i].k] = refs[i + 1].tri;
-      neighbours_[refs[i + 1].tri][refs[i + 1].k] = refs[i].tri;
-    }
 }
 
 MeshDistanceResult MeshDistance::queryUnseeded(const Vec3& p) const {
@@ -261,10 +221,8 @@ void MeshDistance::buildBoundGrid() {
   gridTriangle_ = std::move(closest);
 }
 
-double MeshDistance::coarseUpperBound(const Vec3& p) const { return coarseSeed(p).second; }
-
-std::pair<std::uint32_t, double> MeshDistance::coarseSeed(const Vec3& p) const {
-  if (gridTriangle_.empty()) return {kNoTriangle, std::numeric_limits<double>::infinity()};
+double MeshDistance::coarseUpperBound(const Vec3& p) const {
+  if (gridTriangle_.empty()) return std::numeric_limits<double>::infinity();
   // Any triangle's distance bounds the closest one's; the closest triangles of the eight
   // corners of p's (clamped) cell are usually at or next to p's own.
   const Vec3 local = (p - gridBox_.lo).cwiseQuotient(gridSpacing_);
@@ -272,7 +230,6 @@ std::pair<std::uint32_t, double> MeshDistance::coarseSeed(const Vec3& p) const {
   for (int k = 0; k < 3; ++k)
     i0[k] = std::clamp(static_cast<int>(std::floor(local[k])), 0, gridNodes_[k] - 2);
   double best = std::numeric_limits<double>::infinity();
-  std::uint32_t bestTri = kNoTriangle;
   std::uint32_t tried[8];
   int triedCount = 0;
   for (int c = 0; c < 8; ++c) {
@@ -280,10 +237,9 @@ std::pair<std::uint32_t, double> MeshDistance::coarseSeed(const Vec3& p) const {
     const std::uint32_t tri = gridTriangle_[(static_cast<std::size_t>(z) * gridNodes_.y() + y) * gridNodes_.x() + x];
     if (std::find(tried, tried + triedCount, tri) != tried + triedCount) continue;
     tried[triedCount++] = tri;
-    const double d = triangleDistance(p, tri);
-    if (d < best) best = d, bestTri = tri;
+    best = std::min(best, triangleDistance(p, tri));
   }
-  return {bestTri, best};
+  return best;
 }
 
 }  // namespace overcoat

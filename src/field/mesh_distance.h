@@ -36,7 +36,7 @@ class MeshDistance {
 
   // Signed distance and gradient at pWorld. The search radius starts at the distance to the
   // closest triangles of the coarse grid nodes around pWorld and, if given, to
-  // `guessTriangle` (e.g. the previous query's closest triangle); either way the answer is exact.
+  // `guessTriangle` (e.g. the previous query's closest triangle); the answer is exact.
   MeshDistanceResult query(const Vec3& pWorld, std::uint32_t guessTriangle = kNoTriangle) const;
   static constexpr std::uint32_t kNoTriangle = 0xffffffffu;
 
@@ -73,18 +73,13 @@ class MeshDistance {
 
   // Unsigned distance from p to triangle `tri`, world units.
   double triangleDistance(const Vec3& p, std::uint32_t tri) const;
-  // Best of the coarse grid's closest triangles around p: (triangle, its distance to p).
-  std::pair<std::uint32_t, double> coarseSeed(const Vec3& p) const;
-  // Greedy walk across edges from `start` towards p while the distance drops: a tight seed.
-  std::pair<std::uint32_t, double> descend(const Vec3& p, std::uint32_t start, double startDistance) const;
-  void buildAdjacency();
+  void buildBoundingSpheres();
 
   struct BoundingSphere {
     Vec3 centre;
     double radius;
   };
-  std::vector<BoundingSphere> spheres_;                  // per triangle: cheap rejection
-  std::vector<std::array<std::uint32_t, 3>> neighbours_;  // across edge k, or kNoTriangle
+  std::vector<BoundingSphere> spheres_;  // per triangle: cheap rejection
 
   // Coarse grid holding the closest triangle of each node.
   Aabb gridBox_;
