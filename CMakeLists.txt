@@ -10,7 +10,7 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
 
-option(OVERCOAT_SANITIZE "Sanitizer list for -fsanitize= (address,undefined or thread); empty for none" "")
+set(OVERCOAT_SANITIZE "" CACHE STRING "Sanitizers for -fsanitize= (address,undefined or thread); empty for none")
 option(OVERCOAT_BUILD_TESTS "Build the Catch2 tests" ON)
 option(OVERCOAT_BUILD_BENCH "Build the benchmarks" ON)
 
