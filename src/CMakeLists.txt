@@ -3,7 +3,7 @@
 add_library(overcoat_geometry STATIC geometry/triangle_closest_point.cpp)
 target_link_libraries(overcoat_geometry PUBLIC Eigen3::Eigen)
 
-add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/off_reader.cpp mesh/mesh_validation.cpp)
+add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/off_reader.cpp mesh/obj_reader.cpp mesh/mesh_validation.cpp)
 target_link_libraries(overcoat_mesh PUBLIC overcoat_geometry PRIVATE assimp::assimp)
 
 add_library(overcoat_field STATIC
@@ -14,5 +14,7 @@ target_link_libraries(overcoat_field PUBLIC overcoat_mesh TBB::tbb PRIVATE embre
 add_subdirectory(cache)
 add_subdirectory(embed)
 add_subdirectory(paint)
-add_subdirectory(render)
-add_subdirectory(cli)
+if(NOT OVERCOAT_FUZZ)  # the fuzz build needs no GL
+  add_subdirectory(render)
+  add_subdirectory(cli)
+endif()

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <unordered_map>
 
+#include "mesh/obj_reader.h"
 #include "mesh/off_reader.h"
 #include "util/error.h"
 
@@ -87,7 +88,9 @@ std::size_t weldVertices(TriangleMesh& mesh) {
 
 TriangleMesh importMesh(const std::string& path, const MeshImportOptions& options) {
   checkReadableFile(path);
-  TriangleMesh mesh = hasExtension(path, ".off") ? readOff(path, options.maxTriangles) : importWithAssimp(path, options);
+  TriangleMesh mesh = hasExtension(path, ".off")   ? readOff(path, options.maxTriangles)
+                      : hasExtension(path, ".obj") ? readObj(path, options.maxTriangles)
+                                                   : importWithAssimp(path, options);
   if (mesh.triangles.empty()) throw FormatError(path, "", "contains no triangles");
   weldVertices(mesh);
   transformMesh(mesh, options.worldFromMesh);

@@ -1,7 +1,8 @@
 #pragma once
-// Proxy mesh import through assimp: OBJ, FBX, PLY, STL, glTF/GLB, OFF and whatever else
-// assimp reads. All meshes of the file are merged with their node transforms applied,
-// coincident vertices welded, then the proxy's own transform applied.
+// Proxy mesh import: OBJ and OFF through our own readers (fast, line-numbered errors), FBX,
+// PLY, STL, glTF/GLB and whatever else assimp reads through assimp. All meshes of the file
+// are merged with their node transforms applied, coincident vertices welded, then the
+// proxy's own transform applied.
 
 #include <string>
 

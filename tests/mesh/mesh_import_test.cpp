@@ -154,3 +154,33 @@ TEST_CASE("welding merges bit-identical vertices only", "[mesh]") {
   CHECK(mesh.triangles[1][0] == 1);
   CHECK(mesh.triangles[1][2] == 2);
 }
+
+TEST_CASE("the OBJ reader takes polygons, relative indices and slashes, and names bad lines", "[mesh]") {
+  const auto dir = scratchDir();
+  const std::string good = (dir / "quad.obj").string();
+  writeFile(good, "# quad\nv 0 0 0\nv 1 0 0\nvt 0 0\nv 1 1 0\nv 0 1 0 1.0\nvn 0 0 1\nf 1/1/1 2//1 -2 -1\nl 1 2\n");
+  const TriangleMesh quad = importMesh(good);
+  CHECK(quad.vertices.size() == 4);
+  CHECK(quad.triangles.size() == 2);
+  CHECK(quad.triangles[1] == std::array<std::uint32_t, 3>{0, 2, 3});
+
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "line 4: vertex index 9 out of range"},
+      {"v 0 0 0\nv 1 x 0\n", "line 2: expected three numbers"},
+      {"v 0 0 0\nv 1 0 0\nf 1 2\n", "line 3: a face needs at least three corners"},
+      {"v 0 0 nan\n", "line 1: vertex coordinate is NaN"},
+      {"v 0 0 0\nf 0 1 1\n", "line 2: vertex index 0 out of range"},
+  };
+  for (const auto& [text, message] : bad) {
+    const std::string path = (dir / "bad.obj").string();
+    writeFile(path, text);
+    INFO(text);
+    try {
+      importMesh(path);
+      FAIL("expected an error");
+    } catch (const FormatError& e) {
+      CHECK(std::string(e.what()).find(message) != std::string::npos);
+    }
+  }
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,20 @@
+# libFuzzer targets (issue 9), built only in the clang fuzz configuration:
+#   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DOVERCOAT_FUZZ=ON
+# Each target also runs briefly as a CTest test labelled "fuzz" (OVERCOAT_FUZZ_SECONDS each),
+# writing new inputs to a scratch folder so the committed corpus is only read.
+set(OVERCOAT_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs under CTest")
+
+function(overcoat_add_fuzzer name)
+  cmake_parse_arguments(F "" "CORPUS" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${F_CORPUS})
+  set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_${name})
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+      sh -c "mkdir -p '${scratch}' && '$<TARGET_FILE:${name}>' -max_total_time=${OVERCOAT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 '${scratch}' '${corpus}'")
+  set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
+endfunction()
+
+overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh)
