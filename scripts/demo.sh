@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the main job on the bundled demo data, writing into out/
-# (the README's first command).
+# Sets up, builds and runs the main job on the bundled demo paintings, writing into out/
+# (the README's first command): each demo input script is replayed into a painting with
+# its embedding report and stats, then rendered as a still and a turntable.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -11,13 +12,17 @@ OUT=${1:-out}
 mkdir -p "$OUT"
 CLI=./build/src/cli/overcoat
 
-# The canvas field of every bundled proxy: validation report, then the exact field sampled
-# along a line through it.
-for mesh in data/meshes/sphere.obj data/meshes/torus.obj data/meshes/star.obj; do
-  name=$(basename "$mesh" .obj)
-  "$CLI" info "$mesh" --json > "$OUT/$name.info.json"
-  python3 -c "
-for i in range(41): print(-2.0 + 0.1 * i, 0.05, 0.0)" > "$OUT/$name.points.txt"
-  "$CLI" field "$mesh" --points "$OUT/$name.points.txt" --json > "$OUT/$name.field.json"
-  echo "demo: $mesh -> $OUT/$name.info.json, $OUT/$name.field.json"
+for demo in tree creature head; do
+  input=data/demos/$demo/input.json
+  painting=$OUT/$demo.json
+  "$CLI" paint "$input" -o "$painting" --report "$OUT/$demo.report.json"
+  # Stills and turntables need the renderer; report clearly if it fails rather than
+  # hiding the paintings already written.
+  if "$CLI" render "$painting" -o "$OUT/$demo.png"; then
+    "$CLI" turntable "$painting" -o "$OUT/${demo}_turntable" --frames 36 --size 640x360
+  else
+    echo "demo: rendering $painting failed; the painting and report are in $OUT" >&2
+    exit 1
+  fi
+  echo "demo: $demo -> $painting, $OUT/$demo.png, $OUT/${demo}_turntable/"
 done

@@ -165,7 +165,10 @@ def write_painting(name, proxies, cams, actions, description):
     for pname, (v, f) in proxies:
         write_obj(os.path.join(folder, pname + ".obj"), v, f, f"{name} proxy '{pname}'")
         entries.append({"name": pname, "file": pname + ".obj"})
-    doc = {"format": "overcoat-input", "version": 1, "description": description,
+    # The description goes to a README beside the script: input scripts take no unknown keys.
+    with open(os.path.join(folder, "README.md"), "w") as out:
+        out.write(f"# {name}\n\n{description}\n\nWritten by scripts/make_demo_paintings.py.\n")
+    doc = {"format": "overcoat-input", "version": 1,
            "proxies": entries, "cameras": [c.json() for c in cams], "actions": actions}
     with open(os.path.join(folder, "input.json"), "w") as out:
         json.dump(doc, out, separators=(",", ":"))
@@ -287,7 +290,7 @@ def head(rng):
 
     for side in (-1, 1):  # brows
         sculpt([surface_point(side * (0.12 + 0.05 * k), 0.28 + 0.02 * math.sin(k)) for k in range(6)], 0.06, 0.12)
-    sculpt([surface_point(0.0, 0.15 - 0.08 * k) for k in range(5)], 0.12, 0.12)  # nose
+    sculpt([surface_point(0.0, 0.15 - 0.08 * k) for k in range(5)], 0.09, 0.14)  # nose
     for k in range(8):  # beard mass
         x = -0.45 + 0.9 * k / 7
         sculpt([surface_point(x, -0.45 - 0.06 * j) for j in range(4)], 0.08, 0.18)

@@ -1,1 +1,9 @@
 # The sparse OpenVDB cache of the canvas field (issue 3). Only these sources see OpenVDB.
+set(OVERCOAT_CACHE_SOURCES
+  field_cache.cpp
+  band_points.cpp
+  eager_narrow_band.cpp
+  level_set_export.cpp
+  vdb_file.cpp)
+add_library(overcoat_cache STATIC ${OVERCOAT_CACHE_SOURCES})
+target_link_libraries(overcoat_cache PUBLIC overcoat_field PRIVATE OpenVDB::openvdb TBB::tbb)

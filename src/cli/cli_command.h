@@ -19,5 +19,10 @@ struct CommandRegistration {
 
 CommandRegistration registerInfoCommand(CLI::App& parent);
 CommandRegistration registerFieldCommand(CLI::App& parent);
+CommandRegistration registerCompareCommand(CLI::App& parent);
+CommandRegistration registerExportFieldCommand(CLI::App& parent);
+CommandRegistration registerRenderCommand(CLI::App& parent);
+CommandRegistration registerTurntableCommand(CLI::App& parent);
+CommandRegistration registerPaintCommand(CLI::App& parent);
 
 }  // namespace overcoat::cli

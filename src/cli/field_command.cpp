@@ -1,9 +1,11 @@
-// `overcoat field MESH --points FILE [--json]`: exact field value and gradient at points.
+// `overcoat field MESH --points FILE [--json] [--cached]`: field value and gradient at points,
+// exact or (--cached) from the sparse cache.
 
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cache/field_cache.h"
 #include "cli/cli_command.h"
 #include "cli/points_file.h"
 #include "field/canvas_scene.h"
@@ -15,18 +17,24 @@ CommandRegistration registerFieldCommand(CLI::App& parent) {
     std::string source;
     std::string points;
     bool json = false;
+    bool cached = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand("field", "Sample the exact canvas field (value and gradient) at points");
   app->add_option("MESH", opt->source, "Proxy mesh file")->required();
   app->add_option("--points", opt->points, "Text file with one 'x y z' per line (world units)")->required();
   app->add_flag("--json", opt->json, R"(Print {"samples":[{"p":[x,y,z],"value":v,"gradient":[gx,gy,gz]},...]})");
+  app->add_flag("--cached", opt->cached,
+                "Answer from the sparse cache (default voxel and band around level 0; the exact field beyond it)");
   return {app, [opt]() {
             const std::vector<Vec3> points = readPointsFile(opt->points);
             CanvasScene scene;
             const Proxy& proxy = scene.addProxy("proxy", opt->source);
             std::vector<FieldSample> samples;
-            proxy.field->sampleBatch(points, samples);
+            if (opt->cached)
+              FieldCache(*proxy.field).sampleBatch(points, samples);
+            else
+              proxy.field->sampleBatch(points, samples);
             if (opt->json) {
               nlohmann::json list = nlohmann::json::array();
               for (std::size_t i = 0; i < points.size(); ++i) {

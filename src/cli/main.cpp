@@ -16,6 +16,11 @@ int main(int argc, char** argv) {
   std::vector<cli::CommandRegistration> commands = {
       cli::registerInfoCommand(app),
       cli::registerFieldCommand(app),
+      cli::registerCompareCommand(app),
+      cli::registerExportFieldCommand(app),
+      cli::registerRenderCommand(app),
+      cli::registerTurntableCommand(app),
+      cli::registerPaintCommand(app),
   };
 
   try {

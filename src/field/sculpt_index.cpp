@@ -151,47 +151,74 @@ SculptEvaluation SculptIndex::evaluateBruteForce(const Vec3& p, const std::vecto
   return e;
 }
 
-SculptStepBound SculptIndex::stepBound(const Vec3& p, const std::vector<SculptStroke>& strokes) const {
-  // Closest distance to each stroke listed in the 27 cells around p. Supports listed in none
-  // of them stay outside the 3x3x3 block: at least a cell away.
-  std::vector<std::pair<std::uint32_t, double>> nearest;
-  for (const std::uint32_t id : large_) {
-    const std::size_t segments = std::max<std::size_t>(1, strokes[id].pointsWorld.size() - 1);
-    for (std::uint32_t k = 0; k < segments; ++k) {
-      Vec3 q;
-      nearest.emplace_back(id, segmentDistance(p, strokes[id], k, q));
-    }
-  }
-  const Eigen::Vector3i c = cellOf(p);
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const auto it = cells_.find(key(c.x() + dx, c.y() + dy, c.z() + dz));
-        if (it == cells_.end()) continue;
-        for (const Entry& e : it->second) {
-          Vec3 q;
-          nearest.emplace_back(e.stroke, segmentDistance(p, strokes[e.stroke], e.segment, q));
-        }
-      }
-  std::sort(nearest.begin(), nearest.end());
+namespace {
 
-  SculptStepBound b;
-  const Vec3 local = p - c.cast<double>() * cellSize_;
-  b.supportDistance = cellSize_ + std::max(0.0, std::min(local.minCoeff(), (Vec3::Constant(cellSize_) - local).minCoeff()));
-  // Strokes within holdMargin() of their support count as holding p: their Lipschitz term joins
-  // the sum (conservative), so a ray can enter a support instead of crawling towards it.
-  const double margin = holdMargin();
-  for (std::size_t i = 0; i < nearest.size();) {
-    const std::uint32_t id = nearest[i].first;
-    const double r = nearest[i].second;  // sorted: the first entry of a stroke is its closest
-    while (i < nearest.size() && nearest[i].first == id) ++i;
-    const SculptStroke& s = strokes[id];
-    if (r < s.radius + margin)
-      b.lipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);
-    else
-      b.supportDistance = std::min(b.supportDistance, r - s.radius);
+// Gathers the step bound from (stroke, segment distance) pairs in one pass, in any order.
+// A stroke with any segment within R + margin holds p: its Lipschitz term is counted once.
+// Every other segment bounds the support distance; a holding stroke's far segments may
+// lower it too, which keeps it a lower bound (and they are at least `margin` away).
+class StepBoundAccumulator {
+ public:
+  StepBoundAccumulator(double margin, double supportDistance) : margin_(margin) { bound_.supportDistance = supportDistance; }
+  void add(std::uint32_t id, const SculptStroke& s, double r) {
+    if (r >= s.radius + margin_) {
+      bound_.supportDistance = std::min(bound_.supportDistance, r - s.radius);
+      return;
+    }
+    if (std::find(holding_.begin(), holding_.end(), id) != holding_.end()) return;
+    holding_.push_back(id);
+    bound_.lipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);
   }
-  return b;
+  const SculptStepBound& bound() const { return bound_; }
+
+ private:
+  double margin_;
+  SculptStepBound bound_;
+  std::vector<std::uint32_t> holding_;
+};
+
+}  // namespace
+
+void SculptIndex::accumulateCell(int x, int y, int z, const Vec3& p, const std::vector<SculptStroke>& strokes,
+                                 const StepBoundSink& sink) const {
+  const auto it = cells_.find(key(x, y, z));
+  if (it == cells_.end()) return;
+  for (const Entry& e : it->second) {
+    Vec3 q;
+    sink(e.stroke, segmentDistance(p, strokes[e.stroke], e.segment, q));
+  }
+}
+
+SculptStepBound SculptIndex::stepBound(const Vec3& p, const std::vector<SculptStroke>& strokes, double gap) const {
+  const Eigen::Vector3i c = cellOf(p);
+  const Vec3 local = p - c.cast<double>() * cellSize_;
+  const double wall = std::max(0.0, std::min(local.minCoeff(), (Vec3::Constant(cellSize_) - local).minCoeff()));
+
+  // Supports listed in none of the visited cells lie outside them: at least as far as the
+  // walls of p's cell (one cell visited) or one cell more (the 3x3x3 block).
+  const auto pass = [&](bool block) {
+    StepBoundAccumulator acc(holdMargin(), block ? cellSize_ + wall : wall);
+    const StepBoundSink sink = [&](std::uint32_t id, double r) { acc.add(id, strokes[id], r); };
+    for (const std::uint32_t id : large_) {
+      const std::size_t segments = std::max<std::size_t>(1, strokes[id].pointsWorld.size() - 1);
+      for (std::uint32_t k = 0; k < segments; ++k) {
+        Vec3 q;
+        acc.add(id, strokes[id], segmentDistance(p, strokes[id], k, q));
+      }
+    }
+    if (!block) {
+      accumulateCell(c.x(), c.y(), c.z(), p, strokes, sink);
+    } else {
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) accumulateCell(c.x() + dx, c.y() + dy, c.z() + dz, p, strokes, sink);
+    }
+    return acc.bound();
+  };
+  // Most steps are limited by the level gap, not by the walls: p's own cell decides them.
+  const SculptStepBound own = pass(false);
+  if (gap / (1.0 + own.lipschitz) <= own.supportDistance) return own;
+  return pass(true);
 }
 
 SculptStepBound SculptIndex::stepBoundBruteForce(const Vec3& p, const std::vector<SculptStroke>& strokes,

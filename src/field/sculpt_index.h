@@ -4,6 +4,8 @@
 // near it (DESIGN.md §2: thousands of strokes must not cost thousands of evaluations).
 
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -42,10 +44,13 @@ class SculptIndex {
   // Same, by looping over every stroke: the reference for tests.
   static SculptEvaluation evaluateBruteForce(const Vec3& pWorld, const std::vector<SculptStroke>& strokes);
 
-  // Lipschitz sum and support distance at pWorld, from the 3x3x3 cells around it: supports
-  // listed in none of them are at least one cell away. Strokes within a quarter cell of
-  // their support count as holding pWorld (so a tracer enters supports rather than crawling).
-  SculptStepBound stepBound(const Vec3& pWorld, const std::vector<SculptStroke>& strokes) const;
+  // Lipschitz sum and support distance at pWorld. `gapField` is |f - level|: when
+  // gap / (1 + L) from p's own cell is below the distance to its walls, that cell decides;
+  // otherwise the 3x3x3 cells around p are read (supports listed in none of them are at
+  // least one cell away). Strokes within holdMargin() of their support count as holding
+  // pWorld, so a tracer enters supports rather than crawling towards them.
+  SculptStepBound stepBound(const Vec3& pWorld, const std::vector<SculptStroke>& strokes,
+                            double gapField = std::numeric_limits<double>::infinity()) const;
   // Exact support distance by looping over every stroke, counting strokes within
   // holdMarginWorld of their support as holding pWorld: the reference for tests.
   static SculptStepBound stepBoundBruteForce(const Vec3& pWorld, const std::vector<SculptStroke>& strokes,
@@ -62,6 +67,9 @@ class SculptIndex {
     std::uint32_t stroke;
     std::uint32_t segment;  // segment k joins points k and k+1 (k = 0 for a dab)
   };
+  using StepBoundSink = std::function<void(std::uint32_t stroke, double segmentDistance)>;
+  void accumulateCell(int x, int y, int z, const Vec3& p, const std::vector<SculptStroke>& strokes,
+                      const StepBoundSink& sink) const;
   std::uint64_t key(int x, int y, int z) const;
   Eigen::Vector3i cellOf(const Vec3& p) const;
 

@@ -1,1 +1,6 @@
-# Paintings: input scripts, painting documents (issues 4, 5).
+# Paintings (issue 4; the painting issue builds on it): the input script loader, the
+# painting model and its JSON, replay, the report. paint -> embed, field, mesh (DESIGN.md §7).
+
+add_library(overcoat_paint STATIC
+  json_reader.cpp input_script.cpp atomic_file.cpp painting.cpp paint_report.cpp script_replay.cpp)
+target_link_libraries(overcoat_paint PUBLIC overcoat_embed nlohmann_json::nlohmann_json)

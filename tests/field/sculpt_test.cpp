@@ -44,7 +44,8 @@ TEST_CASE("the sculpt index agrees with evaluating every stroke", "[field][sculp
     const SculptStepBound slowBound = SculptIndex::stepBoundBruteForce(p, strokes, index.holdMargin());
     REQUIRE(fastBound.lipschitz == Approx(slowBound.lipschitz).margin(1e-12));
     REQUIRE(fastBound.supportDistance <= slowBound.supportDistance + 1e-12);  // a lower bound
-    REQUIRE(fastBound.supportDistance >= std::min(slowBound.supportDistance, index.cellSize()) - 1e-12);
+    // Far segments of holding strokes may lower it, but never below the hold margin.
+    REQUIRE(fastBound.supportDistance >= std::min(slowBound.supportDistance, index.holdMargin()) - 1e-12);
   }
 }
 

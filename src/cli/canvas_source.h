@@ -1,0 +1,24 @@
+#pragma once
+// The canvas a command works on, from its MESH_OR_PAINTING argument: the one place that
+// turns that argument into a proxy's exact field. A mesh file today; a painting loader
+// plugs in here when paintings exist (issue 5).
+
+#include <memory>
+#include <string>
+
+#include "field/canvas_scene.h"
+
+namespace overcoat::cli {
+
+struct CanvasSource {
+  CanvasScene scene;            // owns the proxies and their fields
+  const Proxy* proxy = nullptr; // the one chosen by --proxy
+};
+
+// Loads `path` and picks the proxy named `proxyName` (empty: the only one). A mesh file
+// becomes a one-proxy scene whose proxy is named after the file's stem. Throws the mesh
+// loader's IoError/FormatError, FormatError for a painting (.json: not supported yet), and
+// ArgumentError for a proxy name the source does not hold.
+std::unique_ptr<CanvasSource> loadCanvasSource(const std::string& path, const std::string& proxyName);
+
+}  // namespace overcoat::cli

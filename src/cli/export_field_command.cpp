@@ -1,0 +1,94 @@
+// `overcoat export-field MESH_OR_PAINTING -o FILE.vdb [--proxy NAME] [--band W] [--voxel H]`:
+// the canvas's zero level set as an OpenVDB level set grid (Blender, Houdini), filled
+// through the sparse cache and written atomically.
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <unistd.h>
+#include <sstream>
+
+#include "cache/field_cache.h"
+#include "cache/level_set_export.h"
+#include "cli/canvas_source.h"
+#include "cli/cli_command.h"
+#include "util/error.h"
+
+namespace overcoat::cli {
+namespace {
+
+struct Options {
+  std::string source;
+  std::string output;
+  std::string proxy;
+  double voxel = 0.0;  // world units; 0: the cache's default
+  double band = 3.0;   // voxels
+};
+
+constexpr double kMaxVoxelsAcross = 4096.0;  // keeps the eager comparison and exports within memory
+
+// A flag value as the person typed it, more or less ("-1", "0.02", "nan").
+std::string number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+int run(const Options& o, bool voxelGiven) {
+  std::string ext = std::filesystem::path(o.output).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".vdb") throw ArgumentError("-o", "must name a .vdb file, got '" + o.output + "'");
+  // Before the (long) fill: the file will be written beside itself, then renamed.
+  const std::filesystem::path dir = std::filesystem::absolute(o.output).parent_path();
+  if (!std::filesystem::is_directory(dir)) throw IoError(o.output, "", "the directory " + dir.string() + " does not exist");
+  if (voxelGiven && !(o.voxel > 0.0 && std::isfinite(o.voxel)))
+    throw ArgumentError("--voxel", "must be a positive number of world units, got " + number(o.voxel));
+  if (!(o.band >= 1.0 && o.band <= 64.0))
+    throw ArgumentError("--band", "must be a number of voxels in [1, 64], got " + number(o.band));
+
+  const std::unique_ptr<CanvasSource> source = loadCanvasSource(o.source, o.proxy);
+  const ProxyField& field = *source->proxy->field;
+  const double diagonal = field.meshDistance().bounds().diagonal();
+  if (voxelGiven && diagonal / o.voxel > kMaxVoxelsAcross)
+    throw ArgumentError("--voxel", number(o.voxel) + " gives " + number(diagonal / o.voxel) +
+                                       " voxels across the proxy; at most " + std::to_string(int(kMaxVoxelsAcross)));
+  FieldCacheOptions options;
+  options.voxelSize = voxelGiven ? o.voxel : 0.0;
+  options.bandHalfWidthVoxels = o.band;
+  options.memoryCapBytes = std::numeric_limits<std::size_t>::max();  // the whole band, no eviction
+  options.exactAtFeatures = false;  // voxel values only: no cell test needed
+  FieldCache cache(field, options);
+  // Seeds on every part of the zero level: the proxy's vertices and the sculpt centerlines.
+  std::vector<Vec3> seeds = field.meshDistance().mesh().vertices;
+  for (const SculptStroke& s : field.sculpts()) seeds.insert(seeds.end(), s.pointsWorld.begin(), s.pointsWorld.end());
+  // Progress on a terminal only, so that logs and pipes stay clean.
+  const bool terminal = ::isatty(2);
+  cache.fillBands(seeds, [terminal](std::size_t leaves) {
+    if (terminal) std::fprintf(stderr, "\rfilling the band: %zu leaves", leaves);
+    return true;
+  });
+  if (terminal) std::fprintf(stderr, "\n");
+  const LevelSetExportReport report = writeLevelSetVdb(cache, o.output);
+  std::printf("wrote %s: level set grid 'surface', voxel %g, band %g voxels, %llu active voxels in %zu leaves, %zu bytes\n",
+              o.output.c_str(), cache.voxelSize(), o.band, static_cast<unsigned long long>(report.activeVoxels),
+              report.leaves, report.fileBytes);
+  return 0;
+}
+
+}  // namespace
+
+CommandRegistration registerExportFieldCommand(CLI::App& parent) {
+  auto opt = std::make_shared<Options>();
+  CLI::App* app = parent.add_subcommand("export-field", "Write the canvas surface as an OpenVDB level set (.vdb)");
+  app->add_option("MESH_OR_PAINTING", opt->source, "Proxy mesh file (paintings: not yet)")->required();
+  app->add_option("-o,--output", opt->output, "Output .vdb file (written atomically)")->required();
+  app->add_option("--proxy", opt->proxy, "Proxy to export (default: the only one)");
+  app->add_option("--band", opt->band, "Narrow band half-width, voxels (default 3)");
+  CLI::Option* voxel = app->add_option("--voxel", opt->voxel, "Voxel size, world units (default: bbox diagonal / 256)");
+  return {app, [opt, voxel]() { return run(*opt, voxel->count() > 0); }};
+}
+
+}  // namespace overcoat::cli

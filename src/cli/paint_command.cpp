@@ -1,0 +1,65 @@
+// `overcoat paint INPUT.json -o PAINTING.json [--exact | --cached] [--report REPORT.json]`:
+// replays an input script and writes the painting (and the report). Nothing is written
+// unless the whole replay succeeded; both files are written atomically.
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "cli/cli_command.h"
+#include "paint/atomic_file.h"
+#include "paint/script_replay.h"
+
+namespace overcoat::cli {
+
+CommandRegistration registerPaintCommand(CLI::App& parent) {
+  struct Options {
+    std::string input;
+    std::string output;
+    std::string report;
+    bool exact = false;
+    bool cached = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* app = parent.add_subcommand("paint", "Replay an input script (overcoat-input v1) into a painting");
+  app->add_option("INPUT", opt->input, "Input script (JSON, format overcoat-input, version 1)")->required();
+  app->add_option("-o,--output", opt->output, "Painting to write (JSON, format overcoat-painting, version 1)")
+      ->required();
+  CLI::Option* exact = app->add_flag("--exact", opt->exact, "Embed on the exact field (the default)");
+  CLI::Option* cached =
+      app->add_flag("--cached", opt->cached, "Embed on the sparse cache, cross-checked against the exact field");
+  exact->excludes(cached);
+  app->add_option("--report", opt->report, "Per-stroke report to write (JSON): iterations, energies, fallbacks, "
+                                           "splits, cache errors and polishes");
+  return {app, [opt]() {
+            const InputScript script = loadInputScript(opt->input);
+            ReplayOptions options;
+            options.mode = opt->cached ? FieldMode::Cached : FieldMode::Exact;
+            const ReplayResult result = replayInputScript(script, options);
+
+            // Both files are complete before either replaces anything.
+            PendingFile painting(opt->output);
+            std::optional<PendingFile> report;
+            const std::string folder = std::filesystem::path(opt->output).parent_path().string();
+            painting.write(paintingToJson(result.painting, folder.empty() ? "." : folder).dump(1) + "\n");
+            if (!opt->report.empty()) {
+              report.emplace(opt->report);
+              report->write(paintReportToJson(result.report).dump(1) + "\n");
+            }
+            painting.commit();
+            if (report) report->commit();
+
+            std::size_t fallbacks = 0, polished = 0;
+            for (const StrokeReport& s : result.report.strokes) {
+              fallbacks += s.fallbacks.size();
+              polished += s.polished ? 1 : 0;
+            }
+            std::cout << opt->output << ": " << result.painting.strokes.size() << " strokes, "
+                      << result.painting.sculpts.size() << " sculpts from " << script.actions.size()
+                      << " actions (" << result.report.mode << ", " << fallbacks << " fallback points, " << polished
+                      << " polished) in " << result.report.milliseconds << " ms\n";
+            return 0;
+          }};
+}
+
+}  // namespace overcoat::cli

@@ -1,0 +1,138 @@
+#include "embed/depth_optimizer.h"
+
+#include <LBFGSB.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "util/check.h"
+
+namespace overcoat {
+namespace {
+
+// The solver's view: x = t / L, so the unknowns and E are unitless and the tolerances mean
+// the same at every scale. Remembers the best point, because LBFGS++ throws from a line
+// search that cannot make progress and its x is then a trial point, not the best one.
+class ScaledEnergy {
+ public:
+  ScaledEnergy(StrokeEnergy& energy, double lengthScale) : energy_(energy), scale_(lengthScale) {}
+
+  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
+    tScratch_ = x * scale_;
+    const double e = energy_.evaluate(tScratch_, &grad);
+    grad *= scale_;  // dE/dx = L dE/dt
+    ++evaluations_;
+    if (!std::isfinite(e)) return std::numeric_limits<double>::max();
+    if (e < bestEnergy_) {
+      bestEnergy_ = e;
+      bestX_ = x;
+    }
+    return e;
+  }
+
+  void beginIteration() { ++iterations_; }
+  int iterations() const { return iterations_; }
+  double bestEnergy() const { return bestEnergy_; }
+  const Eigen::VectorXd& bestX() const { return bestX_; }
+  std::size_t evaluations() const { return evaluations_; }
+
+ private:
+  StrokeEnergy& energy_;
+  double scale_;
+  Eigen::VectorXd tScratch_;
+  Eigen::VectorXd bestX_;
+  double bestEnergy_ = std::numeric_limits<double>::infinity();
+  std::size_t evaluations_ = 0;
+  int iterations_ = 0;
+};
+
+// LBFGS++'s More-Thuente line search, telling the objective when each one starts: one
+// line search per L-BFGS iteration, so the count survives a solver that throws.
+template <typename Scalar>
+class CountingLineSearch {
+ public:
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  template <typename Foo>
+  static void LineSearch(Foo& f, Scalar& fx, Vector& x, Vector& grad, Scalar& step, const Scalar& stepMax,
+                         const Vector& drt, const Vector& xp, const LBFGSpp::LBFGSBParam<Scalar>& param) {
+    f.beginIteration();
+    LBFGSpp::LineSearchMoreThuente<Scalar>::LineSearch(f, fx, x, grad, step, stepMax, drt, xp, param);
+  }
+};
+
+}  // namespace
+
+DepthOptimizerResult optimizeDepths(const CanvasField& field, const StrokeProblem& problem, std::vector<double>& tRay,
+                                    const DepthOptimizerOptions& options) {
+  OVERCOAT_CHECK_EQ(tRay.size(), problem.size());
+  DepthOptimizerResult result;
+  const std::size_t n = problem.size();
+  if (n == 0) {
+    result.converged = true;
+    return result;
+  }
+  const double L = problem.lengthScaleWorld;
+  StrokeEnergy energy(field, problem);
+
+  Eigen::VectorXd x(static_cast<Eigen::Index>(n)), lo(x.size()), hi(x.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    lo[k] = problem.tMinRay / L;
+    hi[k] = problem.tMaxRay / L;
+    x[k] = std::clamp(tRay[i] / L, lo[k], hi[k]);
+  }
+  {
+    Eigen::VectorXd t = x * L;
+    energy.evaluate(t, nullptr, &result.initial);
+  }
+
+  if (options.maxIterations <= 0) {  // LBFGS++ would read 0 as "no cap"; here it means "do not optimise"
+    result.final = result.initial;
+    result.converged = true;
+    result.note = "not optimised (maxIterations = 0)";
+    result.fieldSamples = energy.fieldSamples();
+    for (std::size_t i = 0; i < n; ++i) tRay[i] = x[static_cast<Eigen::Index>(i)] * L;
+    return result;
+  }
+
+  LBFGSpp::LBFGSBParam<double> param;
+  param.m = options.history;
+  param.epsilon = options.gradientTolerance;
+  param.epsilon_rel = 0.0;
+  param.past = options.pastIterations;
+  param.delta = options.relativeDecrease;
+  param.max_iterations = options.maxIterations;
+  param.max_linesearch = options.maxLineSearch;
+  LBFGSpp::LBFGSBSolver<double, CountingLineSearch> solver(param);
+  ScaledEnergy objective(energy, L);
+
+  // A line search that cannot decrease E (LBFGS++ throws) is usually the field's noise
+  // floor, or a kink of a faceted proxy's distance: restart from the best point with a fresh
+  // Hessian estimate, a few times, within the iteration cap.
+  for (int attempt = 0;; ++attempt) {
+    double fx = 0.0;
+    param.max_iterations = std::max(options.maxIterations - objective.iterations(), 1);
+    try {
+      solver.minimize(objective, x, fx, lo, hi);
+      result.converged = objective.iterations() < options.maxIterations;
+      result.note = result.converged ? "" : "iteration cap reached";
+      break;
+    } catch (const std::exception& e) {
+      result.note = std::string("line search stopped: ") + e.what();
+      if (objective.bestX().size() == x.size()) x = objective.bestX();
+      if (attempt >= options.restarts || objective.iterations() >= options.maxIterations) break;
+    }
+  }
+  result.iterations = objective.iterations();
+  result.evaluations = objective.evaluations();
+  if (objective.bestX().size() == x.size()) x = objective.bestX();
+
+  Eigen::VectorXd t = x * L;
+  energy.evaluate(t, nullptr, &result.final);
+  for (std::size_t i = 0; i < n; ++i) tRay[i] = t[static_cast<Eigen::Index>(i)];
+  result.fieldSamples = energy.fieldSamples();
+  return result;
+}
+
+}  // namespace overcoat

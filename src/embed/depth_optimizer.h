@@ -1,0 +1,39 @@
+#pragma once
+// Minimises the stroke energy over the ray depths with L-BFGS-B (LBFGS++; paper 3.3.2 uses
+// L-BFGS, the box only keeps every depth in front of the camera and inside the field's
+// region, so a stroke can never flip behind the eye or run off to infinity).
+
+#include <string>
+#include <vector>
+
+#include "embed/stroke_energy.h"
+
+namespace overcoat {
+
+struct DepthOptimizerOptions {
+  int maxIterations = 200;       // L-BFGS iterations (each one line search)
+  int maxLineSearch = 20;        // energy evaluations per line search
+  int history = 20;              // L-BFGS corrections kept (the angle term is stiff: 6 converges slowly)
+  double gradientTolerance = 1e-7;  // stop when |projected dE/d(t/L)|_inf falls below this
+  int restarts = 3;              // fresh starts after a line search fails
+  int pastIterations = 3;        // stop when E fell by less than relativeDecrease (relative)
+  double relativeDecrease = 1e-9;   //   over this many iterations
+};
+
+struct DepthOptimizerResult {
+  int iterations = 0;             // L-BFGS iterations
+  std::size_t evaluations = 0;    // energy (and gradient) evaluations
+  std::size_t fieldSamples = 0;
+  EnergyTerms initial;            // at the starting depths
+  EnergyTerms final;              // at the returned depths
+  bool converged = false;         // a convergence test stopped it (not the caps or a failure)
+  std::string note;               // why it stopped early, when it did (empty otherwise)
+};
+
+// Optimises tRay (world units, one per point; in: start, out: the lowest-energy depths
+// seen) on `field`. Never throws for a numerical failure: it keeps the best point found and
+// says why in `note`.
+DepthOptimizerResult optimizeDepths(const CanvasField& field, const StrokeProblem& problem, std::vector<double>& tRay,
+                                    const DepthOptimizerOptions& options = {});
+
+}  // namespace overcoat

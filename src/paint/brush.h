@@ -1,0 +1,22 @@
+#pragma once
+// How a paint stroke is drawn: colour, width at paint time, splat shape (paper 3.2, 3.5).
+
+#include <array>
+#include <string>
+
+namespace overcoat {
+
+struct Brush {
+  std::array<double, 4> color = {0.0, 0.0, 0.0, 1.0};  // r, g, b, a in 0..1 (a is the opacity)
+  double widthPixels = 8.0;                             // at full pressure, in the painting view
+  std::string shape = "round";                          // one of brushShapes()
+};
+
+// The splat shapes a brush may name, as the renderer draws them (src/render/brush_shape.h):
+// "round" (hard edge), "soft" (soft edge), "flat", "bristle", "square", and the renderer's
+// own spellings "round_hard", "round_soft".
+inline constexpr std::array<const char*, 7> brushShapes() {
+  return {"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"};
+}
+
+}  // namespace overcoat

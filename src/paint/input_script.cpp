@@ -1,0 +1,259 @@
+#include "paint/input_script.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "paint/json_reader.h"
+#include "util/error.h"
+
+namespace overcoat {
+namespace {
+
+constexpr double kMaxCoordinate = 1e7;  // pixels or world units: anything larger is a typo
+
+std::string nameOf(const JsonReader& r) {
+  const std::string s = r.string();
+  if (s.empty()) r.fail("a name must not be empty");
+  return s;
+}
+
+Camera parseCamera(const JsonReader& r) {
+  r.allowOnly({"name", "eye", "target", "up", "projection", "fov_y_deg", "ortho_height", "width", "height"});
+  Camera c;
+  c.eye = r.member("eye").vec3();
+  c.target = r.member("target").vec3();
+  if (auto up = r.optionalMember("up")) c.up = up->vec3();
+  const std::string projection = r.member("projection").choice({"perspective", "orthographic"});
+  c.projection = projection == "perspective" ? Projection::Perspective : Projection::Orthographic;
+  // The other projection's parameter may be given too (and is kept), but the active one
+  // is required.
+  if (auto fov = r.optionalMember("fov_y_deg")) c.fovYDeg = fov->numberIn(1e-6, 179.999);
+  else if (c.projection == Projection::Perspective) r.member("fov_y_deg");
+  if (auto h = r.optionalMember("ortho_height")) c.orthoHeight = h->numberIn(1e-12, kMaxCoordinate);
+  else if (c.projection == Projection::Orthographic) r.member("ortho_height");
+  c.widthPixels = static_cast<int>(r.member("width").integer(1, 65536));
+  c.heightPixels = static_cast<int>(r.member("height").integer(1, 65536));
+  try {
+    c.validate("camera");
+  } catch (const ArgumentError& e) {
+    r.fail(e.problem());
+  }
+  return c;
+}
+
+Mat4 parseTransform(const JsonReader& r) {
+  const std::vector<double> v = r.numbers(16);
+  Mat4 m;
+  for (int col = 0; col < 4; ++col)
+    for (int row = 0; row < 4; ++row) m(row, col) = v[static_cast<std::size_t>(col * 4 + row)];
+  if (m(3, 0) != 0.0 || m(3, 1) != 0.0 || m(3, 2) != 0.0 || m(3, 3) != 1.0)
+    r.fail("the transform must be affine: its bottom row (elements 3, 7, 11, 15) must be 0 0 0 1");
+  if (!(std::abs(m.topLeftCorner<3, 3>().determinant()) > 1e-12)) r.fail("the transform is singular");
+  return m;
+}
+
+void parsePoints(const JsonReader& r, ScriptAction& a, const InputScriptLimits& limits) {
+  const std::size_t n = r.arraySize(1, limits.maxPointsPerAction);
+  a.sPixels.resize(n);
+  a.pressure.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonReader p = r.element(i);
+    const std::size_t k = p.arraySize(2, 3);
+    a.sPixels[i] = Vec2(p.element(0).numberIn(-kMaxCoordinate, kMaxCoordinate),
+                        p.element(1).numberIn(-kMaxCoordinate, kMaxCoordinate));
+    a.pressure[i] = k == 3 ? p.element(2).numberIn(0.0, 1.0) : 1.0;
+  }
+}
+
+Brush parseBrush(const JsonReader& r) {
+  r.allowOnly({"color", "width_px", "shape"});
+  Brush b;
+  const JsonReader color = r.member("color");
+  color.arraySize(4, 4);
+  for (std::size_t i = 0; i < 4; ++i) b.color[i] = color.element(i).numberIn(0.0, 1.0);
+  b.widthPixels = r.member("width_px").numberIn(0.0, 1e5);
+  if (auto shape = r.optionalMember("shape")) b.shape = shape->choice({"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"});
+  return b;
+}
+
+LevelJitter parseJitter(const JsonReader& r) {
+  r.allowOnly({"amount", "per", "seed"});
+  LevelJitter j;
+  j.amount = r.member("amount").numberIn(0.0, kMaxCoordinate);
+  if (auto per = r.optionalMember("per")) j.per = per->choice({"stroke", "point"}) == "stroke" ? JitterPer::Stroke : JitterPer::Point;
+  // JSON numbers are doubles to most tools: seeds up to 2^53 survive a round trip.
+  if (auto seed = r.optionalMember("seed")) j.seed = static_cast<std::uint64_t>(seed->integer(0, 9007199254740992LL));
+  return j;
+}
+
+ScriptAction parseAction(const JsonReader& r, const InputScript& script, const InputScriptLimits& limits) {
+  ScriptAction a;
+  const std::string type = r.member("type").choice({"stroke", "sculpt"});
+  a.type = type == "stroke" ? ActionType::Stroke : ActionType::Sculpt;
+  if (a.type == ActionType::Sculpt) {
+    r.allowOnly({"type", "camera", "proxy", "level", "height", "radius", "points"});
+    a.tool.tool = EmbedTool::LevelSet;
+    a.tool.level = r.member("level").numberIn(-kMaxCoordinate, kMaxCoordinate);
+    a.radiusWorld = r.member("radius").numberIn(1e-12, kMaxCoordinate);
+    const JsonReader height = r.member("height");
+    a.heightWorld = height.numberIn(-kMaxCoordinate, kMaxCoordinate);
+    // A kernel of radius R cannot move the surface by R (embed/sculpt_tool.h).
+    if (std::abs(a.heightWorld) >= 0.95 * a.radiusWorld) height.fail("|height| must be below 0.95 x radius");
+  } else {
+    const JsonReader toolName = r.member("tool");
+    const std::string tool = toolName.choice({"level_set", "hair", "feather"});
+    a.tool.tool = *parseTool(tool);
+    if (a.tool.tool == EmbedTool::LevelSet) {
+      r.allowOnly({"type", "camera", "proxy", "tool", "level", "jitter", "brush", "points"});
+      a.tool.level = r.member("level").numberIn(-kMaxCoordinate, kMaxCoordinate);
+    } else {
+      r.allowOnly({"type", "camera", "proxy", "tool", "levels", "jitter", "brush", "points"});
+      const JsonReader levels = r.member("levels");
+      levels.arraySize(2, 2);
+      a.tool.level = levels.element(0).numberIn(-kMaxCoordinate, kMaxCoordinate);
+      a.tool.endLevel = levels.element(1).numberIn(-kMaxCoordinate, kMaxCoordinate);
+    }
+    if (auto jitter = r.optionalMember("jitter")) {
+      a.tool.jitter = parseJitter(*jitter);
+      a.hasJitter = true;
+    }
+    a.brush = parseBrush(r.member("brush"));
+  }
+  const JsonReader camera = r.member("camera");
+  a.camera = camera.string();
+  if (!script.findCamera(a.camera)) camera.fail("unknown camera '" + a.camera + "'");
+  const JsonReader proxy = r.member("proxy");
+  a.proxy = proxy.string();
+  if (!script.findProxy(a.proxy)) proxy.fail("unknown proxy '" + a.proxy + "'");
+  parsePoints(r.member("points"), a, limits);
+  return a;
+}
+
+}  // namespace
+
+const ScriptProxy* InputScript::findProxy(const std::string& name) const {
+  for (const ScriptProxy& p : proxies)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+const ScriptCamera* InputScript::findCamera(const std::string& name) const {
+  for (const ScriptCamera& c : cameras)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+InputScript parseInputScript(const nlohmann::json& json, const std::string& file, const std::string& folder,
+                             bool checkFiles, const std::string& pathPrefix, const InputScriptLimits& limits) {
+  const JsonReader root(json, file, pathPrefix);
+  root.allowOnly({"format", "version", "proxies", "cameras", "actions"});
+  const JsonReader format = root.member("format");
+  if (format.string() != "overcoat-input") format.fail("expected \"overcoat-input\", found \"" + format.string() + "\"");
+  const JsonReader version = root.member("version");
+  if (version.integer(0, 1LL << 40) != 1)
+    version.fail("unsupported version " + version.value().dump() + " (this build reads version 1)");
+
+  InputScript script;
+  script.file = file;
+  const JsonReader proxies = root.member("proxies");
+  const std::size_t nProxies = proxies.arraySize(1, limits.maxProxies);
+  for (std::size_t i = 0; i < nProxies; ++i) {
+    const JsonReader r = proxies.element(i);
+    r.allowOnly({"name", "file", "transform"});
+    ScriptProxy p;
+    const JsonReader name = r.member("name");
+    p.name = nameOf(name);
+    if (script.findProxy(p.name)) name.fail("duplicate proxy name '" + p.name + "'");
+    const JsonReader fileField = r.member("file");
+    p.file = fileField.string();
+    if (p.file.empty()) fileField.fail("the file name is empty");
+    const std::filesystem::path resolved = std::filesystem::path(p.file).is_absolute()
+                                               ? std::filesystem::path(p.file)
+                                               : std::filesystem::path(folder) / p.file;
+    p.path = resolved.lexically_normal().string();
+    if (checkFiles) {
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(resolved, ec))
+        throw IoError(file, fileField.path(), "mesh file '" + p.file + "' not found (looked for " + p.path + ")");
+    }
+    if (auto t = r.optionalMember("transform")) p.worldFromMesh = parseTransform(*t);
+    script.proxies.push_back(std::move(p));
+  }
+
+  const JsonReader cameras = root.member("cameras");
+  const std::size_t nCameras = cameras.arraySize(1, limits.maxCameras);
+  for (std::size_t i = 0; i < nCameras; ++i) {
+    const JsonReader r = cameras.element(i);
+    ScriptCamera c;
+    const JsonReader name = r.member("name");
+    c.name = nameOf(name);
+    if (script.findCamera(c.name)) name.fail("duplicate camera name '" + c.name + "'");
+    c.camera = parseCamera(r);
+    script.cameras.push_back(std::move(c));
+  }
+
+  const JsonReader actions = root.member("actions");
+  const std::size_t nActions = actions.arraySize(0, limits.maxActions);
+  for (std::size_t i = 0; i < nActions; ++i) script.actions.push_back(parseAction(actions.element(i), script, limits));
+  return script;
+}
+
+InputScript loadInputScript(const std::string& path, const InputScriptLimits& limits) {
+  const nlohmann::json json = readJsonFile(path);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return parseInputScript(json, path, folder.empty() ? "." : folder, true, "", limits);
+}
+
+nlohmann::json cameraToJson(const ScriptCamera& sc) {
+  const Camera& c = sc.camera;
+  return {{"name", sc.name},
+          {"eye", {c.eye.x(), c.eye.y(), c.eye.z()}},
+          {"target", {c.target.x(), c.target.y(), c.target.z()}},
+          {"up", {c.up.x(), c.up.y(), c.up.z()}},
+          {"projection", projectionName(c.projection)},
+          {"fov_y_deg", c.fovYDeg},
+          {"ortho_height", c.orthoHeight},
+          {"width", c.widthPixels},
+          {"height", c.heightPixels}};
+}
+
+nlohmann::json inputScriptToJson(const InputScript& script,
+                                 const std::function<std::string(const ScriptProxy&)>& proxyFile) {
+  nlohmann::json proxies = nlohmann::json::array();
+  for (const ScriptProxy& p : script.proxies) {
+    nlohmann::json transform = nlohmann::json::array();
+    for (int col = 0; col < 4; ++col)
+      for (int row = 0; row < 4; ++row) transform.push_back(p.worldFromMesh(row, col));
+    proxies.push_back({{"name", p.name}, {"file", proxyFile(p)}, {"transform", transform}});
+  }
+  nlohmann::json cameras = nlohmann::json::array();
+  for (const ScriptCamera& c : script.cameras) cameras.push_back(cameraToJson(c));
+  nlohmann::json actions = nlohmann::json::array();
+  for (const ScriptAction& a : script.actions) {
+    nlohmann::json points = nlohmann::json::array();
+    for (std::size_t i = 0; i < a.sPixels.size(); ++i) points.push_back({a.sPixels[i].x(), a.sPixels[i].y(), a.pressure[i]});
+    nlohmann::json j = {{"type", a.type == ActionType::Stroke ? "stroke" : "sculpt"},
+                        {"camera", a.camera},
+                        {"proxy", a.proxy}};
+    if (a.type == ActionType::Sculpt) {
+      j["level"] = a.tool.level;
+      j["height"] = a.heightWorld;
+      j["radius"] = a.radiusWorld;
+    } else {
+      j["tool"] = toolName(a.tool.tool);
+      if (a.tool.tool == EmbedTool::LevelSet)
+        j["level"] = a.tool.level;
+      else
+        j["levels"] = {a.tool.level, a.tool.endLevel};
+      if (a.hasJitter)
+        j["jitter"] = {{"amount", a.tool.jitter.amount}, {"per", jitterPerName(a.tool.jitter.per)}, {"seed", a.tool.jitter.seed}};
+      j["brush"] = {{"color", a.brush.color}, {"width_px", a.brush.widthPixels}, {"shape", a.brush.shape}};
+    }
+    j["points"] = points;
+    actions.push_back(std::move(j));
+  }
+  return {{"format", "overcoat-input"}, {"version", 1}, {"proxies", proxies}, {"cameras", cameras}, {"actions", actions}};
+}
+
+}  // namespace overcoat

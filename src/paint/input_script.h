@@ -1,0 +1,84 @@
+#pragma once
+// The input script (format "overcoat-input", version 1): proxies, cameras and the 2D
+// painting actions to replay (issue 4; docs/file-format.md). File paths inside it are
+// relative to the script's folder.
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "embed/camera.h"
+#include "embed/embed_tool.h"
+#include "paint/brush.h"
+
+namespace overcoat {
+
+struct ScriptProxy {
+  std::string name;
+  std::string file;                       // as written in the script
+  std::string path;                       // resolved: the script's folder joined with file
+  Mat4 worldFromMesh = Mat4::Identity();  // column-major
+};
+
+struct ScriptCamera {
+  std::string name;
+  Camera camera;
+};
+
+enum class ActionType { Stroke, Sculpt };
+
+struct ScriptAction {
+  ActionType type = ActionType::Stroke;
+  std::string camera;                // a ScriptCamera name
+  std::string proxy;                 // a ScriptProxy name
+  std::vector<Vec2> sPixels;         // pixels, origin top-left, y down
+  std::vector<double> pressure;      // 0..1, one per point (1 where the script gave none)
+  // Stroke: the tool (level or start/end levels, jitter) and the brush.
+  ToolSettings tool;
+  bool hasJitter = false;            // the script gave a "jitter" object
+  Brush brush;
+  // Sculpt: tool.level is the level the centerline is embedded on.
+  double heightWorld = 0.0;          // along the outward gradient; negative sculpts inward
+  double radiusWorld = 0.0;
+};
+
+struct InputScript {
+  std::string file;                  // where it was read from ("" when built in memory)
+  std::vector<ScriptProxy> proxies;
+  std::vector<ScriptCamera> cameras;
+  std::vector<ScriptAction> actions;
+
+  const ScriptProxy* findProxy(const std::string& name) const;
+  const ScriptCamera* findCamera(const std::string& name) const;
+};
+
+// Limits that keep hostile scripts from exhausting memory.
+struct InputScriptLimits {
+  std::size_t maxActions = 100000;
+  std::size_t maxPointsPerAction = 100000;
+  std::size_t maxProxies = 1000;
+  std::size_t maxCameras = 1000;
+};
+
+// Reads and validates a script. Throws IoError for an unreadable script, FormatError naming
+// the file, the JSON path and the problem for anything else: malformed JSON, a wrong
+// format or version, unknown or missing keys, wrong types, non-finite or out-of-range
+// numbers, duplicate or unknown names, a proxy file that does not exist.
+InputScript loadInputScript(const std::string& path, const InputScriptLimits& limits = {});
+
+// Validates an already parsed script. `file` names it in errors; relative proxy files are
+// resolved against `folder`; `pathPrefix` is prepended to JSON paths (e.g. "input" inside
+// a painting); checkFiles: whether proxy files must exist.
+InputScript parseInputScript(const nlohmann::json& json, const std::string& file, const std::string& folder,
+                             bool checkFiles = true, const std::string& pathPrefix = "",
+                             const InputScriptLimits& limits = {});
+
+// The script as JSON (version 1), proxy files written as `proxyFile(proxy)`.
+nlohmann::json inputScriptToJson(const InputScript& script,
+                                 const std::function<std::string(const ScriptProxy&)>& proxyFile);
+
+// JSON of a camera as the script writes it (also used by the painting).
+nlohmann::json cameraToJson(const ScriptCamera& camera);
+
+}  // namespace overcoat

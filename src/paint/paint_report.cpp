@@ -1,0 +1,77 @@
+#include "paint/paint_report.h"
+
+namespace overcoat {
+namespace {
+
+nlohmann::json termsJson(const EnergyTerms& t) {
+  return {{"total", t.total}, {"level", t.level}, {"angle", t.angle}, {"length", t.length}};
+}
+
+}  // namespace
+
+nlohmann::json paintReportToJson(const PaintReport& report) {
+  nlohmann::json strokes = nlohmann::json::array();
+  std::size_t fallbackCount = 0, polishedCount = 0, splitCount = 0;
+  double worstError = 0.0;
+  for (const StrokeReport& s : report.strokes) {
+    nlohmann::json fallbacks = nlohmann::json::array();
+    for (const DepthFallback& f : s.fallbacks)
+      fallbacks.push_back({{"point", f.point}, {"kind", depthSourceName(f.source)}, {"residual", f.residual}});
+    fallbackCount += s.fallbacks.size();
+    polishedCount += s.polished ? 1 : 0;
+    if (s.piece == 0) splitCount += s.splits;
+    nlohmann::json j = {{"kind", s.kind},
+                        {"index", s.index},
+                        {"action", s.action},
+                        {"piece", s.piece},
+                        {"pieces", s.pieces},
+                        {"splits", s.splits},
+                        {"input_points", s.inputPoints},
+                        {"points", s.points},
+                        {"inserted_points", s.insertedPoints},
+                        {"iterations", s.optimization.iterations},
+                        {"evaluations", s.optimization.evaluations},
+                        {"converged", s.optimization.converged},
+                        {"solver_note", s.optimization.note},
+                        {"initial_energy", termsJson(s.optimization.initial)},
+                        {"energy", termsJson(s.optimization.final)},
+                        {"no_hit", !s.anyHit},
+                        {"fallbacks", fallbacks},
+                        {"polished", s.polished},
+                        {"time_ms", s.milliseconds}};
+    j["max_error_voxels"] = s.maxErrorVoxels ? nlohmann::json(*s.maxErrorVoxels) : nlohmann::json(nullptr);
+    if (s.maxErrorVoxels) worstError = std::max(worstError, *s.maxErrorVoxels);
+    if (s.polish)
+      j["polish"] = {{"iterations", s.polish->iterations},
+                     {"energy", termsJson(s.polish->final)},
+                     {"solver_note", s.polish->note}};
+    strokes.push_back(std::move(j));
+  }
+  nlohmann::json caches = nlohmann::json::array();
+  for (const ProxyCacheReport& c : report.caches)
+    caches.push_back({{"proxy", c.proxy},
+                      {"voxel_size", c.voxelSize},
+                      {"tolerance_voxels", c.toleranceVoxels},
+                      {"leaves_filled", c.stats.leavesFilled},
+                      {"leaves_resident", c.stats.leavesResident},
+                      {"leaves_invalidated", c.stats.leavesInvalidated},
+                      {"hit_rate", c.stats.hitRate()},
+                      {"bytes", c.stats.bytes},
+                      {"fill_seconds", c.stats.fillSeconds},
+                      {"max_error_voxels", c.stats.maxErrorVoxels}});
+  return {{"format", "overcoat-paint-report"},
+          {"version", 1},
+          {"input", report.input},
+          {"mode", report.mode},
+          {"time_ms", report.milliseconds},
+          {"summary",
+           {{"entries", report.strokes.size()},
+            {"fallbacks", fallbackCount},
+            {"splits", splitCount},
+            {"polished", polishedCount},
+            {"max_error_voxels", report.mode == "cached" ? nlohmann::json(worstError) : nlohmann::json(nullptr)}}},
+          {"strokes", strokes},
+          {"caches", caches}};
+}
+
+}  // namespace overcoat

@@ -1,0 +1,224 @@
+#include "paint/painting.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "paint/atomic_file.h"
+#include "paint/json_reader.h"
+#include "util/error.h"
+
+namespace overcoat {
+namespace {
+
+nlohmann::json vec3Array(const std::vector<Vec3>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Vec3& p : v) a.push_back({p.x(), p.y(), p.z()});
+  return a;
+}
+
+std::vector<Vec3> readVec3Array(const JsonReader& r, std::size_t n) {
+  r.arraySize(n, n);
+  std::vector<Vec3> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = r.element(i).vec3();
+  return out;
+}
+
+std::vector<double> readNumberArray(const JsonReader& r, std::size_t n, double lo, double hi) {
+  r.arraySize(n, n);
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = r.element(i).numberIn(lo, hi);
+  return out;
+}
+
+// Proxy file as written into a painting in `folder`: relative to it where possible.
+std::string relativeTo(const std::string& path, const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path absPath = fs::absolute(path, ec);
+  const fs::path absFolder = fs::absolute(folder.empty() ? "." : folder, ec);
+  const fs::path rel = absPath.lexically_normal().lexically_relative(absFolder.lexically_normal());
+  return rel.empty() ? absPath.string() : rel.string();
+}
+
+}  // namespace
+
+nlohmann::json paintingToJson(const Painting& painting, const std::string& folder) {
+  const auto proxyFile = [&](const ScriptProxy& p) { return relativeTo(p.path, folder); };
+  const nlohmann::json input = inputScriptToJson(painting.input, proxyFile);
+
+  nlohmann::json sculpts = nlohmann::json::array();
+  for (const PaintingSculpt& s : painting.sculpts)
+    sculpts.push_back({{"action", s.action},
+                       {"proxy", s.proxy},
+                       {"points", vec3Array(s.pointsWorld)},
+                       {"radius", s.radius},
+                       {"amplitude", s.amplitude},
+                       {"height", s.height},
+                       {"level", s.level}});
+
+  nlohmann::json strokes = nlohmann::json::array();
+  for (const PaintingStroke& s : painting.strokes) {
+    nlohmann::json screen = nlohmann::json::array();
+    for (const Vec2& p : s.sPixels) screen.push_back({p.x(), p.y()});
+    nlohmann::json j = {{"action", s.action},
+                        {"seq", s.seq},
+                        {"piece", s.piece},
+                        {"pieces", s.pieces},
+                        {"proxy", s.proxy},
+                        {"camera", s.camera},
+                        {"tool", toolName(s.tool.tool)}};
+    if (s.tool.tool == EmbedTool::LevelSet)
+      j["level"] = s.tool.level;
+    else
+      j["levels"] = {s.tool.level, s.tool.endLevel};
+    j["jitter"] = {{"amount", s.tool.jitter.amount}, {"per", jitterPerName(s.tool.jitter.per)}, {"seed", s.tool.jitter.seed}};
+    j["brush"] = {{"color", s.brush.color}, {"width_px", s.brush.widthPixels}, {"shape", s.brush.shape}};
+    j["color"] = s.brush.color;
+    j["opacity"] = s.brush.color[3];
+    j["points"] = vec3Array(s.pointsWorld);
+    j["rays"] = vec3Array(s.rays);
+    j["width"] = s.widthWorld;
+    j["pressure"] = s.pressure;
+    j["screen_points"] = screen;
+    strokes.push_back(std::move(j));
+  }
+  return {{"format", "overcoat-painting"},
+          {"version", 1},
+          {"embedding", painting.embedding},
+          {"input", input},
+          {"proxies", input["proxies"]},
+          {"cameras", input["cameras"]},
+          {"sculpts", sculpts},
+          {"strokes", strokes}};
+}
+
+void savePainting(const Painting& painting, const std::string& path) {
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  writeFileAtomically(path, paintingToJson(painting, folder.empty() ? "." : folder).dump(1) + "\n");
+}
+
+Painting parsePainting(const nlohmann::json& json, const std::string& file, const std::string& folder) {
+  const JsonReader root(json, file, "");
+  root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes"});
+  const JsonReader format = root.member("format");
+  if (format.string() != "overcoat-painting")
+    format.fail("expected \"overcoat-painting\", found \"" + format.string() + "\"");
+  const JsonReader version = root.member("version");
+  if (version.integer(0, 1LL << 40) != 1)
+    version.fail("unsupported version " + version.value().dump() + " (this build reads version 1)");
+
+  Painting painting;
+  painting.embedding = root.member("embedding").choice({"exact", "cached"});
+  painting.input = parseInputScript(root.member("input").value(), file, folder, false, "input");
+  // The proxies and cameras repeat the input's: validated the same way, and must agree.
+  const nlohmann::json scene = {{"format", "overcoat-input"},
+                                {"version", 1},
+                                {"proxies", root.member("proxies").value()},
+                                {"cameras", root.member("cameras").value()},
+                                {"actions", nlohmann::json::array()}};
+  const InputScript sceneScript = parseInputScript(scene, file, folder, false);
+  if (sceneScript.proxies.size() != painting.input.proxies.size())
+    root.member("proxies").fail("does not match input.proxies");
+  for (std::size_t i = 0; i < sceneScript.proxies.size(); ++i)
+    if (sceneScript.proxies[i].name != painting.input.proxies[i].name)
+      root.member("proxies").element(i).fail("does not match input.proxies[" + std::to_string(i) + "]");
+  if (sceneScript.cameras.size() != painting.input.cameras.size())
+    root.member("cameras").fail("does not match input.cameras");
+  for (std::size_t i = 0; i < sceneScript.cameras.size(); ++i)
+    if (sceneScript.cameras[i].name != painting.input.cameras[i].name)
+      root.member("cameras").element(i).fail("does not match input.cameras[" + std::to_string(i) + "]");
+
+  const std::size_t actions = painting.input.actions.size();
+  const auto readAction = [&](const JsonReader& r) {
+    const auto a = static_cast<std::size_t>(r.integer(0, 1LL << 40));
+    if (a >= actions) r.fail("no such input action (the input has " + std::to_string(actions) + ")");
+    return a;
+  };
+  const auto readProxy = [&](const JsonReader& r) {
+    const std::string name = r.string();
+    if (!painting.input.findProxy(name)) r.fail("unknown proxy '" + name + "'");
+    return name;
+  };
+
+  const JsonReader sculpts = root.member("sculpts");
+  for (std::size_t i = 0, n = sculpts.arraySize(); i < n; ++i) {
+    const JsonReader r = sculpts.element(i);
+    r.allowOnly({"action", "proxy", "points", "radius", "amplitude", "height", "level"});
+    PaintingSculpt s;
+    s.action = readAction(r.member("action"));
+    s.proxy = readProxy(r.member("proxy"));
+    const JsonReader points = r.member("points");
+    s.pointsWorld = readVec3Array(points, points.arraySize(1));
+    s.radius = r.member("radius").numberIn(1e-12, 1e12);
+    s.amplitude = r.member("amplitude").number();
+    s.height = r.member("height").number();
+    s.level = r.member("level").number();
+    painting.sculpts.push_back(std::move(s));
+  }
+
+  const JsonReader strokes = root.member("strokes");
+  for (std::size_t i = 0, n = strokes.arraySize(); i < n; ++i) {
+    const JsonReader r = strokes.element(i);
+    r.allowOnly({"action", "seq", "piece", "pieces", "proxy", "camera", "tool", "level", "levels", "jitter", "brush",
+                 "color", "opacity", "points", "rays", "width", "pressure", "screen_points"});
+    PaintingStroke s;
+    s.action = readAction(r.member("action"));
+    s.seq = static_cast<std::size_t>(r.member("seq").integer(0, 1LL << 40));
+    s.pieces = static_cast<std::size_t>(r.member("pieces").integer(1, 1LL << 40));
+    s.piece = static_cast<std::size_t>(r.member("piece").integer(0, static_cast<long long>(s.pieces) - 1));
+    s.proxy = readProxy(r.member("proxy"));
+    const JsonReader camera = r.member("camera");
+    s.camera = camera.string();
+    if (!painting.input.findCamera(s.camera)) camera.fail("unknown camera '" + s.camera + "'");
+    s.tool.tool = *parseTool(r.member("tool").choice({"level_set", "hair", "feather"}));
+    if (s.tool.tool == EmbedTool::LevelSet) {
+      s.tool.level = r.member("level").number();
+    } else {
+      const JsonReader levels = r.member("levels");
+      const std::vector<double> l = levels.numbers(2);
+      s.tool.level = l[0];
+      s.tool.endLevel = l[1];
+    }
+    const JsonReader jitter = r.member("jitter");
+    jitter.allowOnly({"amount", "per", "seed"});
+    s.tool.jitter.amount = jitter.member("amount").numberIn(0.0, 1e12);
+    s.tool.jitter.per = jitter.member("per").choice({"stroke", "point"}) == "stroke" ? JitterPer::Stroke : JitterPer::Point;
+    s.tool.jitter.seed = static_cast<std::uint64_t>(jitter.member("seed").integer(0, 9007199254740992LL));
+    const JsonReader brush = r.member("brush");
+    brush.allowOnly({"color", "width_px", "shape"});
+    const std::vector<double> color = readNumberArray(brush.member("color"), 4, 0.0, 1.0);
+    for (std::size_t k = 0; k < 4; ++k) s.brush.color[k] = color[k];
+    s.brush.widthPixels = brush.member("width_px").numberIn(0.0, 1e5);
+    s.brush.shape = brush.member("shape").choice({"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"});
+    const std::vector<double> topColor = readNumberArray(r.member("color"), 4, 0.0, 1.0);
+    for (std::size_t k = 0; k < 4; ++k)
+      if (topColor[k] != s.brush.color[k]) r.member("color").fail("does not match brush.color");
+    if (r.member("opacity").numberIn(0.0, 1.0) != s.brush.color[3]) r.member("opacity").fail("does not match color[3]");
+
+    const JsonReader points = r.member("points");
+    const std::size_t count = points.arraySize(1, 10'000'000);
+    s.pointsWorld = readVec3Array(points, count);
+    const JsonReader rays = r.member("rays");
+    s.rays = readVec3Array(rays, count);
+    for (std::size_t k = 0; k < count; ++k)
+      if (std::abs(s.rays[k].norm() - 1.0) > 1e-6) rays.element(k).fail("a ray direction must have unit length");
+    s.widthWorld = readNumberArray(r.member("width"), count, 0.0, 1e12);
+    s.pressure = readNumberArray(r.member("pressure"), count, 0.0, 1.0);
+    const JsonReader screen = r.member("screen_points");
+    screen.arraySize(count, count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::vector<double> xy = screen.element(k).numbers(2);
+      s.sPixels.emplace_back(xy[0], xy[1]);
+    }
+    painting.strokes.push_back(std::move(s));
+  }
+  return painting;
+}
+
+Painting loadPainting(const std::string& path) {
+  const nlohmann::json json = readJsonFile(path);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return parsePainting(json, path, folder.empty() ? "." : folder);
+}
+
+}  // namespace overcoat

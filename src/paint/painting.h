@@ -1,0 +1,60 @@
+#pragma once
+// A painting (format "overcoat-painting", version 1; paper 3.2, DESIGN.md §5): its input
+// (so it can be replayed), the proxies and cameras, the sculpt strokes and the embedded
+// paint strokes in paint order. Paths inside a painting are relative to its own folder.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "paint/input_script.h"
+
+namespace overcoat {
+
+struct PaintingSculpt {
+  std::size_t action = 0;           // index of the input action
+  std::string proxy;
+  std::vector<Vec3> pointsWorld;    // centerline, world units
+  double radius = 0.0;              // R, world units
+  double amplitude = 0.0;           // K, field units
+  double height = 0.0;              // the height asked for, world units
+  double level = 0.0;               // the level the centerline was embedded on
+};
+
+struct PaintingStroke {
+  std::size_t action = 0;           // index of the input action (a split stroke repeats it)
+  std::size_t seq = 0;              // paint order, from 1; later strokes cover earlier ones
+  std::size_t piece = 0;            // which piece of a stroke split at contours, from 0
+  std::size_t pieces = 1;
+  std::string proxy;
+  std::string camera;
+  ToolSettings tool;
+  Brush brush;
+  std::vector<Vec3> pointsWorld;    // centerline, world units
+  std::vector<Vec3> rays;           // unit view direction of each point's ray
+  std::vector<double> widthWorld;   // world units, per point
+  std::vector<double> pressure;     // 0..1, per point
+  std::vector<Vec2> sPixels;        // where each point was painted (pixels in camera)
+};
+
+struct Painting {
+  InputScript input;
+  std::string embedding = "exact";  // "exact" or "cached": the field the strokes were embedded on
+  std::vector<PaintingSculpt> sculpts;
+  std::vector<PaintingStroke> strokes;
+};
+
+// The painting as JSON; proxy files are written relative to paintingFolder.
+nlohmann::json paintingToJson(const Painting& painting, const std::string& paintingFolder);
+
+// Saves atomically (temp file, then rename). Throws IoError.
+void savePainting(const Painting& painting, const std::string& path);
+
+// Reads and validates a painting, as strictly as an input script: FormatError naming the
+// file, the JSON path and the problem (a wrong format or version, unknown or missing keys,
+// wrong types, non-finite numbers, per-point arrays of different lengths, unknown names).
+// Proxy files are resolved against the painting's folder but need not exist.
+Painting loadPainting(const std::string& path);
+Painting parsePainting(const nlohmann::json& json, const std::string& file, const std::string& folder);
+
+}  // namespace overcoat

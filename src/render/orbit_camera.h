@@ -1,0 +1,33 @@
+#pragma once
+// Cameras around a painting for --orbit and turntables. World up is +Y. Azimuth 0 puts the
+// eye on the +Z side of the centre looking towards -Z; positive azimuth moves it towards
+// +X (counter-clockwise seen from above). Elevation is the angle above the XZ plane:
+//   eye = centre + distance * (cos(el) sin(az), sin(el), cos(el) cos(az)).
+
+#include <optional>
+
+#include "render/render_camera.h"
+#include "render/render_scene.h"
+
+namespace overcoat {
+
+struct OrbitSpec {
+  double azimuthDeg = 0.0;
+  double elevationDeg = 0.0;               // -90..90
+  std::optional<double> distance;          // world units; empty: frame the whole painting
+};
+
+// The point orbits turn about: the centre of the painting's strokes and sculpts, or the
+// base camera's target when the painting has none.
+Vec3 orbitCenter(const RenderScene& scene, const RenderCamera& base);
+
+// Azimuth and elevation (degrees) of base.eye seen from `center`, in the convention above.
+Eigen::Vector2d orbitAnglesOf(const RenderCamera& base, const Vec3& center);
+
+// A camera on the orbit, with the base camera's projection, field of view and image size.
+// Without a distance it frames the bounding sphere of the strokes and sculpts (an
+// orthographic camera also fits its ortho_height to it). Throws ArgumentError for a
+// non-finite angle, an elevation outside [-90, 90] or a distance <= 0.
+RenderCamera orbitCamera(const RenderScene& scene, const RenderCamera& base, const OrbitSpec& spec);
+
+}  // namespace overcoat

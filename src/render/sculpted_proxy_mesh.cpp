@@ -1,0 +1,185 @@
+#include "render/sculpted_proxy_mesh.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <Eigen/Geometry>
+
+#include "field/sculpt_index.h"
+
+namespace overcoat {
+
+std::vector<Vec3> vertexNormals(const std::vector<Vec3>& positions,
+                                const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  std::vector<Vec3> normals(positions.size(), Vec3::Zero());
+  for (const auto& t : triangles) {
+    const Vec3 n = (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]);
+    const double len = n.norm();
+    if (!(len > 0.0)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e1 = positions[t[(k + 1) % 3]] - positions[t[k]];
+      const Vec3 e2 = positions[t[(k + 2) % 3]] - positions[t[k]];
+      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+      normals[t[k]] += angle * n / len;
+    }
+  }
+  for (Vec3& n : normals) {
+    const double len = n.norm();
+    n = len > 0.0 ? Vec3(n / len) : Vec3::UnitZ();
+  }
+  return normals;
+}
+
+namespace {
+
+std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+// Moves p along unit n onto f = 0 by Newton steps on g(s) = f(p + s n); returns the point
+// and |f| there. Steps are limited so a vertex cannot jump through the canvas.
+Vec3 newtonAlongNormal(const ProxyField& field, const Vec3& p, const Vec3& n, int steps, double maxStep,
+                       double& residual) {
+  double s = 0.0;
+  FieldSample f = field.sample(p);
+  for (int k = 0; k < steps && std::abs(f.value) > 1e-12; ++k) {
+    double slope = f.gradient.dot(n);
+    // Nearly tangent gradient: fall back to a unit slope (the field is about a distance).
+    if (std::abs(slope) < 0.2) slope = slope < 0.0 ? -0.2 : 0.2;
+    const double step = std::clamp(-f.value / slope, -maxStep, maxStep);
+    s += step;
+    f = field.sample(p + s * n);
+  }
+  residual = std::abs(f.value);
+  return p + s * n;
+}
+
+}  // namespace
+
+PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& field, const SculptedPreviewOptions& options,
+                                SculptedPreviewStats* stats) {
+  SculptedPreviewStats local;
+  PreviewMesh mesh;
+  mesh.positionsWorld = base.vertices;
+  mesh.triangles = base.triangles;
+  const std::vector<SculptStroke>& sculpts = field.sculpts();
+  if (sculpts.empty()) {
+    mesh.normalsWorld = vertexNormals(mesh.positionsWorld, mesh.triangles);
+    if (stats) *stats = local;
+    return mesh;
+  }
+
+  double minRadius = std::numeric_limits<double>::infinity(), meanRadius = 0.0, maxHeight = 0.0;
+  for (const SculptStroke& s : sculpts) {
+    minRadius = std::min(minRadius, s.radius);
+    meanRadius += s.radius / sculpts.size();
+    maxHeight += std::abs(s.amplitude);  // a bound on how far the surface can move
+  }
+  // Which points the sculpts reach, through the same kind of index the field uses.
+  SculptIndex index(std::max(2.0 * meanRadius, 1e-9));
+  for (std::size_t j = 0; j < sculpts.size(); ++j) index.add(static_cast<std::uint32_t>(j), sculpts[j]);
+  const auto sculpted = [&](const Vec3& p) { return index.evaluate(p, sculpts).contributing > 0; };
+  const double maxStep = std::max(0.5 * minRadius, 1e-9);
+  const int steps = options.newtonSteps + static_cast<int>(std::ceil(maxHeight / maxStep));
+
+  std::vector<Vec3> moved;
+  std::vector<char> inRegion;
+  const auto project = [&]() {
+    const std::size_t n = mesh.positionsWorld.size();
+    const std::vector<Vec3> normals = vertexNormals(mesh.positionsWorld, mesh.triangles);
+    moved = mesh.positionsWorld;
+    inRegion.assign(n, 0);
+    std::vector<double> residual(n, 0.0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        if (!sculpted(mesh.positionsWorld[i])) continue;
+        inRegion[i] = 1;
+        moved[i] = newtonAlongNormal(field, mesh.positionsWorld[i], normals[i], steps, maxStep, residual[i]);
+      }
+    });
+    local.movedVertices = static_cast<std::size_t>(std::count(inRegion.begin(), inRegion.end(), 1));
+    local.maxResidual = residual.empty() ? 0.0 : *std::max_element(residual.begin(), residual.end());
+  };
+
+  const double maxEdge = options.maxEdgeOverRadius * minRadius;
+  for (int round = 0;; ++round) {
+    project();
+    // Mark edges to split: stretched by the move, or too long for the bump they lie in.
+    std::unordered_map<std::uint64_t, std::uint32_t> split;
+    local.maxStretch = 1.0;
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+        const Vec3 mid = 0.5 * (mesh.positionsWorld[a] + mesh.positionsWorld[b]);
+        if (!inRegion[a] && !inRegion[b] && !sculpted(mid)) continue;
+        const double rest = (mesh.positionsWorld[b] - mesh.positionsWorld[a]).norm();
+        const double now = (moved[b] - moved[a]).norm();
+        if (rest > 0.0) local.maxStretch = std::max(local.maxStretch, now / rest);
+        if ((now > options.stretchLimit * rest || now > maxEdge) && rest > 1e-9 * maxEdge)
+          split.emplace(edgeKey(a, b), 0u);
+      }
+    if (split.empty() || round >= options.maxRounds || mesh.triangles.size() * 4 > options.maxTriangles) break;
+    ++local.rounds;
+    local.splitEdges += split.size();
+    for (auto& [key, mid] : split) {
+      const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xFFFFFFFFu);
+      mid = static_cast<std::uint32_t>(mesh.positionsWorld.size());
+      mesh.positionsWorld.push_back(0.5 * (mesh.positionsWorld[a] + mesh.positionsWorld[b]));
+    }
+    // Red-green split: 1, 2 or 3 marked edges give 2, 3 or 4 triangles; shared edges are
+    // split alike on both sides, so no T-junctions appear.
+    std::vector<std::array<std::uint32_t, 3>> next;
+    next.reserve(mesh.triangles.size() * 2);
+    for (const auto& t : mesh.triangles) {
+      std::array<std::int64_t, 3> m;  // midpoint of edge k = (t[k], t[k+1]), or -1
+      int marked = 0;
+      for (int k = 0; k < 3; ++k) {
+        const auto it = split.find(edgeKey(t[k], t[(k + 1) % 3]));
+        m[k] = it == split.end() ? std::int64_t{-1} : static_cast<std::int64_t>(it->second);
+        marked += m[k] >= 0;
+      }
+      if (marked == 0) {
+        next.push_back(t);
+        continue;
+      }
+      if (marked == 3) {
+        const auto m0 = static_cast<std::uint32_t>(m[0]), m1 = static_cast<std::uint32_t>(m[1]),
+                   m2 = static_cast<std::uint32_t>(m[2]);
+        next.push_back({t[0], m0, m2});
+        next.push_back({m0, t[1], m1});
+        next.push_back({m2, m1, t[2]});
+        next.push_back({m0, m1, m2});
+        continue;
+      }
+      // Rotate so that edge 0 is marked and, with two marked, edge 1 is the other one.
+      int r = 0;
+      if (marked == 1) {
+        while (m[r] < 0) ++r;
+      } else {
+        while (!(m[r] >= 0 && m[(r + 1) % 3] >= 0)) ++r;
+      }
+      const std::uint32_t a = t[r], b = t[(r + 1) % 3], c = t[(r + 2) % 3];
+      const auto mab = static_cast<std::uint32_t>(m[r]);
+      if (marked == 1) {
+        next.push_back({a, mab, c});
+        next.push_back({mab, b, c});
+      } else {
+        const auto mbc = static_cast<std::uint32_t>(m[(r + 1) % 3]);
+        next.push_back({mab, b, mbc});
+        next.push_back({a, mab, mbc});
+        next.push_back({a, mbc, c});
+      }
+    }
+    mesh.triangles.swap(next);
+  }
+  mesh.positionsWorld = moved;
+  mesh.normalsWorld = vertexNormals(mesh.positionsWorld, mesh.triangles);
+  if (stats) *stats = local;
+  return mesh;
+}
+
+}  // namespace overcoat

@@ -1,0 +1,74 @@
+#pragma once
+// Splat generation (paper 3.2, 3.5, Fig. 3): each stroke's centerline is projected into the
+// view and stamped with brush splats at a spacing that is a fraction of the local projected
+// diameter. Position (in 3D, so perspective is exact), width, pressure, colour, opacity and
+// the embedding ray are interpolated linearly between stroke points.
+//
+// Width: stored in world units (the embedder turned the painted pixels into world units at
+// the stroke's depth), so on this image it is widthWorld * pixelsPerWorld(depth): the same
+// pixels from the painting camera, perspectively scaled from any other.
+//
+// Opacity: a stroke's opacity is what its centre line reaches on a hard round brush. Each of
+// the ~1/spacing splats that overlap a point there gets alpha 1 - (1 - opacity)^spacing, so
+// the result does not depend on the spacing. Strokes thinner than minDiameterPixels are drawn
+// at that diameter with their opacity scaled by the lost width (coverage, not flicker).
+//
+// Sort key (eq. 10): the view depth of q = p - C * seq * d, d the unit embedding ray (eye to
+// point) and C = depthOffset. The minus makes a later stroke nearer along its own painting
+// ray: seen from the painting view a later stroke covers an earlier one on the same
+// surface, while across surfaces further apart than C * (seq difference) depth wins. (With d
+// taken pointing back to the eye this is the paper's q = p + C n d.)
+
+#include <vector>
+
+#include "render/render_camera.h"
+#include "render/render_stroke.h"
+#include "render/splat.h"
+
+namespace overcoat {
+
+struct SplatGeneratorOptions {
+  double depthOffset = 0.0;        // C, world units per sequence number (>= 0)
+  double minDiameterPixels = 1.0;  // thinner strokes are drawn this wide, fainter
+  bool cullOffscreen = true;       // drop splats that cannot touch the image
+};
+
+// Splats of every stroke as seen by `camera`, in stroke order (parallel over strokes,
+// deterministic). Parts of a stroke behind a perspective camera are clipped away.
+SplatList generateSplats(const std::vector<RenderStroke>& strokes, const RenderCamera& camera,
+                         const SplatGeneratorOptions& options);
+
+// The same for frame after frame: keeps its scratch buffers and the output's storage, so a
+// steady view change allocates nothing (fresh memory measured at a third of the time,
+// page faults and clearing, on 1.6M splats).
+class SplatGenerator {
+ public:
+  // Fills `out` (its storage reused) with the splats of `strokes` seen by `camera`.
+  void generate(const std::vector<RenderStroke>& strokes, const RenderCamera& camera,
+                const SplatGeneratorOptions& options, SplatList& out);
+
+ private:
+  std::vector<SplatList> blocks_;  // per block of strokes, reused
+};
+
+// The default C (world units) when none is given: 5% of the strokes' bounding-box diagonal
+// spread over the range of sequence numbers, so the whole painting's order shift stays
+// within 5% of its size. With one sequence number, 5% of the diagonal; 0 with no points.
+double defaultDepthOffset(const std::vector<RenderStroke>& strokes);
+
+// A stroke already on the image (pixels), e.g. the 2D input as it was painted: centre line,
+// per-point diameter in pixels, stamped exactly like a projected stroke.
+struct ScreenSplatStroke {
+  std::vector<Eigen::Vector2d> sPixels;    // image points, origin top-left, y down
+  std::vector<double> diameterPixels;      // per point
+  Vec4 color = Vec4(0.0, 0.0, 0.0, 1.0);   // straight RGBA
+  double opacity = 1.0;
+  BrushSettings brush;
+  float depthKey = 0.0f;                   // the same for every splat of the stroke
+};
+
+// Splats of strokes given on the image; camera size bounds the culling only.
+SplatList generateScreenSplats(const std::vector<ScreenSplatStroke>& strokes, int widthPixels, int heightPixels,
+                               const SplatGeneratorOptions& options);
+
+}  // namespace overcoat

@@ -1,0 +1,249 @@
+#include "render/splat_renderer.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+
+#include "render/brush_textures.h"
+#include "render/gl_error.h"
+
+namespace overcoat {
+
+const char* splatPrimitiveName(SplatPrimitive primitive) {
+  switch (primitive) {
+    case SplatPrimitive::InstancedQuads: return "instanced_quads";
+    case SplatPrimitive::PointSprites: return "point_sprites";
+    default: return "auto";
+  }
+}
+
+const char* brushMaskSourceName(BrushMaskSource source) {
+  switch (source) {
+    case BrushMaskSource::Textured: return "textured";
+    case BrushMaskSource::Analytic: return "analytic";
+    default: return "auto";
+  }
+}
+
+namespace {
+
+bool softwareRenderer(const GlFunctions& gl) {
+  const GLubyte* s = gl.GetString(GL_RENDERER);
+  if (!s) return true;
+  const char* r = reinterpret_cast<const char*>(s);
+  return std::strstr(r, "llvmpipe") || std::strstr(r, "softpipe") || std::strstr(r, "swrast");
+}
+
+// The per-splat attributes of SplatInstance (32-byte stride); divisor 1 for instanced quads,
+// 0 for points (one vertex per splat).
+void bindSplatAttributes(const GlFunctions& gl, GLuint divisor) {
+  constexpr GLsizei stride = sizeof(SplatInstance);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(SplatInstance, xPixels)));
+  gl.VertexAttribDivisor(0, divisor);
+  gl.EnableVertexAttribArray(1);
+  gl.VertexAttribPointer(1, 4, GL_UNSIGNED_SHORT, GL_TRUE, stride,
+                         reinterpret_cast<void*>(offsetof(SplatInstance, rgbaPremultiplied)));
+  gl.VertexAttribDivisor(1, divisor);
+  gl.EnableVertexAttribArray(2);
+  gl.VertexAttribIPointer(2, 1, GL_UNSIGNED_INT, stride, reinterpret_cast<void*>(offsetof(SplatInstance, brushLayer)));
+  gl.VertexAttribDivisor(2, divisor);
+}
+
+// How far the splat's quad reaches from its centre, pixels (with the anti-aliasing margin),
+// for an axis-aligned point holding it.
+float pointHalfSize(const SplatInstance& s) {
+  const float reach = s.brushLayer == static_cast<std::uint32_t>(BrushShape::Square)
+                          ? std::abs(std::cos(s.angleRadians)) + std::abs(std::sin(s.angleRadians))
+                          : 1.0f;
+  return s.radiusPixels * reach + 0.5f;
+}
+
+std::vector<std::string> maskDefines(BrushMaskSource source) {
+  if (source == BrushMaskSource::Textured) return {"OVERCOAT_TEXTURED_MASKS"};
+  return {};
+}
+
+}  // namespace
+
+SplatRenderer::Programs::Programs(const GlFunctions& gl, const std::vector<std::string>& defines)
+    : quad(gl, "splat.vert", "splat.frag", defines), point(gl, "splat_point.vert", "splat_point.frag", defines) {
+  // The same bristle streaks the texture layers were made with.
+  float waves[9];
+  const std::array<BristleWave, 3> bristle = bristleWaves(kDefaultBrushSeed);
+  for (int k = 0; k < 3; ++k) {
+    waves[3 * k] = static_cast<float>(bristle[k].frequency);
+    waves[3 * k + 1] = static_cast<float>(bristle[k].phase);
+    waves[3 * k + 2] = static_cast<float>(bristle[k].amplitude);
+  }
+  for (const ShaderProgram* p : {&quad, &point}) {
+    p->use();
+    gl.Uniform1i(p->optionalUniform("brushes"), 0);
+    gl.Uniform3fv(p->optionalUniform("bristleWaves"), 3, waves);
+  }
+  quadImageSize = quad.uniform("imageSizePixels");
+  point.use();
+  pointViewport = point.uniform("viewportPixels");
+  gl.Uniform1i(point.uniform("squareLayer"), static_cast<GLint>(BrushShape::Square));
+}
+
+SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& options)
+    : gl_(gl),
+      primitive_(options.primitive != SplatPrimitive::Auto ? options.primitive
+                 : softwareRenderer(gl)                    ? SplatPrimitive::PointSprites
+                                                           : SplatPrimitive::InstancedQuads),
+      masks_(options.masks != BrushMaskSource::Auto ? options.masks
+             : softwareRenderer(gl)                 ? BrushMaskSource::Analytic
+                                                    : BrushMaskSource::Textured),
+      programs_(gl, maskDefines(masks_)),
+      quadVertexArray_(gl),
+      pointVertexArray_(gl),
+      instances_(gl),
+      brushes_(gl),
+      fragmentQuery_(gl) {
+  if (masks_ == BrushMaskSource::Analytic) {
+    std::vector<std::string> defines = maskDefines(masks_);
+    defines.push_back("OVERCOAT_NO_BRISTLE");
+    noBristlePrograms_ = std::make_unique<Programs>(gl, defines);
+  }
+  gl.BindBuffer(GL_ARRAY_BUFFER, instances_.id());
+  gl.BindVertexArray(quadVertexArray_.id());
+  bindSplatAttributes(gl, 1);
+  gl.BindVertexArray(pointVertexArray_.id());
+  bindSplatAttributes(gl, 0);
+  gl.BindVertexArray(0);
+
+  GLfloat pointRange[2] = {1.0f, 1.0f};
+  gl.GetFloatv(GL_POINT_SIZE_RANGE, pointRange);
+  maxPointHalfPixels_ = 0.5f * std::max(pointRange[1], 1.0f);
+
+  // One layer per BrushShape, mipmapped: splats range from 1 pixel to the whole image.
+  const int texels = options.brushTexturePixels;
+  const std::vector<BrushTexture> masks = makeBrushTextures(texels);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D_ARRAY, brushes_.id());
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.TexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R8, texels, texels, kBrushShapeCount, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+  for (int layer = 0; layer < kBrushShapeCount; ++layer)
+    gl.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer, texels, texels, 1, GL_RED, GL_UNSIGNED_BYTE,
+                     masks[static_cast<std::size_t>(layer)].coverage.data());
+  gl.GenerateMipmap(GL_TEXTURE_2D_ARRAY);
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  // Outside the mask is zero coverage (the default border colour), for the quad's margin.
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+  checkGlError(gl, "splat renderer setup");
+}
+
+template <typename At>
+void SplatRenderer::upload(std::size_t count, At&& at, int widthPixels, int heightPixels) {
+  lastFragments_ = 0;
+  lastDrawCalls_ = 0;
+  if (count == 0) return;
+  const bool points = primitive_ == SplatPrimitive::PointSprites;
+  // Points are culled by their centre: the viewport grows by the largest point's half size
+  // so that every point that can touch the image keeps its centre inside (rasterisation
+  // stays within the framebuffer). Near the viewport size limit the margin is smaller, and
+  // splats that do not fit it go as quads.
+  GLint maxViewport[2] = {0, 0};
+  gl_.GetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+  const int margin = std::clamp(static_cast<int>(std::floor(maxPointHalfPixels_)), 0,
+                                (std::min(maxViewport[0], maxViewport[1]) - std::max(widthPixels, heightPixels)) / 2);
+  const float pointLimit = std::min(maxPointHalfPixels_, static_cast<float>(margin));
+
+  gl_.BindBuffer(GL_ARRAY_BUFFER, instances_.id());
+  // Orphan the old storage (no wait on a draw still reading it), then write in place.
+  capacity_ = std::max(capacity_, count);
+  gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity_ * sizeof(SplatInstance)), nullptr, GL_STREAM_DRAW);
+  void* mapped = gl_.MapBufferRange(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(count * sizeof(SplatInstance)),
+                                    GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
+  if (!mapped) throw GlError("splat renderer", "cannot map the instance buffer (" + std::to_string(count) + " splats)");
+  SplatInstance* out = static_cast<SplatInstance*>(mapped);
+  isQuad_.assign(points ? count : 0, 0);
+  std::atomic<bool> anyBristle{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1 << 13), [&](const auto& r) {
+    bool bristle = false;
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const SplatInstance& s = at(i);
+      out[i] = s;
+      if (points) isQuad_[i] = pointHalfSize(s) > pointLimit;
+      bristle = bristle || s.brushLayer == static_cast<std::uint32_t>(BrushShape::Bristle);
+    }
+    if (bristle) anyBristle = true;
+  });
+  const Programs& programs = noBristlePrograms_ && !anyBristle ? *noBristlePrograms_ : programs_;
+  if (!gl_.UnmapBuffer(GL_ARRAY_BUFFER)) throw GlError("splat renderer", "the instance buffer was lost while mapped");
+
+  const float w = static_cast<float>(widthPixels), h = static_cast<float>(heightPixels);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, brushes_.id());
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_CULL_FACE);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // over, premultiplied
+  if (countFragments_) gl_.BeginQuery(GL_SAMPLES_PASSED, fragmentQuery_.id());
+
+  const auto drawQuads = [&](std::size_t first, std::size_t n) {
+    programs.quad.use();
+    gl_.Uniform2f(programs.quadImageSize, w, h);
+    gl_.Viewport(0, 0, widthPixels, heightPixels);
+    gl_.BindVertexArray(quadVertexArray_.id());
+    // Instanced attributes start at the base instance: rebind with an offset (no
+    // glDrawArraysInstancedBaseInstance in 3.3).
+    gl_.BindBuffer(GL_ARRAY_BUFFER, instances_.id());
+    constexpr GLsizei stride = sizeof(SplatInstance);
+    const std::size_t base = first * sizeof(SplatInstance);
+    gl_.VertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + offsetof(SplatInstance, xPixels)));
+    gl_.VertexAttribPointer(1, 4, GL_UNSIGNED_SHORT, GL_TRUE, stride,
+                            reinterpret_cast<void*>(base + offsetof(SplatInstance, rgbaPremultiplied)));
+    gl_.VertexAttribIPointer(2, 1, GL_UNSIGNED_INT, stride, reinterpret_cast<void*>(base + offsetof(SplatInstance, brushLayer)));
+    gl_.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+    ++lastDrawCalls_;
+  };
+  const auto drawPoints = [&](std::size_t first, std::size_t n) {
+    programs.point.use();
+    const float m = static_cast<float>(margin);
+    gl_.Uniform4f(programs.pointViewport, -m, -m, w + 2 * m, h + 2 * m);
+    gl_.Viewport(-margin, -margin, widthPixels + 2 * margin, heightPixels + 2 * margin);
+    gl_.Enable(GL_PROGRAM_POINT_SIZE);
+    gl_.BindVertexArray(pointVertexArray_.id());
+    gl_.DrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(n));
+    ++lastDrawCalls_;
+  };
+
+  if (!points) {
+    drawQuads(0, count);
+  } else {
+    // Runs of points and of quads, in order.
+    std::size_t start = 0;
+    for (std::size_t i = 1; i <= count; ++i) {
+      if (i < count && isQuad_[i] == isQuad_[start]) continue;
+      if (isQuad_[start]) drawQuads(start, i - start);
+      else drawPoints(start, i - start);
+      start = i;
+    }
+  }
+  if (countFragments_) {
+    gl_.EndQuery(GL_SAMPLES_PASSED);
+    GLuint64 samples = 0;
+    gl_.GetQueryObjectui64v(fragmentQuery_.id(), GL_QUERY_RESULT, &samples);
+    lastFragments_ = samples;
+  }
+  gl_.BindVertexArray(0);
+  gl_.Viewport(0, 0, widthPixels, heightPixels);
+  checkGlError(gl_, "drawing splats");
+}
+
+void SplatRenderer::draw(const SplatList& splats, const std::vector<std::uint32_t>& order, int w, int h) {
+  upload(order.size(), [&](std::size_t i) -> const SplatInstance& { return splats.splats[order[i]]; }, w, h);
+}
+
+void SplatRenderer::drawInstances(std::span<const SplatInstance> instances, int w, int h) {
+  upload(instances.size(), [&](std::size_t i) -> const SplatInstance& { return instances[i]; }, w, h);
+}
+
+}  // namespace overcoat

@@ -1,0 +1,76 @@
+// The exported level set opens as an OpenVDB level set and holds the canvas surface.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+#include "cache/band_points.h"
+#include "cache/level_set_export.h"
+#include "cache/vdb_file.h"
+#include "cache_fixtures.h"
+#include "util/error.h"
+
+using namespace overcoat;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path tempDir() {
+  const fs::path d = fs::temp_directory_path() / ("overcoat_cache_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+}  // namespace
+
+TEST_CASE("export writes a level set grid whose values and signs match the field", "[cache][export]") {
+  const auto field = test::loadTestField("torus.obj");
+  FieldCache cache(*field, test::optionsAcross(*field, 128));
+  const double h = cache.voxelSize();
+  cache.fillBands(field->meshDistance().mesh().vertices);
+  const fs::path file = tempDir() / "torus.vdb";
+  const LevelSetExportReport report = writeLevelSetVdb(cache, file.string());
+  CHECK(report.activeVoxels > 1000);
+  CHECK(fs::exists(file));
+  CHECK(fs::file_size(file) == report.fileBytes);
+  for (const auto& entry : fs::directory_iterator(file.parent_path()))
+    CHECK(entry.path().string().find(".partial") == std::string::npos);  // no temp left behind
+
+  const std::vector<VdbGridSummary> grids = readVdbGridSummaries(file.string());
+  REQUIRE(grids.size() == 1);
+  CHECK(grids[0].name == "surface");
+  CHECK(grids[0].gridClass == "level set");
+  CHECK(grids[0].valueType == "float");
+  CHECK(grids[0].voxelSize == Approx(h));
+  CHECK(grids[0].background == Approx(3.0 * h));
+  CHECK(grids[0].activeVoxels == report.activeVoxels);
+
+  // In the band: the field, to float precision at voxel centres and trilinear in between.
+  const BandPoints band = sampleBandPoints(*field, 0.0, 2.0 * h, 500, 51);
+  const std::vector<double> v = sampleVdbGrid(file.string(), "surface", band.pointsWorld);
+  std::vector<FieldSample> cached;
+  cache.sampleBatch(band.pointsWorld, cached);
+  for (std::size_t i = 0; i < v.size(); ++i) CHECK(std::abs(v[i] - band.samples[i].value) <= 0.1 * h);
+  // Beyond the band: +-background with the right sign (the sign flood fill), inside the tube too.
+  const Vec3 c = field->bounds().center();
+  const std::vector<Vec3> probes = {c + Vec3(1.0, 0.0, 0.0) /* tube core */, c /* the hole */,
+                                    c + Vec3(3.0, 3.0, 3.0) /* far outside */};
+  const std::vector<double> s = sampleVdbGrid(file.string(), "surface", probes);
+  CHECK(s[0] == Approx(-3.0 * h));
+  CHECK(s[1] == Approx(3.0 * h));
+  CHECK(s[2] == Approx(3.0 * h));
+  fs::remove_all(file.parent_path());
+}
+
+TEST_CASE("export errors name the file and leave nothing behind", "[cache][export]") {
+  const auto field = test::loadTestField("sphere.obj");
+  FieldCache cache(*field, test::optionsAcross(*field, 64));
+  cache.fillBands(field->meshDistance().mesh().vertices);
+  CHECK_THROWS_AS(writeLevelSetVdb(cache, "/nonexistent-dir/x.vdb"), IoError);
+  CHECK_THROWS_WITH(writeLevelSetVdb(cache, "/nonexistent-dir/x.vdb"), Catch::Contains("/nonexistent-dir/x.vdb"));
+  CHECK_THROWS_AS(readVdbGridSummaries("/nonexistent-dir/x.vdb"), IoError);
+  const fs::path dir = tempDir();
+  const fs::path file = dir / "s.vdb";
+  writeLevelSetVdb(cache, file.string());
+  CHECK_THROWS_AS(sampleVdbGrid(file.string(), "density", {Vec3::Zero()}), FormatError);
+  fs::remove_all(dir);
+}

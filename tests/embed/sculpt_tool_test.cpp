@@ -1,0 +1,38 @@
+#include <catch2/catch.hpp>
+
+#include "embed/sculpt_tool.h"
+#include "embed/stroke_embedder.h"
+#include "embed_fixtures.h"
+#include "field/sphere_trace.h"
+#include "util/error.h"
+
+using namespace overcoat;
+
+TEST_CASE("sculpting raises the surface by about the chosen height", "[embed][sculpt]") {
+  const Camera camera = test::frontCamera();
+  for (const double height : {0.05, 0.12, -0.06}) {
+    ProxyField field(test::loadTestMesh("sphere.obj"));
+    const ScreenStroke stroke = test::lineStroke(Vec2(270.0, 240.0), Vec2(370.0, 240.0), 12);
+    const StrokeEmbedding e = StrokeEmbedder(field).embed(camera, stroke, ToolSettings{});
+    REQUIRE(e.pieces.size() == 1);
+    const std::vector<Vec3> centerline = e.pieces[0].pointsWorld;
+    const SculptStroke sculpt = makeSculptStroke(field, centerline, height, 0.3);
+    CHECK((sculpt.amplitude > 0.0) == (height > 0.0));
+    field.addSculpt(sculpt);
+    // Along the normal through the middle of the centerline, the zero level moved by ~height.
+    const Vec3 p = centerline[centerline.size() / 2];
+    const Vec3 n = p.normalized();
+    const SphereTraceResult hit = sphereTrace(field, p + 0.5 * n, -n, 0.0);
+    REQUIRE(hit.hit());
+    const double raised = 0.5 - hit.t;
+    INFO("height " << height << ": surface moved " << raised);
+    CHECK(raised == Approx(height).epsilon(0.1).margin(0.003));
+    // Far from the stroke the sphere is untouched.
+    CHECK(std::abs(field.sample(Vec3(0.0, 0.0, -1.0)).value) < 1e-2);
+  }
+  ProxyField field(test::loadTestMesh("sphere.obj"));
+  CHECK_THROWS_AS(makeSculptStroke(field, {}, 0.1, 0.3), ArgumentError);
+  CHECK_THROWS_AS(makeSculptStroke(field, {Vec3::UnitZ()}, 0.1, 0.0), ArgumentError);
+  CHECK_THROWS_AS(makeSculptStroke(field, {Vec3::UnitZ()}, std::nan(""), 0.3), ArgumentError);
+  CHECK_THROWS_AS(makeSculptStroke(field, {Vec3::UnitZ()}, 0.3, 0.3), ArgumentError);
+}

@@ -1,0 +1,118 @@
+#include <catch2/catch.hpp>
+
+#include "paint/painting.h"
+#include "paint/script_replay.h"
+#include "script_files.h"
+#include "util/error.h"
+
+using namespace overcoat;
+
+namespace {
+
+InputScript scriptIn(const test::TempFolder& folder, const nlohmann::json& json) {
+  const std::string path = folder.file("script.json");
+  test::writeJson(path, json);
+  return loadInputScript(path);
+}
+
+}  // namespace
+
+TEST_CASE("replaying a script gives one painting stroke per piece, in paint order", "[paint][replay]") {
+  const test::TempFolder folder("replay");
+  const ReplayResult r = replayInputScript(scriptIn(folder, test::validScript()));
+  REQUIRE(r.painting.strokes.size() == 2);
+  REQUIRE(r.painting.sculpts.size() == 1);
+  CHECK(r.painting.strokes[0].action == 0);
+  CHECK(r.painting.strokes[1].action == 2);
+  CHECK(r.painting.strokes[0].seq < r.painting.strokes[1].seq);
+  const PaintingSculpt& sculpt = r.painting.sculpts[0];
+  CHECK(sculpt.amplitude > 0.0);
+  CHECK(sculpt.radius == 0.2);
+  // Every stroke's arrays line up, rays are unit, widths follow pressure and depth.
+  const Camera& camera = r.painting.input.cameras[0].camera;
+  for (const PaintingStroke& s : r.painting.strokes) {
+    REQUIRE(s.rays.size() == s.pointsWorld.size());
+    REQUIRE(s.widthWorld.size() == s.pointsWorld.size());
+    for (std::size_t i = 0; i < s.pointsWorld.size(); ++i) {
+      CHECK(s.rays[i].norm() == Approx(1.0));
+      CHECK((camera.project(s.pointsWorld[i]) - s.sPixels[i]).norm() < 1e-6);
+      CHECK(s.widthWorld[i] == Approx(s.brush.widthPixels * s.pressure[i] * camera.worldPerPixel(s.pointsWorld[i])));
+    }
+  }
+  REQUIRE(r.report.strokes.size() == 3);
+  CHECK(r.report.strokes[1].kind == "sculpt");
+}
+
+TEST_CASE("replay is reproducible and a painting reads back as written", "[paint][painting]") {
+  const test::TempFolder folder("roundtrip");
+  const InputScript script = scriptIn(folder, test::validScript());
+  const ReplayResult a = replayInputScript(script);
+  const ReplayResult b = replayInputScript(script);
+  REQUIRE(a.painting.strokes.size() == b.painting.strokes.size());
+  for (std::size_t i = 0; i < a.painting.strokes.size(); ++i)
+    CHECK(a.painting.strokes[i].pointsWorld == b.painting.strokes[i].pointsWorld);
+
+  const std::string path = folder.file("painting.json");
+  savePainting(a.painting, path);
+  const Painting back = loadPainting(path);
+  CHECK(back.embedding == "exact");
+  REQUIRE(back.strokes.size() == a.painting.strokes.size());
+  REQUIRE(back.sculpts.size() == 1);
+  CHECK(back.sculpts[0].amplitude == a.painting.sculpts[0].amplitude);
+  for (std::size_t i = 0; i < back.strokes.size(); ++i) {
+    CHECK(back.strokes[i].pointsWorld == a.painting.strokes[i].pointsWorld);
+    CHECK(back.strokes[i].brush.color == a.painting.strokes[i].brush.color);
+    CHECK(back.strokes[i].tool.tool == a.painting.strokes[i].tool.tool);
+  }
+  // Replaying the painting's own input reproduces its strokes.
+  const ReplayResult again = replayInputScript(back.input);
+  REQUIRE(again.painting.strokes.size() == a.painting.strokes.size());
+  for (std::size_t i = 0; i < again.painting.strokes.size(); ++i)
+    for (std::size_t k = 0; k < again.painting.strokes[i].pointsWorld.size(); ++k)
+      CHECK((again.painting.strokes[i].pointsWorld[k] - a.painting.strokes[i].pointsWorld[k]).norm() < 1e-9);
+
+  // The loader validates like the script loader.
+  nlohmann::json j = paintingToJson(a.painting, folder.file(""));
+  j["strokes"][1]["rays"].erase(j["strokes"][1]["rays"].begin());
+  test::writeJson(path, j);
+  try {
+    loadPainting(path);
+    FAIL("a stroke with a missing ray was accepted");
+  } catch (const FormatError& e) {
+    CHECK(std::string(e.what()).find("strokes[1].rays") != std::string::npos);
+  }
+  j = paintingToJson(a.painting, folder.file(""));
+  j["strokes"][0]["proxy"] = "cube";
+  test::writeJson(path, j);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("strokes[0].proxy") && Catch::Contains("unknown proxy"));
+  j = paintingToJson(a.painting, folder.file(""));
+  j["version"] = 7;
+  test::writeJson(path, j);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("unsupported version 7"));
+}
+
+TEST_CASE("exact and cached replays agree", "[paint][replay][cache]") {
+  const test::TempFolder folder("cached");
+  const InputScript script = scriptIn(folder, test::validScript());
+  ReplayOptions cachedOptions;
+  cachedOptions.mode = FieldMode::Cached;
+  const ReplayResult exact = replayInputScript(script);
+  const ReplayResult cached = replayInputScript(script, cachedOptions);
+  CHECK(cached.painting.embedding == "cached");
+  REQUIRE(cached.painting.strokes.size() == exact.painting.strokes.size());
+  REQUIRE(cached.report.caches.size() == 1);
+  const double voxel = cached.report.caches[0].voxelSize;
+  for (const StrokeReport& s : cached.report.strokes) {
+    REQUIRE(s.maxErrorVoxels.has_value());
+    CHECK(s.polished == (*s.maxErrorVoxels > cached.report.caches[0].toleranceVoxels));
+  }
+  for (std::size_t i = 0; i < exact.painting.strokes.size(); ++i) {
+    const auto& a = exact.painting.strokes[i].pointsWorld;
+    const auto& b = cached.painting.strokes[i].pointsWorld;
+    REQUIRE(a.size() == b.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, (a[k] - b[k]).norm());
+    INFO("stroke " << i << ": exact vs cached differ by up to " << worst / voxel << " voxels");
+    CHECK(worst < 0.5 * voxel);
+  }
+}

@@ -1,0 +1,82 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "render/render_flags.h"
+#include "render/turntable.h"
+#include "render_fixtures.h"
+#include "util/error.h"
+
+using namespace overcoat;
+
+TEST_CASE("Flag text forms parse, and bad ones are clear errors", "[render][flags]") {
+  CHECK(parseImageSize("1280x720", "--size") == std::pair<int, int>(1280, 720));
+  CHECK(parseImageSize("16384X1", "--size") == std::pair<int, int>(16384, 1));
+  for (const char* bad : {"0x0", "0x10", "x10", "10x", "10", "10x10x10", "-5x5", "1.5x3", "abcxdef", "16385x100"}) {
+    INFO(bad);
+    CHECK_THROWS_AS(parseImageSize(bad, "--size"), ArgumentError);
+    CHECK_THROWS_WITH(parseImageSize(bad, "--size"), Catch::Contains("--size"));
+  }
+  CHECK_THROWS_WITH(parseImageSize("20000x20000", "--size"), Catch::Contains("too large"));
+
+  CHECK(parseBackground("0,0.5,1", "--background") == Vec4(0, 0.5, 1, 1));
+  CHECK(parseBackground("0,0,0,0", "--background") == Vec4(0, 0, 0, 0));
+  CHECK_THROWS_WITH(parseBackground("1,1", "--background"), Catch::Contains("R,G,B"));
+  CHECK_THROWS_WITH(parseBackground("2,0,0", "--background"), Catch::Contains("0..1"));
+  CHECK_THROWS(parseBackground("nan,0,0", "--background"));
+
+  const OrbitSpec o = parseOrbit("30,-10", "--orbit");
+  CHECK(o.azimuthDeg == 30.0);
+  CHECK(o.elevationDeg == -10.0);
+  CHECK_FALSE(o.distance.has_value());
+  CHECK(*parseOrbit("0,0,7.5", "--orbit").distance == 7.5);
+  CHECK_THROWS_WITH(parseOrbit("0,95", "--orbit"), Catch::Contains("[-90, 90]"));
+  CHECK_THROWS_WITH(parseOrbit("0,0,-1", "--orbit"), Catch::Contains("positive"));
+  CHECK_THROWS(parseOrbit("a,b", "--orbit"));
+
+  CHECK(parseFrameRange("0:10", 10, "--range") == std::pair<int, int>(0, 10));
+  CHECK(parseFrameRange("3:", 10, "--range") == std::pair<int, int>(3, 10));
+  CHECK(parseFrameRange(":4", 10, "--range") == std::pair<int, int>(0, 4));
+  CHECK_THROWS_WITH(parseFrameRange("5:5", 10, "--range"), Catch::Contains("less than"));
+  CHECK_THROWS_WITH(parseFrameRange("0:11", 10, "--range"), Catch::Contains("10 frames"));
+  CHECK_THROWS(parseFrameRange("-1:3", 10, "--range"));
+  CHECK_THROWS(parseFrameRange("1-3", 10, "--range"));
+}
+
+TEST_CASE("Orbit and turntable cameras circle the painting's centre", "[render][flags]") {
+  RenderScene scene;
+  RenderCamera base = test::testCamera(Vec3(3, 2, 4), 160, 120);
+  scene.cameras = {base};
+  RenderStroke s;
+  s.pointsWorld = {Vec3(-1, -1, -1), Vec3(1, 1, 1)};
+  scene.strokes = {s};
+
+  OrbitSpec spec;
+  spec.azimuthDeg = 90.0;
+  spec.elevationDeg = 0.0;
+  spec.distance = 6.0;
+  const RenderCamera side = orbitCamera(scene, base, spec);
+  CHECK((side.eye - Vec3(6, 0, 0)).norm() < 1e-9);  // azimuth 90: on +X
+  CHECK(side.target == Vec3::Zero());
+  spec.elevationDeg = 90.0;  // straight down: still a valid camera
+  CHECK_NOTHROW(orbitCamera(scene, base, spec).validate("top"));
+  spec.distance.reset();
+  spec.elevationDeg = 0.0;
+  const RenderCamera framed = orbitCamera(scene, base, spec);
+  // The bounding sphere (radius sqrt(3)) fits the vertical field of view.
+  const double half = std::asin(std::sqrt(3.0) / (framed.eye - framed.target).norm()) * 180.0 / M_PI;
+  CHECK(half < 0.5 * base.fovYDeg);
+
+  TurntableSpec turn;
+  turn.frames = 8;
+  const RenderCamera first = turntableCamera(scene, base, turn, 0);
+  // Frame 0 looks from the painting camera's direction.
+  CHECK((first.eye - first.target).normalized().dot(base.eye.normalized()) == Approx(1.0));
+  const RenderCamera quarter = turntableCamera(scene, base, turn, 2);
+  const Eigen::Vector2d a0 = orbitAnglesOf(first, Vec3::Zero()), a2 = orbitAnglesOf(quarter, Vec3::Zero());
+  CHECK(std::remainder(a2.x() - a0.x(), 360.0) == Approx(90.0));
+  CHECK(a2.y() == Approx(a0.y()));
+  CHECK_THROWS(turntableCamera(scene, base, turn, 8));
+  CHECK(turntableFrameName(0) == "frame_0000.png");
+  CHECK(turntableFrameName(123) == "frame_0123.png");
+  CHECK(turntableFrameName(12345) == "frame_12345.png");
+}

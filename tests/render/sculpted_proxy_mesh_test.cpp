@@ -1,0 +1,56 @@
+#include <catch2/catch.hpp>
+
+#include "render/sculpted_proxy_mesh.h"
+#include "test_meshes.h"
+
+using namespace overcoat;
+
+TEST_CASE("The sculpted preview lies on the sculpted zero level set, refined where stretched", "[render][preview]") {
+  const TriangleMesh sphere = test::loadTestMesh("sphere.obj");
+  ProxyField field(sphere);
+  // A bump of about 0.25 on the unit sphere, narrower than a few of its triangles.
+  const std::vector<Vec3> line = {Vec3(0, 0, 1), Vec3(0.25, 0.1, 0.96)};
+  SculptStroke bump{line, 0.35, 0.0};
+  bump.amplitude = field.amplitudeForHeight(line, 0.25);
+  field.addSculpt(bump);
+
+  SculptedPreviewStats stats;
+  const PreviewMesh preview = sculptedPreviewMesh(sphere, field, {}, &stats);
+  CHECK(stats.movedVertices > 10);
+  CHECK(stats.splitEdges > 0);
+  CHECK(preview.triangles.size() > sphere.triangles.size());
+  CHECK(preview.positionsWorld.size() == preview.normalsWorld.size());
+  CHECK(stats.maxResidual < 1e-4);
+  CHECK(stats.maxStretch < 2.0);
+
+  double highest = 0.0;
+  for (std::size_t i = 0; i < preview.positionsWorld.size(); ++i) {
+    const Vec3& p = preview.positionsWorld[i];
+    // Every vertex is on the sculpted surface f = 0 (the unsculpted ones were already).
+    CHECK(std::abs(field.sample(p).value) < 2e-3);
+    CHECK(preview.normalsWorld[i].norm() == Approx(1.0));
+    highest = std::max(highest, p.norm());
+  }
+  // The bump's top: along the first centerline point's normal, where the field is zero
+  // (below the 0.25 asked for, since the top is itself inside the kernel's fall-off).
+  double lo = 0.0, hi = 0.5;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (field.sample(Vec3(0, 0, 1.0 + mid)).value < 0.0 ? lo : hi) = mid;
+  }
+  INFO("bump top at height " << lo << ", highest preview vertex at " << highest - 1.0);
+  CHECK(lo > 0.1);
+  CHECK(highest == Approx(1.0 + lo).margin(0.02));
+  for (const auto& t : preview.triangles)
+    for (std::uint32_t v : t) REQUIRE(v < preview.positionsWorld.size());
+}
+
+TEST_CASE("Without sculpts the preview is the proxy itself", "[render][preview]") {
+  const TriangleMesh box = test::loadTestMesh("box.obj");
+  const ProxyField field(box);
+  SculptedPreviewStats stats;
+  const PreviewMesh preview = sculptedPreviewMesh(box, field, {}, &stats);
+  CHECK(preview.positionsWorld == box.vertices);
+  CHECK(preview.triangles == box.triangles);
+  CHECK(stats.movedVertices == 0);
+}
