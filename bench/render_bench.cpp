@@ -245,12 +245,7 @@ int main(int argc, char** argv) {
     full.xPixels = 0.5f * width;
     full.yPixels = 0.5f * height;
     full.radiusPixels = 0.5f * std::max(width, height);
-    // The fill runs the very program the splats ran (a frame with bristle splats needs the
-    // program that can draw them).
-    const bool bristle = std::any_of(splats.splats.begin(), splats.splats.end(), [](const SplatInstance& s) {
-      return s.brushLayer == static_cast<std::uint32_t>(BrushShape::Bristle);
-    });
-    full.brushLayer = static_cast<std::uint32_t>(bristle ? BrushShape::Bristle : BrushShape::RoundSoft);
+    full.brushLayer = static_cast<std::uint32_t>(BrushShape::RoundSoft);  // same program, so same cost per fragment
     for (int k = 0; k < 4; ++k) full.rgbaPremultiplied[k] = 600;  // faint, so the picture does not saturate
     const std::vector<SplatInstance> fills(static_cast<std::size_t>(quads), full);
 

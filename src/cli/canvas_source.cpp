@@ -4,17 +4,50 @@
 #include <cctype>
 #include <filesystem>
 
+#include "paint/painting.h"
 #include "util/error.h"
 
 namespace overcoat::cli {
+
+namespace {
+
+// A painting's proxy with its sculpt strokes: the canvas its strokes were embedded in.
+std::unique_ptr<CanvasSource> loadPaintingCanvas(const std::string& path, const std::string& proxyName) {
+  const Painting painting = loadPainting(path);
+  const auto& proxies = painting.input.proxies;
+  const ScriptProxy* chosen = nullptr;
+  if (proxyName.empty()) {
+    if (proxies.size() != 1) {
+      std::string names;
+      for (const ScriptProxy& p : proxies) names += (names.empty() ? "'" : ", '") + p.name + "'";
+      throw ArgumentError("--proxy", path + " holds " + std::to_string(proxies.size()) + " proxies (" + names +
+                                         "): name one with --proxy");
+    }
+    chosen = &proxies.front();
+  } else if (!(chosen = painting.input.findProxy(proxyName))) {
+    throw ArgumentError("--proxy", "no proxy named '" + proxyName + "' in " + path);
+  }
+  auto source = std::make_unique<CanvasSource>();
+  Proxy& proxy = source->scene.addProxy(chosen->name, chosen->path, chosen->worldFromMesh);
+  for (const PaintingSculpt& sculpt : painting.sculpts) {
+    if (sculpt.proxy != chosen->name) continue;
+    SculptStroke stroke;
+    stroke.pointsWorld = sculpt.pointsWorld;
+    stroke.radius = sculpt.radius;
+    stroke.amplitude = sculpt.amplitude;
+    proxy.field->addSculpt(std::move(stroke));
+  }
+  source->proxy = &proxy;
+  return source;
+}
+
+}  // namespace
 
 std::unique_ptr<CanvasSource> loadCanvasSource(const std::string& path, const std::string& proxyName) {
   const std::filesystem::path p(path);
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".json")
-    throw FormatError(path, "", "paintings are not supported by this command yet; pass a proxy mesh file "
-                                "(OBJ, PLY, STL, glTF/GLB, OFF, FBX)");
+  if (ext == ".json") return loadPaintingCanvas(path, proxyName);
   auto source = std::make_unique<CanvasSource>();
   const std::string stem = p.stem().string().empty() ? "proxy" : p.stem().string();
   const Proxy& proxy = source->scene.addProxy(stem, path);

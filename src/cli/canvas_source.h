@@ -1,7 +1,7 @@
 #pragma once
 // The canvas a command works on, from its MESH_OR_PAINTING argument: the one place that
-// turns that argument into a proxy's exact field. A mesh file today; a painting loader
-// plugs in here when paintings exist (issue 5).
+// turns that argument into a proxy's exact field: a mesh file, or a painting's proxy with
+// its sculpt strokes.
 
 #include <memory>
 #include <string>
@@ -16,9 +16,10 @@ struct CanvasSource {
 };
 
 // Loads `path` and picks the proxy named `proxyName` (empty: the only one). A mesh file
-// becomes a one-proxy scene whose proxy is named after the file's stem. Throws the mesh
-// loader's IoError/FormatError, FormatError for a painting (.json: not supported yet), and
-// ArgumentError for a proxy name the source does not hold.
+// becomes a one-proxy scene whose proxy is named after the file's stem; a painting (.json)
+// gives the chosen proxy with the painting's sculpt strokes on it. Throws the loaders'
+// IoError/FormatError, and ArgumentError for a proxy name the source does not hold (or
+// none given for a painting of several proxies).
 std::unique_ptr<CanvasSource> loadCanvasSource(const std::string& path, const std::string& proxyName);
 
 }  // namespace overcoat::cli

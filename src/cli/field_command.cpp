@@ -1,5 +1,5 @@
-// `overcoat field MESH --points FILE [--json] [--cached]`: field value and gradient at points,
-// exact or (--cached) from the sparse cache.
+// `overcoat field MESH_OR_PAINTING [--proxy NAME] --points FILE [--json] [--cached]`: field
+// value and gradient at points, sculpt strokes included, exact or (--cached) from the cache.
 
 #include <cstdio>
 #include <iostream>
@@ -8,28 +8,30 @@
 #include "cache/field_cache.h"
 #include "cli/cli_command.h"
 #include "cli/points_file.h"
-#include "field/canvas_scene.h"
+#include "cli/canvas_source.h"
 
 namespace overcoat::cli {
 
 CommandRegistration registerFieldCommand(CLI::App& parent) {
   struct Options {
     std::string source;
+    std::string proxy;
     std::string points;
     bool json = false;
     bool cached = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand("field", "Sample the exact canvas field (value and gradient) at points");
-  app->add_option("MESH", opt->source, "Proxy mesh file")->required();
+  app->add_option("MESH_OR_PAINTING", opt->source, "Proxy mesh file, or a painting (.json)")->required();
+  app->add_option("--proxy", opt->proxy, "The painting's proxy to sample (needed when it has several)");
   app->add_option("--points", opt->points, "Text file with one 'x y z' per line (world units)")->required();
   app->add_flag("--json", opt->json, R"(Print {"samples":[{"p":[x,y,z],"value":v,"gradient":[gx,gy,gz]},...]})");
   app->add_flag("--cached", opt->cached,
                 "Answer from the sparse cache (default voxel and band around level 0; the exact field beyond it)");
   return {app, [opt]() {
             const std::vector<Vec3> points = readPointsFile(opt->points);
-            CanvasScene scene;
-            const Proxy& proxy = scene.addProxy("proxy", opt->source);
+            const std::unique_ptr<CanvasSource> source = loadCanvasSource(opt->source, opt->proxy);
+            const Proxy& proxy = *source->proxy;
             std::vector<FieldSample> samples;
             if (opt->cached)
               FieldCache(*proxy.field).sampleBatch(points, samples);

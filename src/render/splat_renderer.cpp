@@ -3,7 +3,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -104,11 +103,6 @@ SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& 
       instances_(gl),
       brushes_(gl),
       fragmentQuery_(gl) {
-  if (masks_ == BrushMaskSource::Analytic) {
-    std::vector<std::string> defines = maskDefines(masks_);
-    defines.push_back("OVERCOAT_NO_BRISTLE");
-    noBristlePrograms_ = std::make_unique<Programs>(gl, defines);
-  }
   gl.BindBuffer(GL_ARRAY_BUFFER, instances_.id());
   gl.BindVertexArray(quadVertexArray_.id());
   bindSplatAttributes(gl, 1);
@@ -164,18 +158,14 @@ void SplatRenderer::upload(std::size_t count, At&& at, int widthPixels, int heig
   if (!mapped) throw GlError("splat renderer", "cannot map the instance buffer (" + std::to_string(count) + " splats)");
   SplatInstance* out = static_cast<SplatInstance*>(mapped);
   isQuad_.assign(points ? count : 0, 0);
-  std::atomic<bool> anyBristle{false};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1 << 13), [&](const auto& r) {
-    bool bristle = false;
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const SplatInstance& s = at(i);
       out[i] = s;
       if (points) isQuad_[i] = pointHalfSize(s) > pointLimit;
-      bristle = bristle || s.brushLayer == static_cast<std::uint32_t>(BrushShape::Bristle);
     }
-    if (bristle) anyBristle = true;
   });
-  const Programs& programs = noBristlePrograms_ && !anyBristle ? *noBristlePrograms_ : programs_;
+  const Programs& programs = programs_;
   if (!gl_.UnmapBuffer(GL_ARRAY_BUFFER)) throw GlError("splat renderer", "the instance buffer was lost while mapped");
 
   const float w = static_cast<float>(widthPixels), h = static_cast<float>(heightPixels);

@@ -86,9 +86,6 @@ class SplatRenderer {
   SplatPrimitive primitive_;
   BrushMaskSource masks_;
   Programs programs_;
-  // Analytic masks only: the same programs without the bristle brush's sines, used for
-  // frames that have no bristle splat.
-  std::unique_ptr<Programs> noBristlePrograms_;
   GlVertexArray quadVertexArray_, pointVertexArray_;
   GlBuffer instances_;
   GlTexture brushes_;

@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -63,4 +65,33 @@ TEST_CASE("overcoat --help describes every command", "[cli]") {
   const auto sub = runCommand(cli() + " field --help");
   CHECK(sub.exitCode == 0);
   CHECK(sub.out.find("--points") != std::string::npos);
+}
+
+TEST_CASE("overcoat field and compare read a painting's proxy with its sculpt strokes", "[cli]") {
+  const auto dir = std::filesystem::temp_directory_path() / ("overcoat_cli_painting_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string painting = (dir / "sphere_tools.json").string();
+  REQUIRE(runCommand(cli() + " paint " + test::dataPath("scripts/sphere_tools.json") + " -o " + painting).exitCode == 0);
+  const auto doc = nlohmann::json::parse(test::slurp(painting));
+  REQUIRE(!doc["sculpts"].empty());
+  // Sample at the sculpt's own centerline: the painting's field there is lower than the
+  // bare mesh's by about the sculpt amplitude.
+  const auto& c = doc["sculpts"][0]["points"][0];
+  const std::string points = (dir / "points.txt").string();
+  std::ofstream(points) << c[0].get<double>() << " " << c[1].get<double>() << " " << c[2].get<double>() << "\n9 0 0\n";
+  const auto sculpted = runCommand(cli() + " field " + painting + " --proxy ball --points " + points + " --json");
+  REQUIRE(sculpted.exitCode == 0);
+  const auto bare = runCommand(cli() + " field " + test::dataPath("meshes/sphere.obj") + " --points " + points + " --json");
+  REQUIRE(bare.exitCode == 0);
+  const auto s = nlohmann::json::parse(sculpted.out)["samples"], b = nlohmann::json::parse(bare.out)["samples"];
+  const double amplitude = doc["sculpts"][0]["amplitude"].get<double>();
+  CHECK(s[0]["value"].get<double>() == Approx(b[0]["value"].get<double>() - amplitude).margin(1e-6));
+  CHECK(s[1]["value"].get<double>() == Approx(b[1]["value"].get<double>()).margin(1e-12));  // far away: untouched
+
+  const auto wrong = runCommand(cli() + " field " + painting + " --proxy nosuch --points " + points);
+  CHECK(wrong.exitCode != 0);
+  CHECK(wrong.err.find("no proxy named 'nosuch'") != std::string::npos);
+  const auto compare = runCommand(cli() + " compare " + painting + " --proxy ball --samples 2000 --json");
+  CHECK(compare.exitCode == 0);
+  std::filesystem::remove_all(dir);
 }
