@@ -46,12 +46,7 @@ std::string GlContext::describe() const {
   return str(GL_RENDERER) + ", OpenGL " + str(GL_VERSION) + " via " + backendName();
 }
 
-bool GlContext::isSoftwareRenderer() const {
-  const GLubyte* s = gl_.GetString(GL_RENDERER);
-  if (!s) return true;
-  const char* r = reinterpret_cast<const char*>(s);
-  return std::strstr(r, "llvmpipe") || std::strstr(r, "softpipe") || std::strstr(r, "swrast");
-}
+bool GlContext::isSoftwareRenderer() const { return overcoat::isSoftwareRenderer(gl_); }
 
 std::unique_ptr<GlContext> createHeadlessContext(GlBackend backend) {
   if (backend == GlBackend::Auto) {

@@ -1,6 +1,7 @@
 #include "render/gl_functions.h"
 
 #include <cstdio>
+#include <cstring>
 
 #include "render/gl_error.h"
 
@@ -16,6 +17,13 @@ GlFunctions loadGlFunctions(const GlProcLoader& load) {
   OVERCOAT_GL_FUNCTIONS(OVERCOAT_GL_LOAD)
 #undef OVERCOAT_GL_LOAD
   return gl;
+}
+
+bool isSoftwareRenderer(const GlFunctions& gl) {
+  const GLubyte* s = gl.GetString(GL_RENDERER);
+  if (!s) return true;
+  const char* r = reinterpret_cast<const char*>(s);
+  return std::strstr(r, "llvmpipe") || std::strstr(r, "softpipe") || std::strstr(r, "swrast");
 }
 
 void checkGlError(const GlFunctions& gl, const std::string& where) {

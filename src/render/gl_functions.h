@@ -114,6 +114,9 @@ struct GlFunctions {
 // Throws GlError naming the first entry point the context does not provide.
 GlFunctions loadGlFunctions(const GlProcLoader& load);
 
+// True for Mesa's software rasterisers (llvmpipe, softpipe, swrast), from GL_RENDERER.
+bool isSoftwareRenderer(const GlFunctions& gl);
+
 // Throws GlError ("where: GL error 0x0502 ...") if the context has recorded an error.
 void checkGlError(const GlFunctions& gl, const std::string& where);
 

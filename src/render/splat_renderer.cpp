@@ -29,13 +29,6 @@ const char* brushMaskSourceName(BrushMaskSource source) {
 
 namespace {
 
-bool softwareRenderer(const GlFunctions& gl) {
-  const GLubyte* s = gl.GetString(GL_RENDERER);
-  if (!s) return true;
-  const char* r = reinterpret_cast<const char*>(s);
-  return std::strstr(r, "llvmpipe") || std::strstr(r, "softpipe") || std::strstr(r, "swrast");
-}
-
 // The per-splat attributes of SplatInstance (32-byte stride); divisor 1 for instanced quads,
 // 0 for points (one vertex per splat).
 void bindSplatAttributes(const GlFunctions& gl, GLuint divisor) {
@@ -92,10 +85,10 @@ SplatRenderer::Programs::Programs(const GlFunctions& gl, const std::vector<std::
 SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& options)
     : gl_(gl),
       primitive_(options.primitive != SplatPrimitive::Auto ? options.primitive
-                 : softwareRenderer(gl)                    ? SplatPrimitive::PointSprites
+                 : isSoftwareRenderer(gl)                    ? SplatPrimitive::PointSprites
                                                            : SplatPrimitive::InstancedQuads),
       masks_(options.masks != BrushMaskSource::Auto ? options.masks
-             : softwareRenderer(gl)                 ? BrushMaskSource::Analytic
+             : isSoftwareRenderer(gl)                 ? BrushMaskSource::Analytic
                                                     : BrushMaskSource::Textured),
       programs_(gl, maskDefines(masks_)),
       quadVertexArray_(gl),

@@ -3,6 +3,8 @@
 // unprojecting known pixels onto known surfaces from a known camera, exactly as the
 // embedder places them (every point on its painting ray, width = pixels at that depth).
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
