@@ -88,12 +88,12 @@ TEST_CASE("overcoat compare and export-field reject bad flags and sources with a
       {"compare " + s + " --proxy nosuch", "nosuch"},
       {"compare " + s + " --voxel abc", "voxel"},
       {"compare /nonexistent/mesh.obj", "/nonexistent/mesh.obj"},
-      {"compare painting.json", "not supported"},
+      {"compare /nonexistent/painting.json", "/nonexistent/painting.json"},
       {"export-field " + s + " -o out.txt", ".vdb"},
       {"export-field " + s + " -o /nonexistent-dir/out.vdb", "/nonexistent-dir/out.vdb"},
       {"export-field " + s + " -o x.vdb --band 0", "--band"},
       {"export-field " + s + " -o x.vdb --voxel -0.1", "--voxel"},
-      {"export-field painting.json -o x.vdb", "not supported"},
+      {"export-field /nonexistent/painting.json -o x.vdb", "/nonexistent/painting.json"},
       {"export-field " + s, "-o"},
   };
   for (const auto& [args, needle] : bad) {
