@@ -27,8 +27,9 @@ if(OVERCOAT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(OVERCOAT_SANITIZE)
-  add_compile_options(-fsanitize=${OVERCOAT_SANITIZE} -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=${OVERCOAT_SANITIZE})
+  # -fno-sanitize-recover: a UBSan finding fails the test instead of scrolling past.
+  add_compile_options(-fsanitize=${OVERCOAT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${OVERCOAT_SANITIZE} -fno-sanitize-recover=all)
 endif()
 
 # OpenVDB ships its find module inside libopenvdb-dev.

@@ -1,3 +1,4 @@
+# overcoat-bench: every benchmark case (issue 8) in one runner; docs/benchmarks.md.
 
 # CGAL is the exact-query peer, for the benchmarks only (header-only, with GMP/MPFR).
 find_package(CGAL REQUIRED)
@@ -5,19 +6,27 @@ add_library(overcoat_cgal_peer STATIC cgal_peer.cpp)
 target_link_libraries(overcoat_cgal_peer PUBLIC overcoat_mesh PRIVATE CGAL::CGAL)
 target_compile_options(overcoat_cgal_peer PRIVATE -Wno-pedantic)
 
-add_executable(field_bench field_bench.cpp)
-target_link_libraries(field_bench PRIVATE overcoat_field overcoat_cgal_peer TBB::tbb)
-target_compile_definitions(field_bench PRIVATE OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_executable(overcoat-bench
+  overcoat_bench.cpp
+  machine_info.cpp
+  field_cases.cpp
+  cache_cases.cpp
+  embed_cases.cpp
+  render_cases.cpp
+  quality_cases.cpp
+  naive_surface_placement.cpp)
+target_link_libraries(overcoat-bench PRIVATE
+  overcoat_field overcoat_cache overcoat_embed overcoat_paint overcoat_render overcoat_cgal_peer
+  TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(overcoat-bench PRIVATE OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
-# Stroke embedding (issue 4).
-add_executable(embed_bench embed_bench.cpp)
-target_link_libraries(embed_bench PRIVATE overcoat_embed)
-
-# The sparse cache against the exact field and OpenVDB's eager band (issue 3).
-add_executable(cache_bench cache_bench.cpp)
-target_link_libraries(cache_bench PRIVATE overcoat_cache TBB::tbb)
-target_compile_definitions(cache_bench PRIVATE OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-
-# The splat renderer on the paper's Table 1 splat counts, headless (issue 6).
-add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE overcoat_render nlohmann_json::nlohmann_json)
+# CI smoke test: --quick, then the JSON must hold every case with finite values. No timing
+# is asserted.
+if(OVERCOAT_BUILD_TESTS)
+  add_test(NAME bench.quick_smoke
+    COMMAND ${CMAKE_COMMAND}
+      -DBENCH=$<TARGET_FILE:overcoat-bench>
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench_quick.json
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_json.cmake)
+  set_tests_properties(bench.quick_smoke PROPERTIES LABELS bench TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs the main job on the bundled demo paintings, writing into out/
 # (the README's first command): each demo input script is replayed into a painting with
-# its embedding report and stats, then rendered as a still and a turntable.
+# its embedding report, stats and OBJ curves, then rendered as a still and a turntable.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -16,6 +16,8 @@ for demo in tree creature head; do
   input=data/demos/$demo/input.json
   painting=$OUT/$demo.json
   "$CLI" paint "$input" -o "$painting" --report "$OUT/$demo.report.json"
+  "$CLI" stats "$painting" --json > "$OUT/$demo.stats.json"
+  "$CLI" export "$painting" --format obj -o "$OUT/$demo.curves.obj"
   # Stills and turntables need the renderer; report clearly if it fails rather than
   # hiding the paintings already written.
   if "$CLI" render "$painting" -o "$OUT/$demo.png"; then

@@ -9,9 +9,10 @@ PACKAGES=(
   libembree-dev libassimp-dev libeigen3-dev liblbfgspp-dev
   nlohmann-json3-dev libcli11-dev libstb-dev
   catch2
-  libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev libegl-dev
+  libglfw3-dev libxi-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev libegl-dev
   xvfb xauth
-  libcgal-dev libgmp-dev libmpfr-dev gnuplot-nox
+  libcgal-dev libgmp-dev libmpfr-dev gnuplot-nox jq
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -17,4 +17,5 @@ add_subdirectory(paint)
 if(NOT OVERCOAT_FUZZ)  # the fuzz build needs no GL
   add_subdirectory(render)
   add_subdirectory(cli)
+  add_subdirectory(app)  # the painting app (issue 7)
 endif()

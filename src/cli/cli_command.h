@@ -24,5 +24,13 @@ CommandRegistration registerExportFieldCommand(CLI::App& parent);
 CommandRegistration registerRenderCommand(CLI::App& parent);
 CommandRegistration registerTurntableCommand(CLI::App& parent);
 CommandRegistration registerPaintCommand(CLI::App& parent);
+CommandRegistration registerReembedCommand(CLI::App& parent);
+CommandRegistration registerExportCommand(CLI::App& parent);
+CommandRegistration registerStatsCommand(CLI::App& parent);
+
+// --quiet: no progress bar (there is none anyway when stderr is not a terminal).
+inline void addQuietFlag(CLI::App& app, bool& quiet) {
+  app.add_flag("-q,--quiet", quiet, "No progress bar (none is shown when stderr is not a terminal either)");
+}
 
 }  // namespace overcoat::cli

@@ -30,6 +30,7 @@ struct Options {
   long long samples = 10000;
   std::uint64_t seed = 1;
   bool json = false;
+  bool quiet = false;
 };
 
 constexpr double kMaxVoxelsAcross = 4096.0;  // keeps the eager comparison and exports within memory
@@ -224,6 +225,7 @@ CommandRegistration registerCompareCommand(CLI::App& parent) {
   app->add_option("--samples", opt->samples, "Number of random points in the band (default 10000)");
   app->add_option("--seed", opt->seed, "Random seed (default 1)");
   app->add_flag("--json", opt->json, "Print one JSON object");
+  addQuietFlag(*app, opt->quiet);
   return {app, [opt, voxel]() { return run(*opt, voxel->count() > 0); }};
 }
 

@@ -26,6 +26,7 @@ struct Options {
   std::string proxy;
   double voxel = 0.0;  // world units; 0: the cache's default
   double band = 3.0;   // voxels
+  bool quiet = false;
 };
 
 constexpr double kMaxVoxelsAcross = 4096.0;  // keeps the eager comparison and exports within memory
@@ -83,11 +84,12 @@ int run(const Options& o, bool voxelGiven) {
 CommandRegistration registerExportFieldCommand(CLI::App& parent) {
   auto opt = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand("export-field", "Write the canvas surface as an OpenVDB level set (.vdb)");
-  app->add_option("MESH_OR_PAINTING", opt->source, "Proxy mesh file (paintings: not yet)")->required();
+  app->add_option("MESH_OR_PAINTING", opt->source, "Proxy mesh file, or a painting (.json)")->required();
   app->add_option("-o,--output", opt->output, "Output .vdb file (written atomically)")->required();
   app->add_option("--proxy", opt->proxy, "Proxy to export (default: the only one)");
   app->add_option("--band", opt->band, "Narrow band half-width, voxels (default 3)");
   CLI::Option* voxel = app->add_option("--voxel", opt->voxel, "Voxel size, world units (default: bbox diagonal / 256)");
+  addQuietFlag(*app, opt->quiet);
   return {app, [opt, voxel]() { return run(*opt, voxel->count() > 0); }};
 }
 

@@ -19,6 +19,7 @@ CommandRegistration registerFieldCommand(CLI::App& parent) {
     std::string points;
     bool json = false;
     bool cached = false;
+    bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand("field", "Sample the exact canvas field (value and gradient) at points");
@@ -26,6 +27,7 @@ CommandRegistration registerFieldCommand(CLI::App& parent) {
   app->add_option("--proxy", opt->proxy, "The painting's proxy to sample (needed when it has several)");
   app->add_option("--points", opt->points, "Text file with one 'x y z' per line (world units)")->required();
   app->add_flag("--json", opt->json, R"(Print {"samples":[{"p":[x,y,z],"value":v,"gradient":[gx,gy,gz]},...]})");
+  addQuietFlag(*app, opt->quiet);
   app->add_flag("--cached", opt->cached,
                 "Answer from the sparse cache (default voxel and band around level 0; the exact field beyond it)");
   return {app, [opt]() {

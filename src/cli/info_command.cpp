@@ -51,11 +51,13 @@ CommandRegistration registerInfoCommand(CLI::App& parent) {
   struct Options {
     std::string mesh;
     bool json = false;
+    bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand("info", "Print the validation report of a proxy mesh (any format assimp reads)");
   app->add_option("MESH", opt->mesh, "Mesh file: OBJ, FBX, PLY, STL, glTF/GLB, OFF, ...")->required();
   app->add_flag("--json", opt->json, "Print one JSON object instead of text");
+  addQuietFlag(*app, opt->quiet);
   return {app, [opt]() {
             TriangleMesh mesh = importMesh(opt->mesh);
             const MeshReport report = prepareProxyMesh(mesh);

@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
       cli::registerRenderCommand(app),
       cli::registerTurntableCommand(app),
       cli::registerPaintCommand(app),
+      cli::registerReembedCommand(app),
+      cli::registerExportCommand(app),
+      cli::registerStatsCommand(app),
   };
 
   try {

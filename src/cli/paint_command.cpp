@@ -1,6 +1,7 @@
-// `overcoat paint INPUT.json -o PAINTING.json [--exact | --cached] [--report REPORT.json]`:
-// replays an input script and writes the painting (and the report). Nothing is written
-// unless the whole replay succeeded; both files are written atomically.
+// `overcoat paint INPUT.json -o PAINTING.json [--exact | --cached] [--report REPORT.json]
+// [--quiet]`: replays an input script, or the input a painting was made from, and writes
+// the painting (and the report). Nothing is written unless the whole replay succeeded; both
+// files are written atomically.
 
 #include <filesystem>
 #include <iostream>
@@ -8,9 +9,32 @@
 
 #include "cli/cli_command.h"
 #include "paint/atomic_file.h"
+#include "paint/json_reader.h"
 #include "paint/script_replay.h"
+#include "util/error.h"
+#include "util/progress_bar.h"
 
 namespace overcoat::cli {
+namespace {
+
+// The script in `path`: an input script, or the input stored in a painting (whose proxy
+// files must then exist, as a script's must).
+InputScript loadScriptOrPaintingInput(const std::string& path) {
+  const nlohmann::json json = readJsonFile(path);
+  if (!json.is_object() || !json.contains("format") || json["format"] != "overcoat-painting")
+    return loadInputScript(path);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  Painting painting = parsePainting(json, path, folder.empty() ? "." : folder);
+  for (std::size_t i = 0; i < painting.input.proxies.size(); ++i) {
+    const ScriptProxy& p = painting.input.proxies[i];
+    if (p.missing)
+      throw IoError(path, "input.proxies[" + std::to_string(i) + "].file",
+                    "mesh file '" + p.file + "' not found (looked for " + p.path + ")");
+  }
+  return painting.input;
+}
+
+}  // namespace
 
 CommandRegistration registerPaintCommand(CLI::App& parent) {
   struct Options {
@@ -19,11 +43,14 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
     std::string report;
     bool exact = false;
     bool cached = false;
+    bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand("paint", "Replay an input script (overcoat-input v1) into a painting");
-  app->add_option("INPUT", opt->input, "Input script (JSON, format overcoat-input, version 1)")->required();
-  app->add_option("-o,--output", opt->output, "Painting to write (JSON, format overcoat-painting, version 1)")
+  app->add_option("INPUT", opt->input,
+                  "Input script (JSON, format overcoat-input, version 1), or a painting whose input to replay")
+      ->required();
+  app->add_option("-o,--output", opt->output, "Painting to write (JSON, format overcoat-painting, version 2)")
       ->required();
   CLI::Option* exact = app->add_flag("--exact", opt->exact, "Embed on the exact field (the default)");
   CLI::Option* cached =
@@ -31,11 +58,15 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
   exact->excludes(cached);
   app->add_option("--report", opt->report, "Per-stroke report to write (JSON): iterations, energies, fallbacks, "
                                            "splits, cache errors and polishes");
+  addQuietFlag(*app, opt->quiet);
   return {app, [opt]() {
-            const InputScript script = loadInputScript(opt->input);
+            const InputScript script = loadScriptOrPaintingInput(opt->input);
             ReplayOptions options;
             options.mode = opt->cached ? FieldMode::Cached : FieldMode::Exact;
-            const ReplayResult result = replayInputScript(script, options);
+            ProgressBar bar("painting", script.actions.size(), opt->quiet);
+            const ReplayResult result =
+                replayInputScript(script, options, [&](std::size_t done, std::size_t) { bar.update(done); });
+            bar.finish();
 
             // Both files are complete before either replaces anything.
             PendingFile painting(opt->output);

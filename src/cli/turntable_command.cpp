@@ -1,13 +1,13 @@
 // `overcoat turntable PAINTING.json -o DIR [--frames N] [--range A:B] [--size WxH]
-//  [--elevation DEG] [--video OUT.mp4]`: frames evenly around the painting, written as
-// DIR/frame_0000.png ... (the index of the frame in the full turn, whatever slice is
-// rendered, so a farm can split the range across machines).
+//  [--elevation DEG] [--video OUT.mp4] [-q|--quiet] ...`: frames evenly around the painting,
+// written as DIR/frame_0000.png ... (the index of the frame in the full turn, whatever slice
+// is rendered, so a farm can split the range across machines), with the progress bar of
+// util/progress_bar.h on a terminal stderr.
 
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +22,7 @@
 #include "render/render_scene.h"
 #include "render/turntable.h"
 #include "util/error.h"
+#include "util/progress_bar.h"
 
 extern char** environ;
 
@@ -42,18 +43,6 @@ std::string findOnPath(const std::string& program) {
     start = end + 1;
   }
   return {};
-}
-
-// A one-line progress bar on stderr: "[#####.....]  12/72 frames, 3.4 s left".
-void drawProgress(int done, int total, double elapsedSeconds) {
-  constexpr int kWidth = 30;
-  const int filled = total > 0 ? done * kWidth / total : kWidth;
-  std::string bar(static_cast<std::size_t>(filled), '#');
-  bar.resize(kWidth, '.');
-  const double left = done > 0 ? elapsedSeconds * (total - done) / done : 0.0;
-  std::fprintf(stderr, "\r[%s] %d/%d frames, %.1f s left ", bar.c_str(), done, total, left);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
 }
 
 // Encodes DIR/frame_%04d.png (all `frames`) into `video` with ffmpeg (H.264, yuv420p),
@@ -94,9 +83,10 @@ void encodeVideo(const std::string& ffmpeg, const std::filesystem::path& dir, in
 
 CommandRegistration registerTurntableCommand(CLI::App& parent) {
   struct Options {
-    std::string painting, output, size, range, elevation, camera, background, depthOffset, video;
+    std::string painting, output, range, elevation, video;
+    RenderFlagText flags;
     int frames = 72, fps = 30;
-    bool showProxies = false, showCenterlines = false, quiet = false;
+    bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand("turntable", "Render frames around a painting (and optionally a video)");
@@ -104,13 +94,14 @@ CommandRegistration registerTurntableCommand(CLI::App& parent) {
   app->add_option("-o,--output", opt->output, "Folder for frame_0000.png ... (created if missing)")->required();
   app->add_option("--frames", opt->frames, "Frames in the full turn (default 72)");
   app->add_option("--range", opt->range, "A:B renders frames A to B-1 only (names stay frame_<index>.png)");
-  app->add_option("--size", opt->size, "Image size WIDTHxHEIGHT in pixels (default: the camera's own)");
+  app->add_option("--size", opt->flags.size, "Image size WIDTHxHEIGHT in pixels (default: the camera's own)");
   app->add_option("--elevation", opt->elevation, "Elevation in degrees, -90..90 (default: the painting camera's)");
-  app->add_option("--camera", opt->camera, "Painting camera the turn starts from (default: the first)");
-  app->add_option("--background", opt->background, "Background R,G,B[,A] in 0..1 (default 1,1,1,1)");
-  app->add_flag("--show-proxies", opt->showProxies, "Draw the (sculpted) proxies translucent over the painting");
-  app->add_flag("--show-centerlines", opt->showCenterlines, "Draw stroke centerlines over the painting");
-  app->add_option("--depth-offset", opt->depthOffset, "C of eq. 10, world units per sequence number");
+  app->add_option("--camera", opt->flags.camera, "Painting camera the turn starts from (default: the first)");
+  app->add_option("--background", opt->flags.background, "Background R,G,B[,A] in 0..1 (default 1,1,1,1)");
+  app->add_flag("--show-proxies", opt->flags.showProxies, "Draw the (sculpted) visible proxies translucent over the painting");
+  app->add_flag("--show-centerlines", opt->flags.showCenterlines, "Draw stroke centerlines over the painting");
+  app->add_flag("--hide-strokes", opt->flags.hideStrokes, "Leave the strokes out (with --show-proxies/--show-centerlines)");
+  app->add_option("--depth-offset", opt->flags.depthOffset, "C of eq. 10, world units per sequence number");
   app->add_option("--video", opt->video, "Also encode the frames into this video with ffmpeg (needs every frame)");
   app->add_option("--fps", opt->fps, "Video frame rate (default 30)");
   app->add_flag("-q,--quiet", opt->quiet, "No progress bar, nothing printed on success");
@@ -121,8 +112,7 @@ CommandRegistration registerTurntableCommand(CLI::App& parent) {
             if (opt->fps < 1 || opt->fps > 240) throw ArgumentError("--fps", "must be 1 to 240");
             int first = 0, last = opt->frames;
             if (!opt->range.empty()) std::tie(first, last) = parseFrameRange(opt->range, opt->frames, "--range");
-            std::optional<std::pair<int, int>> size;
-            if (!opt->size.empty()) size = parseImageSize(opt->size, "--size");
+            const RenderFlags flags = parseRenderFlags(opt->flags);
             TurntableSpec spec;
             spec.frames = opt->frames;
             if (!opt->elevation.empty()) {
@@ -130,14 +120,6 @@ CommandRegistration registerTurntableCommand(CLI::App& parent) {
               if (*spec.elevationDeg < -90.0 || *spec.elevationDeg > 90.0)
                 throw ArgumentError("--elevation", "must be in [-90, 90] degrees");
             }
-            RenderOptions options;
-            if (!opt->background.empty()) options.background = parseBackground(opt->background, "--background");
-            if (!opt->depthOffset.empty()) {
-              options.depthOffset = parseNumber(opt->depthOffset, "--depth-offset");
-              if (*options.depthOffset < 0.0) throw ArgumentError("--depth-offset", "C must be >= 0");
-            }
-            options.showProxies = opt->showProxies;
-            options.showCenterlines = opt->showCenterlines;
             std::string ffmpeg;
             if (!opt->video.empty()) {
               ffmpeg = findOnPath("ffmpeg");
@@ -150,15 +132,7 @@ CommandRegistration registerTurntableCommand(CLI::App& parent) {
             }
 
             const RenderScene scene = loadRenderScene(opt->painting);
-            RenderCamera base;
-            if (!opt->camera.empty()) {
-              const RenderCamera* named = scene.findCamera(opt->camera);
-              if (!named) throw ArgumentError("--camera", "the painting has no camera named '" + opt->camera + "'");
-              base = *named;
-            } else if (!scene.cameras.empty()) {
-              base = scene.cameras.front();
-            }
-            if (size) base = base.withSize(size->first, size->second);
+            const Camera base = chooseCamera(scene, flags);
             // Check the elevation and the cameras before the first frame, not at frame 40.
             (void)turntableCamera(scene, base, spec, first);
 
@@ -169,16 +143,15 @@ CommandRegistration registerTurntableCommand(CLI::App& parent) {
 
             std::unique_ptr<GlContext> context = createHeadlessContext();
             PaintingRenderer renderer(*context, scene);
-            const bool progress = !opt->quiet && ::isatty(STDERR_FILENO);
-            const auto t0 = std::chrono::steady_clock::now();
-            const int total = last - first;
+            // On a terminal stderr only, and not with --quiet (progress_bar.h).
+            ProgressBar progress("rendering frames", static_cast<std::size_t>(last - first), opt->quiet);
+            progress.showTimeLeft();
             for (int frame = first; frame < last; ++frame) {
-              const RgbaImage image = renderer.render(turntableCamera(scene, base, spec, frame), options);
+              const RgbaImage image = renderer.render(turntableCamera(scene, base, spec, frame), flags.options);
               writePngAtomic((dir / turntableFrameName(frame)).string(), image);
-              if (progress)
-                drawProgress(frame - first + 1, total,
-                             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+              progress.update(static_cast<std::size_t>(frame - first + 1));
             }
+            progress.finish();
             if (!opt->video.empty()) {
               for (int frame = 0; frame < opt->frames; ++frame)
                 if (!fs::exists(dir / turntableFrameName(frame)))

@@ -81,4 +81,51 @@ double Camera::worldPerPixel(const Vec3& p) const {
   return 2.0 * h * std::max(viewDepth(p), 0.0) / heightPixels;
 }
 
+double Camera::pixelsPerWorld(double depthView) const {
+  if (projection == Projection::Orthographic) return heightPixels / orthoHeight;
+  const double h = std::tan(0.5 * fovYDeg * std::numbers::pi / 180.0);
+  return heightPixels / (2.0 * h * depthView);
+}
+
+Vec3 Camera::unproject(const Vec2& s, double depthView) const {
+  const Ray ray = rayThrough(s);
+  return ray.origin + ((depthView - viewDepth(ray.origin)) / ray.direction.dot(forward())) * ray.direction;
+}
+
+Eigen::Matrix4d Camera::clipFromWorld(double n, double fa) const {
+  const Vec3 f = forward(), r = right(), u = imageUp();
+  Eigen::Matrix4d viewFromWorld = Eigen::Matrix4d::Identity();
+  // View space: x right, y up, looking down -z (OpenGL's convention).
+  viewFromWorld.block<1, 3>(0, 0) = r.transpose();
+  viewFromWorld.block<1, 3>(1, 0) = u.transpose();
+  viewFromWorld.block<1, 3>(2, 0) = -f.transpose();
+  viewFromWorld(0, 3) = -r.dot(eye);
+  viewFromWorld(1, 3) = -u.dot(eye);
+  viewFromWorld(2, 3) = f.dot(eye);
+  Eigen::Matrix4d clipFromView = Eigen::Matrix4d::Zero();
+  if (projection == Projection::Perspective) {
+    const double h = std::tan(0.5 * fovYDeg * std::numbers::pi / 180.0);
+    clipFromView(0, 0) = 1.0 / (h * aspect());
+    clipFromView(1, 1) = 1.0 / h;
+    clipFromView(2, 2) = -(fa + n) / (fa - n);
+    clipFromView(2, 3) = -2.0 * fa * n / (fa - n);
+    clipFromView(3, 2) = -1.0;
+  } else {
+    const double halfH = 0.5 * orthoHeight;
+    clipFromView(0, 0) = 1.0 / (halfH * aspect());
+    clipFromView(1, 1) = 1.0 / halfH;
+    clipFromView(2, 2) = -2.0 / (fa - n);
+    clipFromView(2, 3) = -(fa + n) / (fa - n);
+    clipFromView(3, 3) = 1.0;
+  }
+  return clipFromView * viewFromWorld;
+}
+
+Camera Camera::withSize(int w, int h) const {
+  Camera c = *this;
+  c.widthPixels = w;
+  c.heightPixels = h;
+  return c;
+}
+
 }  // namespace overcoat

@@ -55,7 +55,23 @@ struct Camera {
   // at paint time becomes a width in the world.
   double worldPerPixel(const Vec3& pWorld) const;
 
- private:
+  // Pixels per world unit at view depth depthView (world units, > 0 for perspective): how a
+  // width stored in world units becomes a width on this image; 1 / worldPerPixel.
+  double pixelsPerWorld(double depthView) const;
+
+  // The point at view depth depthView (world units) on the ray through sPixels: the
+  // inverse of project() and viewDepth().
+  Vec3 unproject(const Vec2& sPixels, double depthView) const;
+
+  // The OpenGL clip-from-world matrix (column vectors) of this camera with the depth range
+  // [nearDepth, farDepth] (world units along forward(); perspective needs 0 < near < far).
+  // Maps pWorld to the image position project() gives; view space looks down -z.
+  Eigen::Matrix4d clipFromWorld(double nearDepth, double farDepth) const;
+
+  // The same camera rendering widthPixels x heightPixels (the vertical field of view kept).
+  Camera withSize(int widthPixels, int heightPixels) const;
+
+  // Image width over height.
   double aspect() const { return static_cast<double>(widthPixels) / static_cast<double>(heightPixels); }
 };
 

@@ -25,6 +25,10 @@ Proxy& CanvasScene::addProxy(const std::string& name, TriangleMesh mesh) {
   return *proxies_.back();
 }
 
+bool CanvasScene::remove(const std::string& name) {
+  return std::erase_if(proxies_, [&](const std::unique_ptr<Proxy>& p) { return p->name == name; }) > 0;
+}
+
 Proxy* CanvasScene::find(const std::string& name) {
   for (auto& p : proxies_)
     if (p->name == name) return p.get();

@@ -28,6 +28,9 @@ class CanvasScene {
   // Adds a proxy from a mesh already in memory (world units).
   Proxy& addProxy(const std::string& name, TriangleMesh mesh);
 
+  // Removes the proxy of this name; false when there is none.
+  bool remove(const std::string& name);
+
   // The proxy with this name, or nullptr.
   Proxy* find(const std::string& name);
   const Proxy* find(const std::string& name) const;

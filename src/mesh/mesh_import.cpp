@@ -3,11 +3,16 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unordered_map>
 
 #include "mesh/obj_reader.h"
@@ -51,6 +56,120 @@ bool hasExtension(const std::string& path, const std::string& ext) {
 
 TriangleMesh importWithAssimp(const std::string& path, const MeshImportOptions& options);
 
+// Bytes one triangle costs from import to a queryable proxy: the mesh, welding tables,
+// pseudonormals, the Embree BVH and the importer's own copy (measured order of magnitude).
+constexpr std::size_t kBytesPerTriangle = 512;
+
+// The memory this process may use: physical memory, lowered by an address-space or data
+// limit (ulimit -v / -d). Half of it goes to one mesh.
+std::size_t memoryForOneMesh() {
+  std::size_t bytes = static_cast<std::size_t>(::sysconf(_SC_PHYS_PAGES)) * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  for (int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    rlimit limit{};
+    if (::getrlimit(resource, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+      bytes = std::min<std::size_t>(bytes, limit.rlim_cur);
+  }
+  return bytes / 2;
+}
+
+// The triangle limit of this import, and why: the caller's, or what memory holds.
+struct TriangleLimit {
+  std::size_t triangles = 0;
+  std::string why;
+};
+
+TriangleLimit triangleLimit(const MeshImportOptions& options) {
+  const std::size_t memory = memoryForOneMesh();
+  const std::size_t byMemory = memory / kBytesPerTriangle;
+  if (byMemory < options.maxTriangles) {
+    std::ostringstream why;
+    why << "the memory cap: " << memory / (1024 * 1024) << " MiB for one mesh at about " << kBytesPerTriangle
+        << " bytes per triangle";
+    return {byMemory, why.str()};
+  }
+  return {options.maxTriangles, "the import limit"};
+}
+
+std::string exceeds(unsigned long long count, const char* what, const TriangleLimit& limit) {
+  return std::to_string(count) + " " + what + " exceed the limit of " + std::to_string(limit.triangles) + " (" +
+         limit.why + ")";
+}
+
+// Formats with counts in a header (binary STL, PLY) are checked against the limit and the
+// file's size before any importer allocates for them: a 100-byte file claiming a billion
+// faces is refused, not read into an out-of-memory kill.
+void checkDeclaredCounts(const std::string& path, const TriangleLimit& limit) {
+  std::error_code ec;
+  const unsigned long long size = std::filesystem::file_size(path, ec);
+  if (ec) return;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(static_cast<std::size_t>(std::min<unsigned long long>(size, 65536)), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+
+  if (hasExtension(path, ".stl")) {
+    const auto first = head.find_first_not_of(" \t\r\n");
+    if (first != std::string::npos && head.compare(first, 5, "solid") == 0) return;  // ASCII STL
+    if (size < 84) throw FormatError(path, "header", "a binary STL needs 84 header bytes, the file has " + std::to_string(size));
+    std::uint32_t count = 0;
+    std::memcpy(&count, head.data() + 80, 4);  // little-endian on every machine we build for
+    if (count > limit.triangles) throw FormatError(path, "header", exceeds(count, "triangles", limit));
+    const unsigned long long needed = 84ull + 50ull * count;
+    if (size < needed)
+      throw FormatError(path, "header", "truncated binary STL: " + std::to_string(count) + " triangles need " +
+                                            std::to_string(needed) + " bytes, the file has " + std::to_string(size));
+    return;
+  }
+  if (hasExtension(path, ".ply") && head.compare(0, 3, "ply") == 0) {
+    const auto end = head.find("end_header");
+    // Fuzz finding: assimp 5.2 loops forever on a PLY header without end_header.
+    if (end == std::string::npos)
+      throw FormatError(path, "header", "a PLY header must end with an end_header line within its first 64 KiB");
+    std::istringstream lines(head.substr(0, end));
+    std::string line;
+    bool binary = false;
+    unsigned long long elementBytes = 0;  // the least bytes the declared elements need
+    unsigned long long count = 0, itemBytes = 0;  // the current element's count and least size of one
+    const auto typeBytes = [](const std::string& t) -> unsigned long long {
+      if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+      if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+      if (t == "double" || t == "float64") return 8;
+      return 4;
+    };
+    const auto closeElement = [&] { elementBytes += count * std::max(itemBytes, binary ? 1ull : 2ull); };
+    for (std::size_t lineNo = 1; std::getline(lines, line); ++lineNo) {
+      std::istringstream words(line);
+      std::string keyword, name;
+      words >> keyword;
+      if (keyword == "format") {
+        words >> name;
+        binary = name != "ascii";
+      } else if (keyword == "property" && binary) {
+        words >> name;
+        if (name == "list") words >> name;  // a list needs at least its count
+        itemBytes += typeBytes(name);
+      } else if (keyword == "element") {
+        closeElement();
+        itemBytes = 0;
+        long long declared = -1;
+        words >> name >> declared;
+        const std::string where = "header line " + std::to_string(lineNo);
+        if (declared < 0) throw FormatError(path, where, "element '" + name + "' has no valid count");
+        const auto n = static_cast<unsigned long long>(declared);
+        if (name == "face" && n > limit.triangles) throw FormatError(path, where, exceeds(n, "faces", limit));
+        if (name == "vertex" && n > 3ull * limit.triangles) throw FormatError(path, where, exceeds(n, "vertices", limit));
+        count = n;  // ASCII: an item has at least a digit and a newline
+      }
+    }
+    closeElement();
+    const unsigned long long body = size - std::min<unsigned long long>(size, end + 10);
+    if (elementBytes > body)
+      throw FormatError(path, "header", "truncated PLY: the declared elements need at least " +
+                                            std::to_string(elementBytes) + " bytes, the file has " +
+                                            std::to_string(body) + " after its header");
+  }
+}
+
 }  // namespace
 
 std::size_t weldVertices(TriangleMesh& mesh) {
@@ -88,9 +207,29 @@ std::size_t weldVertices(TriangleMesh& mesh) {
 
 TriangleMesh importMesh(const std::string& path, const MeshImportOptions& options) {
   checkReadableFile(path);
-  TriangleMesh mesh = hasExtension(path, ".off")   ? readOff(path, options.maxTriangles)
-                      : hasExtension(path, ".obj") ? readObj(path, options.maxTriangles)
-                                                   : importWithAssimp(path, options);
+  const TriangleLimit limit = triangleLimit(options);
+  MeshImportOptions limited = options;
+  limited.maxTriangles = limit.triangles;
+  TriangleMesh mesh;
+  if (hasExtension(path, ".off") || hasExtension(path, ".obj")) {
+    try {
+      mesh = hasExtension(path, ".off") ? readOff(path, limit.triangles) : readObj(path, limit.triangles);
+    } catch (const FormatError& e) {
+      // Our readers stop at the limit; say which limit it was.
+      if (e.problem().find("exceed the limit") == std::string::npos) throw;
+      throw FormatError(e.file(), e.where(), e.problem() + " (" + limit.why + ")");
+    }
+  } else {
+    checkDeclaredCounts(path, limit);
+    // Assimp reads the whole file into memory first: refuse what cannot be a mesh within the limit.
+    std::error_code ec;
+    const unsigned long long size = std::filesystem::file_size(path, ec);
+    const unsigned long long maxBytes = 256ull * limit.triangles + (1u << 20);
+    if (!ec && size > maxBytes)
+      throw FormatError(path, "", "a file of " + std::to_string(size) + " bytes exceeds the limit of " +
+                                      std::to_string(maxBytes) + " bytes (256 per triangle of " + limit.why + ")");
+    mesh = importWithAssimp(path, limited);
+  }
   if (mesh.triangles.empty()) throw FormatError(path, "", "contains no triangles");
   weldVertices(mesh);
   transformMesh(mesh, options.worldFromMesh);
@@ -119,6 +258,9 @@ TriangleMesh importWithAssimp(const std::string& path, const MeshImportOptions& 
   if (triangleCount > options.maxTriangles)
     throw FormatError(path, "", std::to_string(triangleCount) + " triangles exceed the limit of " +
                                     std::to_string(options.maxTriangles));
+  if (vertexCount > 3 * options.maxTriangles + 3)
+    throw FormatError(path, "", std::to_string(vertexCount) + " vertices exceed the limit of " +
+                                    std::to_string(3 * options.maxTriangles + 3));
 
   TriangleMesh mesh;
   mesh.vertices.reserve(vertexCount);

@@ -13,7 +13,9 @@ namespace overcoat {
 struct MeshImportOptions {
   Mat4 worldFromMesh = Mat4::Identity();  // the proxy's transform, column-major
   // Refuse files whose triangle count exceeds this, before allocating for them
-  // (a mesh too large for memory gets a message, not an out-of-memory kill).
+  // (a mesh too large for memory gets a message, not an out-of-memory kill). Lowered to
+  // what half this process's memory holds (physical, ulimit -v, ulimit -d) at ~512 bytes
+  // per triangle. Vertices are limited to 3 x this + 3.
   std::size_t maxTriangles = 20'000'000;
 };
 

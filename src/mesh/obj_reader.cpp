@@ -59,6 +59,8 @@ TriangleMesh readObj(const std::string& path, std::size_t maxTriangles) {
       }
       if (!p.allFinite()) throw FormatError(path, where(), "vertex coordinate is NaN or infinite");
       mesh.vertices.push_back(p);
+      if (mesh.vertices.size() > 3 * maxTriangles + 3)
+        throw FormatError(path, where(), "vertices exceed the limit of " + std::to_string(3 * maxTriangles + 3));
     } else if (keyword == "f") {
       corners.clear();
       for (std::string_view token = nextToken(line); !token.empty(); token = nextToken(line)) {

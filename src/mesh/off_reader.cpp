@@ -63,7 +63,10 @@ TriangleMesh readOff(const std::string& path, std::size_t maxTriangles) {
     throw FormatError(path, lines.where(), std::to_string(nf) + " faces exceed the limit of " + std::to_string(maxTriangles));
 
   TriangleMesh mesh;
-  mesh.vertices.reserve(static_cast<std::size_t>(std::min<long long>(nv, 1 << 24)));
+  if (static_cast<unsigned long long>(nv) > 3ull * maxTriangles + 3)
+    throw FormatError(path, lines.where(), std::to_string(nv) + " vertices exceed the limit of " + std::to_string(3 * maxTriangles + 3));
+  // A header can lie: reserve no more than a small file could hold.
+  mesh.vertices.reserve(static_cast<std::size_t>(std::min<long long>(nv, 1 << 16)));
   for (long long v = 0; v < nv; ++v) {
     std::istringstream s = lines.expect("all vertices are read");
     Vec3 p;

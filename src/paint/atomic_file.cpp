@@ -1,10 +1,11 @@
 #include "paint/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <cerrno>
 
 #include "util/error.h"
 
@@ -24,16 +25,24 @@ void PendingFile::write(const std::string& content) {
   if (std::filesystem::is_directory(path_, ec)) throw IoError(path_, "", "is a directory");
   // Same folder as the target, so the rename cannot cross file systems.
   temp_ = path_ + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temp_, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      temp_.clear();
-      throw IoError(path_, "", "cannot be written (does its folder exist and is it writable?)");
-    }
-    out << content;
-    out.flush();
-    if (!out) throw IoError(path_, "", "writing failed (disk full?)");
+  const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    temp_.clear();
+    throw IoError(path_, "", "cannot be written (does its folder exist and is it writable?)");
   }
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      throw IoError(path_, "", "writing failed (disk full?)");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  // On disk before the rename, so a power cut cannot leave the new name on empty blocks.
+  const bool synced = ::fsync(fd) == 0;
+  if (::close(fd) != 0 || !synced) throw IoError(path_, "", "writing failed (disk full?)");
   written_ = true;
 }
 

@@ -10,6 +10,8 @@ struct Brush {
   std::array<double, 4> color = {0.0, 0.0, 0.0, 1.0};  // r, g, b, a in 0..1 (a is the opacity)
   double widthPixels = 8.0;                             // at full pressure, in the painting view
   std::string shape = "round";                          // one of brushShapes()
+
+  bool operator==(const Brush&) const = default;
 };
 
 // The splat shapes a brush may name, as the renderer draws them (src/render/brush_shape.h):

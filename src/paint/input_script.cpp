@@ -157,10 +157,10 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
   InputScript script;
   script.file = file;
   const JsonReader proxies = root.member("proxies");
-  const std::size_t nProxies = proxies.arraySize(1, limits.maxProxies);
+  const std::size_t nProxies = proxies.arraySize(limits.minProxies, limits.maxProxies);
   for (std::size_t i = 0; i < nProxies; ++i) {
     const JsonReader r = proxies.element(i);
-    r.allowOnly({"name", "file", "transform"});
+    r.allowOnly({"name", "file", "transform", "visible"});
     ScriptProxy p;
     const JsonReader name = r.member("name");
     p.name = nameOf(name);
@@ -172,17 +172,17 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
                                                ? std::filesystem::path(p.file)
                                                : std::filesystem::path(folder) / p.file;
     p.path = resolved.lexically_normal().string();
-    if (checkFiles) {
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(resolved, ec))
-        throw IoError(file, fileField.path(), "mesh file '" + p.file + "' not found (looked for " + p.path + ")");
-    }
+    std::error_code ec;
+    p.missing = !std::filesystem::is_regular_file(resolved, ec);
+    if (checkFiles && p.missing)
+      throw IoError(file, fileField.path(), "mesh file '" + p.file + "' not found (looked for " + p.path + ")");
     if (auto t = r.optionalMember("transform")) p.worldFromMesh = parseTransform(*t);
+    if (auto v = r.optionalMember("visible")) p.visible = v->boolean();
     script.proxies.push_back(std::move(p));
   }
 
   const JsonReader cameras = root.member("cameras");
-  const std::size_t nCameras = cameras.arraySize(1, limits.maxCameras);
+  const std::size_t nCameras = cameras.arraySize(limits.minCameras, limits.maxCameras);
   for (std::size_t i = 0; i < nCameras; ++i) {
     const JsonReader r = cameras.element(i);
     ScriptCamera c;
@@ -225,7 +225,9 @@ nlohmann::json inputScriptToJson(const InputScript& script,
     nlohmann::json transform = nlohmann::json::array();
     for (int col = 0; col < 4; ++col)
       for (int row = 0; row < 4; ++row) transform.push_back(p.worldFromMesh(row, col));
-    proxies.push_back({{"name", p.name}, {"file", proxyFile(p)}, {"transform", transform}});
+    nlohmann::json j = {{"name", p.name}, {"file", proxyFile(p)}, {"transform", transform}};
+    if (!p.visible) j["visible"] = false;  // written only when hidden: version 1 readers stay happy
+    proxies.push_back(std::move(j));
   }
   nlohmann::json cameras = nlohmann::json::array();
   for (const ScriptCamera& c : script.cameras) cameras.push_back(cameraToJson(c));

@@ -19,6 +19,8 @@ struct ScriptProxy {
   std::string file;                       // as written in the script
   std::string path;                       // resolved: the script's folder joined with file
   Mat4 worldFromMesh = Mat4::Identity();  // column-major
+  bool visible = true;                    // drawn in previews; hidden proxies still hold strokes
+  bool missing = false;                   // not saved: the file was not found when loaded
 };
 
 struct ScriptCamera {
@@ -57,7 +59,9 @@ struct InputScript {
 struct InputScriptLimits {
   std::size_t maxActions = 100000;
   std::size_t maxPointsPerAction = 100000;
+  std::size_t minProxies = 1;         // a painting may have none yet (a new document)
   std::size_t maxProxies = 1000;
+  std::size_t minCameras = 1;         // likewise: a new document has no view yet
   std::size_t maxCameras = 1000;
 };
 

@@ -1,5 +1,6 @@
 #include "paint/json_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,18 +13,37 @@ namespace overcoat {
 nlohmann::json readJsonFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw IoError(path, "", "is a directory, not a file");
+  // A device or a pipe (/dev/zero, /dev/stdin) would be read forever: only regular files.
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw IoError(path, "", "is not a regular file (a device, pipe or socket)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path, "", "cannot be opened (missing or unreadable)");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw IoError(path, "", "cannot be read");
+  const std::string content = text.str();
   try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
+    return nlohmann::json::parse(content);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond double's range (fuzz finding: "1e999"); nlohmann gives no position,
+    // so find the number's first appearance.
+    const std::string message = e.what();
+    const auto quote = message.find('\'');
+    const std::string number = quote == std::string::npos ? "" : message.substr(quote + 1, message.rfind('\'') - quote - 1);
+    const auto at = number.empty() ? std::string::npos : content.find(number);
+    std::string where;
+    if (at != std::string::npos) {
+      const auto lineStart = content.rfind('\n', at);
+      where = "line " + std::to_string(1 + std::count(content.begin(), content.begin() + static_cast<std::ptrdiff_t>(at), '\n')) +
+              ", column " + std::to_string(at - (lineStart == std::string::npos ? 0 : lineStart + 1) + 1);
+    }
+    throw FormatError(path, where, "not valid JSON: the number " + number + " is beyond double precision's range");
+  } catch (const nlohmann::json::exception& e) {
     // e.what() reads "[json.exception.parse_error.101] parse error at line L, column C: ..."
     std::string message = e.what();
-    const auto at = message.find("parse error");
-    throw FormatError(path, "", "not valid JSON: " + (at == std::string::npos ? message : message.substr(at)));
+    const auto at = message.find("] ");
+    throw FormatError(path, "", "not valid JSON: " + (at == std::string::npos ? message : message.substr(at + 2)));
   }
 }
 

@@ -40,6 +40,58 @@ std::string relativeTo(const std::string& path, const std::string& folder) {
   return rel.empty() ? absPath.string() : rel.string();
 }
 
+nlohmann::json brushToJson(const Brush& b) {
+  return {{"color", b.color}, {"width_px", b.widthPixels}, {"shape", b.shape}};
+}
+
+Brush readBrush(const JsonReader& r, std::initializer_list<const char*> keys) {
+  r.allowOnly(keys);
+  Brush b;
+  const std::vector<double> color = readNumberArray(r.member("color"), 4, 0.0, 1.0);
+  for (std::size_t k = 0; k < 4; ++k) b.color[k] = color[k];
+  b.widthPixels = r.member("width_px").numberIn(0.0, 1e5);
+  b.shape = r.member("shape").choice({"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"});
+  return b;
+}
+
+nlohmann::json settingsToJson(const PaintSettings& s) {
+  return {{"tool", paintToolName(s.tool)},
+          {"level", s.level},
+          {"end_level", s.endLevel},
+          {"jitter", {{"amount", s.jitter.amount}, {"per", jitterPerName(s.jitter.per)}, {"seed", s.jitter.seed}}},
+          {"sculpt_height", s.sculptHeightWorld},
+          {"sculpt_radius", s.sculptRadiusWorld},
+          {"brush", brushToJson(s.brush)},
+          {"pressure_from_speed", s.pressureFromSpeed}};
+}
+
+LevelJitter readJitter(const JsonReader& r) {
+  r.allowOnly({"amount", "per", "seed"});
+  LevelJitter j;
+  j.amount = r.member("amount").numberIn(0.0, 1e12);
+  j.per = r.member("per").choice({"stroke", "point"}) == "stroke" ? JitterPer::Stroke : JitterPer::Point;
+  j.seed = static_cast<std::uint64_t>(r.member("seed").integer(0, 9007199254740992LL));
+  return j;
+}
+
+PaintSettings readSettings(const JsonReader& r) {
+  r.allowOnly({"tool", "level", "end_level", "jitter", "sculpt_height", "sculpt_radius", "brush",
+               "pressure_from_speed"});
+  PaintSettings s;
+  parsePaintTool(r.member("tool").choice({"level_set", "hair", "feather", "sculpt", "erase"}), s.tool);
+  s.level = r.member("level").number();
+  s.endLevel = r.member("end_level").number();
+  s.jitter = readJitter(r.member("jitter"));
+  s.sculptRadiusWorld = r.member("sculpt_radius").numberIn(1e-12, 1e12);
+  const JsonReader height = r.member("sculpt_height");
+  s.sculptHeightWorld = height.number();
+  if (!(std::abs(s.sculptHeightWorld) < 0.95 * s.sculptRadiusWorld))
+    height.fail("the sculpt height must be below 0.95 x the sculpt radius in magnitude");
+  s.brush = readBrush(r.member("brush"), {"color", "width_px", "shape"});
+  s.pressureFromSpeed = r.member("pressure_from_speed").boolean();
+  return s;
+}
+
 }  // namespace
 
 nlohmann::json paintingToJson(const Painting& painting, const std::string& folder) {
@@ -72,7 +124,7 @@ nlohmann::json paintingToJson(const Painting& painting, const std::string& folde
     else
       j["levels"] = {s.tool.level, s.tool.endLevel};
     j["jitter"] = {{"amount", s.tool.jitter.amount}, {"per", jitterPerName(s.tool.jitter.per)}, {"seed", s.tool.jitter.seed}};
-    j["brush"] = {{"color", s.brush.color}, {"width_px", s.brush.widthPixels}, {"shape", s.brush.shape}};
+    j["brush"] = brushToJson(s.brush);
     j["color"] = s.brush.color;
     j["opacity"] = s.brush.color[3];
     j["points"] = vec3Array(s.pointsWorld);
@@ -82,14 +134,22 @@ nlohmann::json paintingToJson(const Painting& painting, const std::string& folde
     j["screen_points"] = screen;
     strokes.push_back(std::move(j));
   }
+  nlohmann::json brushes = nlohmann::json::array();
+  for (const NamedBrush& b : painting.brushes) {
+    nlohmann::json j = brushToJson(b.brush);
+    j["name"] = b.name;
+    brushes.push_back(std::move(j));
+  }
   return {{"format", "overcoat-painting"},
-          {"version", 1},
+          {"version", kPaintingVersion},
           {"embedding", painting.embedding},
           {"input", input},
           {"proxies", input["proxies"]},
           {"cameras", input["cameras"]},
           {"sculpts", sculpts},
-          {"strokes", strokes}};
+          {"strokes", strokes},
+          {"brushes", brushes},
+          {"settings", settingsToJson(painting.settings)}};
 }
 
 void savePainting(const Painting& painting, const std::string& path) {
@@ -99,24 +159,37 @@ void savePainting(const Painting& painting, const std::string& path) {
 
 Painting parsePainting(const nlohmann::json& json, const std::string& file, const std::string& folder) {
   const JsonReader root(json, file, "");
-  root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes"});
   const JsonReader format = root.member("format");
   if (format.string() != "overcoat-painting")
     format.fail("expected \"overcoat-painting\", found \"" + format.string() + "\"");
-  const JsonReader version = root.member("version");
-  if (version.integer(0, 1LL << 40) != 1)
-    version.fail("unsupported version " + version.value().dump() + " (this build reads version 1)");
+  const JsonReader versionField = root.member("version");
+  const long long version = versionField.integer(0, 1LL << 40);
+  const std::string reads = "this build reads versions " + std::to_string(kOldestPaintingVersion) + " to " +
+                            std::to_string(kPaintingVersion);
+  if (version > kPaintingVersion)
+    versionField.fail("version " + std::to_string(version) + " was written by a newer OverCoat-VDB (" + reads + ")");
+  if (version < kOldestPaintingVersion)
+    versionField.fail("unsupported version " + std::to_string(version) + " (" + reads + ")");
+  if (version == 1)
+    root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes"});
+  else
+    root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes", "brushes",
+                    "settings"});
 
   Painting painting;
+  painting.loadedVersion = static_cast<int>(version);
   painting.embedding = root.member("embedding").choice({"exact", "cached"});
-  painting.input = parseInputScript(root.member("input").value(), file, folder, false, "input");
+  InputScriptLimits limits;
+  limits.minProxies = 0;  // a new document has no proxy and no view yet
+  limits.minCameras = 0;
+  painting.input = parseInputScript(root.member("input").value(), file, folder, false, "input", limits);
   // The proxies and cameras repeat the input's: validated the same way, and must agree.
   const nlohmann::json scene = {{"format", "overcoat-input"},
                                 {"version", 1},
                                 {"proxies", root.member("proxies").value()},
                                 {"cameras", root.member("cameras").value()},
                                 {"actions", nlohmann::json::array()}};
-  const InputScript sceneScript = parseInputScript(scene, file, folder, false);
+  const InputScript sceneScript = parseInputScript(scene, file, folder, false, "", limits);
   if (sceneScript.proxies.size() != painting.input.proxies.size())
     root.member("proxies").fail("does not match input.proxies");
   for (std::size_t i = 0; i < sceneScript.proxies.size(); ++i)
@@ -179,17 +252,8 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
       s.tool.level = l[0];
       s.tool.endLevel = l[1];
     }
-    const JsonReader jitter = r.member("jitter");
-    jitter.allowOnly({"amount", "per", "seed"});
-    s.tool.jitter.amount = jitter.member("amount").numberIn(0.0, 1e12);
-    s.tool.jitter.per = jitter.member("per").choice({"stroke", "point"}) == "stroke" ? JitterPer::Stroke : JitterPer::Point;
-    s.tool.jitter.seed = static_cast<std::uint64_t>(jitter.member("seed").integer(0, 9007199254740992LL));
-    const JsonReader brush = r.member("brush");
-    brush.allowOnly({"color", "width_px", "shape"});
-    const std::vector<double> color = readNumberArray(brush.member("color"), 4, 0.0, 1.0);
-    for (std::size_t k = 0; k < 4; ++k) s.brush.color[k] = color[k];
-    s.brush.widthPixels = brush.member("width_px").numberIn(0.0, 1e5);
-    s.brush.shape = brush.member("shape").choice({"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"});
+    s.tool.jitter = readJitter(r.member("jitter"));
+    s.brush = readBrush(r.member("brush"), {"color", "width_px", "shape"});
     const std::vector<double> topColor = readNumberArray(r.member("color"), 4, 0.0, 1.0);
     for (std::size_t k = 0; k < 4; ++k)
       if (topColor[k] != s.brush.color[k]) r.member("color").fail("does not match brush.color");
@@ -211,6 +275,22 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
       s.sPixels.emplace_back(xy[0], xy[1]);
     }
     painting.strokes.push_back(std::move(s));
+  }
+
+  if (version >= 2) {
+    const JsonReader brushes = root.member("brushes");
+    for (std::size_t i = 0, n = brushes.arraySize(0, 10000); i < n; ++i) {
+      const JsonReader r = brushes.element(i);
+      NamedBrush b;
+      b.brush = readBrush(r, {"name", "color", "width_px", "shape"});
+      const JsonReader name = r.member("name");
+      b.name = name.string();
+      if (b.name.empty()) name.fail("a brush name must not be empty");
+      for (const NamedBrush& other : painting.brushes)
+        if (other.name == b.name) name.fail("duplicate brush name '" + b.name + "'");
+      painting.brushes.push_back(std::move(b));
+    }
+    painting.settings = readSettings(root.member("settings"));
   }
   return painting;
 }

@@ -1,13 +1,16 @@
 #pragma once
-// A painting (format "overcoat-painting", version 1; paper 3.2, DESIGN.md §5): its input
-// (so it can be replayed), the proxies and cameras, the sculpt strokes and the embedded
-// paint strokes in paint order. Paths inside a painting are relative to its own folder.
+// A painting (format "overcoat-painting", version 2; paper 3.2, DESIGN.md §5): its input
+// (so it can be replayed), the proxies and cameras, the sculpt strokes, the embedded paint
+// strokes in paint order, the brush presets and the current tool settings. Paths inside a
+// painting are relative to its own folder. Version 1 files (no brushes, no settings) load
+// with default settings and are saved as version 2.
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "paint/input_script.h"
+#include "paint/paint_settings.h"
 
 namespace overcoat {
 
@@ -37,11 +40,18 @@ struct PaintingStroke {
   std::vector<Vec2> sPixels;        // where each point was painted (pixels in camera)
 };
 
+// The painting format version this build writes, and the oldest it reads.
+inline constexpr int kPaintingVersion = 2;
+inline constexpr int kOldestPaintingVersion = 1;
+
 struct Painting {
   InputScript input;
   std::string embedding = "exact";  // "exact" or "cached": the field the strokes were embedded on
   std::vector<PaintingSculpt> sculpts;
   std::vector<PaintingStroke> strokes;
+  std::vector<NamedBrush> brushes;  // presets, in the order the artist made them
+  PaintSettings settings;           // what paints next
+  int loadedVersion = kPaintingVersion;  // not saved: the version the file was written in
 };
 
 // The painting as JSON; proxy files are written relative to paintingFolder.
@@ -53,7 +63,9 @@ void savePainting(const Painting& painting, const std::string& path);
 // Reads and validates a painting, as strictly as an input script: FormatError naming the
 // file, the JSON path and the problem (a wrong format or version, unknown or missing keys,
 // wrong types, non-finite numbers, per-point arrays of different lengths, unknown names).
-// Proxy files are resolved against the painting's folder but need not exist.
+// A version newer than this build's, or older than the oldest it reads, is refused with
+// the reason. Proxy files are resolved against the painting's folder but need not exist:
+// a missing one is marked (ScriptProxy::missing) and its strokes are kept.
 Painting loadPainting(const std::string& path);
 Painting parsePainting(const nlohmann::json& json, const std::string& file, const std::string& folder);
 

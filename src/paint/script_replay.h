@@ -2,21 +2,15 @@
 // Replays an input script: loads its proxies, embeds every action in order on the exact
 // field or the cache, applies sculpts, and returns the painting and the report.
 
-#include "cache/field_cache.h"
-#include "embed/stroke_embedder.h"
+#include <functional>
+
+#include "paint/document_canvas.h"
 #include "paint/paint_report.h"
 #include "paint/painting.h"
 
 namespace overcoat {
 
-enum class FieldMode { Exact, Cached };
-
-struct ReplayOptions {
-  FieldMode mode = FieldMode::Exact;
-  StrokeEmbedderOptions embedder;   // lengthScaleWorld <= 0: each proxy mesh's largest half extent
-  FieldCacheOptions cache;
-  int polishIterations = 30;        // cached mode: exact-field iterations for a stroke over tolerance
-};
+using ReplayOptions = CanvasOptions;
 
 struct ReplayResult {
   Painting painting;
@@ -27,6 +21,16 @@ struct ReplayResult {
 // and the JSON path when a proxy mesh cannot be loaded (the mesh loader's message
 // included), or an action cannot be embedded. Deterministic: the same script and options
 // give the same painting.
-ReplayResult replayInputScript(const InputScript& script, const ReplayOptions& options = {});
+// `progress(done, total)` is called after each action when given.
+ReplayResult replayInputScript(const InputScript& script, const ReplayOptions& options = {},
+                               const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+// Embeds every action of `state` again, in order, on a fresh canvas of its proxies (the
+// re-embed of the painting issue: after a proxy was replaced or moved, or sculpts
+// changed). Sculpt kernels are re-measured on the new canvas. Throws as replayInputScript,
+// naming `file`.
+std::vector<DocumentAction> reembedActions(const DocumentState& state, const std::string& file,
+                                           const ReplayOptions& options = {},
+                                           const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 }  // namespace overcoat

@@ -24,14 +24,14 @@ add_custom_command(
 
 add_library(overcoat_render STATIC
   gl_functions.cpp gl_context.cpp osmesa_context.cpp egl_context.cpp shader_program.cpp render_target.cpp
-  png_writer.cpp render_camera.cpp brush_shape.cpp brush_textures.cpp render_scene.cpp
+  png_writer.cpp camera_projector.cpp brush_shape.cpp brush_textures.cpp render_scene.cpp
   splat_generator.cpp splat_sorter.cpp splat_renderer.cpp sculpted_proxy_mesh.cpp proxy_mesh_renderer.cpp
   centerline_renderer.cpp orbit_camera.cpp turntable.cpp render_flags.cpp painting_renderer.cpp
   ${shader_header})
 target_include_directories(overcoat_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${OSMESA_INCLUDE_DIR}
                                                    ${STB_INCLUDE_DIR})
-# render -> field (sculpted preview) -> mesh -> geometry (DESIGN.md §7).
-target_link_libraries(overcoat_render PUBLIC overcoat_field TBB::tbb PRIVATE ${OSMESA_LIBRARY}
+# render -> paint (the painting model, the one camera), field (sculpted preview) -> mesh -> geometry (DESIGN.md §7).
+target_link_libraries(overcoat_render PUBLIC overcoat_paint overcoat_field TBB::tbb PRIVATE ${OSMESA_LIBRARY}
                                              nlohmann_json::nlohmann_json)
 if(EGL_LIBRARY AND EGL_INCLUDE_DIR)
   target_compile_definitions(overcoat_render PRIVATE OVERCOAT_HAVE_EGL=1)

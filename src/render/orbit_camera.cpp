@@ -10,18 +10,18 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 }  // namespace
 
-Vec3 orbitCenter(const RenderScene& scene, const RenderCamera& base) {
+Vec3 orbitCenter(const RenderScene& scene, const Camera& base) {
   const Aabb b = scene.contentBounds();
   return b.empty() ? base.target : b.center();
 }
 
-Eigen::Vector2d orbitAnglesOf(const RenderCamera& base, const Vec3& center) {
+Eigen::Vector2d orbitAnglesOf(const Camera& base, const Vec3& center) {
   const Vec3 d = base.eye - center;
   const double horizontal = std::hypot(d.x(), d.z());
   return {std::atan2(d.x(), d.z()) / kDeg, std::atan2(d.y(), horizontal) / kDeg};
 }
 
-RenderCamera orbitCamera(const RenderScene& scene, const RenderCamera& base, const OrbitSpec& spec) {
+Camera orbitCamera(const RenderScene& scene, const Camera& base, const OrbitSpec& spec) {
   if (!std::isfinite(spec.azimuthDeg) || !std::isfinite(spec.elevationDeg))
     throw ArgumentError("orbit", "azimuth and elevation must be finite");
   if (spec.elevationDeg < -90.0 || spec.elevationDeg > 90.0)
@@ -33,12 +33,11 @@ RenderCamera orbitCamera(const RenderScene& scene, const RenderCamera& base, con
   const Aabb bounds = scene.contentBounds();
   const double radius = bounds.empty() ? std::max((base.target - base.eye).norm() * 0.25, 1e-6)
                                        : std::max(0.5 * bounds.diagonal(), 1e-6);
-  RenderCamera c = base;
-  c.name = "orbit";
+  Camera c = base;
   double distance;
   if (spec.distance) {
     distance = *spec.distance;
-  } else if (base.projection == RenderProjection::Perspective) {
+  } else if (base.projection == Projection::Perspective) {
     // The bounding sphere fits the narrower of the two fields of view, with a 10% margin.
     const double halfY = 0.5 * base.fovYDeg * kDeg;
     const double halfX = std::atan(std::tan(halfY) * base.aspect());
@@ -46,7 +45,7 @@ RenderCamera orbitCamera(const RenderScene& scene, const RenderCamera& base, con
   } else {
     distance = 3.0 * radius;
   }
-  if (base.projection == RenderProjection::Orthographic && !spec.distance)
+  if (base.projection == Projection::Orthographic && !spec.distance)
     c.orthoHeight = 2.2 * radius * std::max(1.0, 1.0 / base.aspect());
   const double az = spec.azimuthDeg * kDeg, el = spec.elevationDeg * kDeg;
   const Vec3 dir(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));

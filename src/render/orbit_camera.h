@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "render/render_camera.h"
+#include "embed/camera.h"
 #include "render/render_scene.h"
 
 namespace overcoat {
@@ -19,15 +19,15 @@ struct OrbitSpec {
 
 // The point orbits turn about: the centre of the painting's strokes and sculpts, or the
 // base camera's target when the painting has none.
-Vec3 orbitCenter(const RenderScene& scene, const RenderCamera& base);
+Vec3 orbitCenter(const RenderScene& scene, const Camera& base);
 
 // Azimuth and elevation (degrees) of base.eye seen from `center`, in the convention above.
-Eigen::Vector2d orbitAnglesOf(const RenderCamera& base, const Vec3& center);
+Eigen::Vector2d orbitAnglesOf(const Camera& base, const Vec3& center);
 
 // A camera on the orbit, with the base camera's projection, field of view and image size.
 // Without a distance it frames the bounding sphere of the strokes and sculpts (an
 // orthographic camera also fits its ortho_height to it). Throws ArgumentError for a
 // non-finite angle, an elevation outside [-90, 90] or a distance <= 0.
-RenderCamera orbitCamera(const RenderScene& scene, const RenderCamera& base, const OrbitSpec& spec);
+Camera orbitCamera(const RenderScene& scene, const Camera& base, const OrbitSpec& spec);
 
 }  // namespace overcoat

@@ -20,7 +20,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 // Depth range [near, far] covering `bounds` in front of the camera; false when nothing is.
-bool depthRange(const RenderCamera& camera, const Aabb& bounds, double& nearDepth, double& farDepth) {
+bool depthRange(const Camera& camera, const Aabb& bounds, double& nearDepth, double& farDepth) {
   if (bounds.empty()) return false;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int k = 0; k < 8; ++k) {
@@ -32,7 +32,7 @@ bool depthRange(const RenderCamera& camera, const Aabb& bounds, double& nearDept
   }
   const double pad = 0.01 * std::max(hi - lo, 1e-6);
   farDepth = hi + pad;
-  if (camera.projection == RenderProjection::Perspective) {
+  if (camera.projection == Projection::Perspective) {
     if (!(farDepth > 0.0)) return false;
     nearDepth = std::max(lo - pad, farDepth * 1e-4);
   } else {
@@ -58,16 +58,17 @@ void PaintingRenderer::prepareProxies() {
   if (proxiesPrepared_) return;
   context_.makeCurrent();
   if (!proxies_) proxies_ = std::make_unique<ProxyMeshRenderer>(context_.gl());
-  for (const RenderProxy& proxy : scene_.proxies) {
+  for (const ScriptProxy& proxy : scene_.proxies) {
+    if (!proxy.visible) continue;  // hidden in the painting: it still holds strokes, but is not previewed
     MeshImportOptions import;
     import.worldFromMesh = proxy.worldFromMesh;
-    TriangleMesh mesh = importMesh(proxy.resolvedPath, import);
+    TriangleMesh mesh = importMesh(proxy.path, import);
     prepareProxyMesh(mesh);
     ProxyPreviewInfo info;
     info.name = proxy.name;
     info.baseTriangles = mesh.triangles.size();
     ProxyField field(mesh);
-    for (const RenderSculpt& s : scene_.sculpts) {
+    for (const PaintingSculpt& s : scene_.sculpts) {
       if (s.proxy != proxy.name) continue;
       field.addSculpt(SculptStroke{s.pointsWorld, s.radius, s.amplitude});
       ++info.sculpts;
@@ -81,8 +82,8 @@ void PaintingRenderer::prepareProxies() {
   proxiesPrepared_ = true;
 }
 
-RgbaImage PaintingRenderer::render(const RenderCamera& camera, const RenderOptions& options, FrameTimings* timings) {
-  camera.validate("camera '" + camera.name + "'");
+RgbaImage PaintingRenderer::render(const Camera& camera, const RenderOptions& options, FrameTimings* timings) {
+  camera.validate("camera");
   context_.makeCurrent();
   const GlFunctions& gl = context_.gl();
   FrameTimings t;
@@ -135,7 +136,7 @@ RgbaImage PaintingRenderer::render(const RenderCamera& camera, const RenderOptio
   return image;
 }
 
-RgbaImage renderPainting(const RenderScene& scene, const RenderCamera& camera, const RenderOptions& options) {
+RgbaImage renderPainting(const RenderScene& scene, const Camera& camera, const RenderOptions& options) {
   std::unique_ptr<GlContext> context = createHeadlessContext();
   PaintingRenderer renderer(*context, scene);
   return renderer.render(camera, options);

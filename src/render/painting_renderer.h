@@ -65,9 +65,10 @@ class PaintingRenderer {
   // Renders the painting through `camera` at the camera's size. Throws GlError (size
   // beyond the implementation, GL failure) and, the first time proxies are shown,
   // IoError/FormatError for a proxy file that cannot be read.
-  RgbaImage render(const RenderCamera& camera, const RenderOptions& options, FrameTimings* timings = nullptr);
+  RgbaImage render(const Camera& camera, const RenderOptions& options, FrameTimings* timings = nullptr);
 
-  // Loads every proxy and builds its (sculpted) preview mesh, once. Called by render()
+  // Loads every visible proxy and builds its (sculpted) preview mesh, once (hidden ones,
+  // ScriptProxy::visible == false, are left out). Called by render()
   // when proxies are shown. Throws IoError/FormatError naming the proxy file.
   void prepareProxies();
   const std::vector<ProxyPreviewInfo>& proxyPreviews() const { return previews_; }
@@ -88,6 +89,6 @@ class PaintingRenderer {
 };
 
 // Renders one image of `scene` through `camera` in a fresh headless context (auto backend).
-RgbaImage renderPainting(const RenderScene& scene, const RenderCamera& camera, const RenderOptions& options);
+RgbaImage renderPainting(const RenderScene& scene, const Camera& camera, const RenderOptions& options);
 
 }  // namespace overcoat

@@ -32,7 +32,7 @@ std::size_t ProxyMeshRenderer::add(const PreviewMesh& mesh) {
   return meshes_.size() - 1;
 }
 
-void ProxyMeshRenderer::draw(const RenderCamera& camera, const Eigen::Matrix4d& clipFromWorld,
+void ProxyMeshRenderer::draw(const Camera& camera, const Eigen::Matrix4d& clipFromWorld,
                              const Eigen::Vector4d& color) {
   if (meshes_.empty()) return;
   program_.use();
@@ -41,7 +41,7 @@ void ProxyMeshRenderer::draw(const RenderCamera& camera, const Eigen::Matrix4d& 
   gl_.Uniform3f(program_.uniform("eyeWorld"), float(camera.eye.x()), float(camera.eye.y()), float(camera.eye.z()));
   const Vec3 f = camera.forward();
   gl_.Uniform3f(program_.uniform("forwardWorld"), float(f.x()), float(f.y()), float(f.z()));
-  gl_.Uniform1i(program_.uniform("orthographic"), camera.projection == RenderProjection::Orthographic ? 1 : 0);
+  gl_.Uniform1i(program_.uniform("orthographic"), camera.projection == Projection::Orthographic ? 1 : 0);
   gl_.Uniform4f(program_.uniform("baseColor"), float(color[0]), float(color[1]), float(color[2]), float(color[3]));
 
   gl_.Enable(GL_DEPTH_TEST);

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 
 #include "render/gl_object.h"
-#include "render/render_camera.h"
+#include "embed/camera.h"
 #include "render/sculpted_proxy_mesh.h"
 #include "render/shader_program.h"
 
@@ -23,7 +23,7 @@ class ProxyMeshRenderer {
   std::size_t add(const PreviewMesh& mesh);
   // Draws every added mesh over the bound framebuffer (which must have a depth buffer).
   // colorStraight: RGB and opacity (alpha) of the proxy.
-  void draw(const RenderCamera& camera, const Eigen::Matrix4d& clipFromWorld, const Eigen::Vector4d& colorStraight);
+  void draw(const Camera& camera, const Eigen::Matrix4d& clipFromWorld, const Eigen::Vector4d& colorStraight);
   std::size_t size() const { return meshes_.size(); }
 
  private:

@@ -101,4 +101,39 @@ std::pair<int, int> parseFrameRange(const std::string& text, int frames, const s
   return {static_cast<int>(first), static_cast<int>(last)};
 }
 
+double parseDepthOffset(const std::string& text, const std::string& where) {
+  const double c = parseNumber(text, where);
+  if (c < 0.0) throw ArgumentError(where, "C must be >= 0, got '" + text + "'");
+  return c;
+}
+
+RenderFlags parseRenderFlags(const RenderFlagText& text) {
+  RenderFlags flags;
+  if (!text.size.empty()) flags.sizePixels = parseImageSize(text.size, "--size");
+  flags.camera = text.camera;
+  if (!text.background.empty()) flags.options.background = parseBackground(text.background, "--background");
+  if (!text.depthOffset.empty()) flags.options.depthOffset = parseDepthOffset(text.depthOffset, "--depth-offset");
+  flags.options.showProxies = text.showProxies;
+  flags.options.showCenterlines = text.showCenterlines;
+  flags.options.showStrokes = !text.hideStrokes;
+  return flags;
+}
+
+Camera chooseCamera(const RenderScene& scene, const RenderFlags& flags, const std::string& cameraFlag) {
+  const ScriptCamera* chosen = nullptr;
+  if (!flags.camera.empty()) {
+    chosen = scene.findCamera(flags.camera);
+    if (!chosen)
+      throw ArgumentError(cameraFlag, "the painting has no camera named '" + flags.camera + "' (it has: " +
+                                          scene.cameraNames() + ")");
+  } else if (!scene.cameras.empty()) {
+    chosen = &scene.cameras.front();
+  } else {
+    throw FormatError(scene.sourcePath, "cameras", "the painting has no camera");
+  }
+  Camera camera = chosen->camera;
+  if (flags.sizePixels) camera = camera.withSize(flags.sizePixels->first, flags.sizePixels->second);
+  return camera;
+}
+
 }  // namespace overcoat

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "geometry/aabb.h"
+#include "render/camera_projector.h"
 
 namespace overcoat {
 namespace {
@@ -278,7 +279,7 @@ double defaultDepthOffset(const std::vector<RenderStroke>& strokes) {
   return 0.05 * bounds.diagonal() / span;
 }
 
-SplatList generateSplats(const std::vector<RenderStroke>& strokes, const RenderCamera& camera,
+SplatList generateSplats(const std::vector<RenderStroke>& strokes, const Camera& camera,
                          const SplatGeneratorOptions& options) {
   SplatGenerator generator;
   SplatList out;
@@ -286,9 +287,9 @@ SplatList generateSplats(const std::vector<RenderStroke>& strokes, const RenderC
   return out;
 }
 
-void SplatGenerator::generate(const std::vector<RenderStroke>& strokes, const RenderCamera& camera,
+void SplatGenerator::generate(const std::vector<RenderStroke>& strokes, const Camera& camera,
                               const SplatGeneratorOptions& options, SplatList& result) {
-  const bool perspective = camera.projection == RenderProjection::Perspective;
+  const bool perspective = camera.projection == Projection::Perspective;
   // A near depth relative to the content keeps clipped ends finite without cutting strokes
   // that are merely close.
   Aabb bounds;

@@ -21,7 +21,7 @@
 
 #include <vector>
 
-#include "render/render_camera.h"
+#include "embed/camera.h"
 #include "render/render_stroke.h"
 #include "render/splat.h"
 
@@ -35,7 +35,7 @@ struct SplatGeneratorOptions {
 
 // Splats of every stroke as seen by `camera`, in stroke order (parallel over strokes,
 // deterministic). Parts of a stroke behind a perspective camera are clipped away.
-SplatList generateSplats(const std::vector<RenderStroke>& strokes, const RenderCamera& camera,
+SplatList generateSplats(const std::vector<RenderStroke>& strokes, const Camera& camera,
                          const SplatGeneratorOptions& options);
 
 // The same for frame after frame: keeps its scratch buffers and the output's storage, so a
@@ -44,7 +44,7 @@ SplatList generateSplats(const std::vector<RenderStroke>& strokes, const RenderC
 class SplatGenerator {
  public:
   // Fills `out` (its storage reused) with the splats of `strokes` seen by `camera`.
-  void generate(const std::vector<RenderStroke>& strokes, const RenderCamera& camera,
+  void generate(const std::vector<RenderStroke>& strokes, const Camera& camera,
                 const SplatGeneratorOptions& options, SplatList& out);
 
  private:

@@ -6,7 +6,7 @@
 
 namespace overcoat {
 
-RenderCamera turntableCamera(const RenderScene& scene, const RenderCamera& base, const TurntableSpec& spec, int frame) {
+Camera turntableCamera(const RenderScene& scene, const Camera& base, const TurntableSpec& spec, int frame) {
   if (spec.frames < 1) throw ArgumentError("turntable", "needs at least one frame");
   if (frame < 0 || frame >= spec.frames)
     throw ArgumentError("turntable", "frame " + std::to_string(frame) + " is outside 0.." + std::to_string(spec.frames - 1));

@@ -18,7 +18,7 @@ struct TurntableSpec {
 
 // The camera of frame `frame` (0-based, < spec.frames) of the turn around `base`.
 // Throws ArgumentError for a frame outside [0, frames) or a bad elevation.
-RenderCamera turntableCamera(const RenderScene& scene, const RenderCamera& base, const TurntableSpec& spec, int frame);
+Camera turntableCamera(const RenderScene& scene, const Camera& base, const TurntableSpec& spec, int frame);
 
 // "frame_0000.png": the 4-digit, zero-based frame index (more digits past 9999).
 std::string turntableFrameName(int frame);

@@ -11,6 +11,8 @@ add_dependencies(test_cache overcoat)
 # compiled under ThreadSanitizer: a second executable from the libraries' own source lists.
 # Embree, assimp, OpenVDB's and TBB's shared libraries stay uninstrumented; tsan.supp names
 # what of theirs TSan would otherwise misread.
+# Not in a build that is already sanitized (TSan cannot be combined with ASan).
+if(NOT OVERCOAT_SANITIZE)
 set(tsan_sources field_cache_concurrency_test.cpp ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
 set(tsan_libraries "")
 foreach(lib overcoat_geometry overcoat_mesh overcoat_field overcoat_cache)
@@ -42,3 +44,4 @@ add_test(NAME cache.concurrency.tsan COMMAND setarch x86_64 -R $<TARGET_FILE:cac
 set_tests_properties(cache.concurrency.tsan PROPERTIES
   LABELS "cache;tsan" TIMEOUT 600
   ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 exitcode=66 second_deadlock_stack=1 suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+endif()

@@ -4,17 +4,27 @@
 # writing new inputs to a scratch folder so the committed corpus is only read.
 set(OVERCOAT_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs under CTest")
 
+# tests/sanitizers/lsan.supp names third-party leaks only (assimp keeps its singletons).
 function(overcoat_add_fuzzer name)
-  cmake_parse_arguments(F "" "CORPUS" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(F "" "CORPUS;DICT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${F_SOURCES})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${F_CORPUS})
   set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_${name})
+  set(dict "")
+  if(F_DICT)
+    set(dict "-dict=${CMAKE_CURRENT_SOURCE_DIR}/${F_DICT}")
+  endif()
   add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
-      sh -c "mkdir -p '${scratch}' && '$<TARGET_FILE:${name}>' -max_total_time=${OVERCOAT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 '${scratch}' '${corpus}'")
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp
+      sh -c "mkdir -p '${scratch}' && '$<TARGET_FILE:${name}>' -max_total_time=${OVERCOAT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 ${dict} '${scratch}' '${corpus}'")
   set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
 endfunction()
 
 overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh)
+overcoat_add_fuzzer(fuzz_input_script SOURCES fuzz_input_script.cpp LIBS overcoat_paint DICT json.dict CORPUS input_script)
+overcoat_add_fuzzer(fuzz_painting_load SOURCES fuzz_painting_load.cpp LIBS overcoat_paint DICT json.dict CORPUS painting)
+overcoat_add_fuzzer(fuzz_paint_replay SOURCES fuzz_paint_replay.cpp LIBS overcoat_paint DICT json.dict CORPUS paint_replay)

@@ -34,7 +34,7 @@ TEST_CASE("overcoat paint writes a painting and a report with the documented key
                    folder.file("log.txt")) == 0);
     const nlohmann::json p = readJsonFile(painting);
     CHECK(p["format"] == "overcoat-painting");
-    CHECK(p["version"] == 1);
+    CHECK(p["version"] == 2);
     for (const char* key : {"input", "proxies", "cameras", "sculpts", "strokes"}) CHECK(p.contains(key));
     CHECK(p["input"]["format"] == "overcoat-input");
     REQUIRE(p["sculpts"].size() == 1);

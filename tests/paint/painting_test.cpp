@@ -88,7 +88,7 @@ TEST_CASE("replay is reproducible and a painting reads back as written", "[paint
   j = paintingToJson(a.painting, folder.file(""));
   j["version"] = 7;
   test::writeJson(path, j);
-  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("unsupported version 7"));
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("version 7 was written by a newer"));
 }
 
 TEST_CASE("exact and cached replays agree", "[paint][replay][cache]") {

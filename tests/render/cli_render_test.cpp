@@ -43,14 +43,11 @@ Png readPng(const fs::path& path) {
 // A painting with one green stroke across the middle of a 96x64 "front" camera, and a
 // second camera "small".
 std::string writePainting(const fs::path& dir) {
-  const RenderCamera front = test::testCamera(Vec3(0, 0, 5), 96, 64);
-  RenderCamera small = front;
-  small.name = "small";
-  small.widthPixels = 48;
-  small.heightPixels = 32;
+  const Camera front = test::testCamera(Vec3(0, 0, 5), 96, 64);
+  const Camera small = front.withSize(48, 32);
   const RenderStroke s = test::paintStroke(front, test::imageLine({20, 32}, {76, 32}, 6), 8.0, Vec4(0, 1, 0, 1), 1,
                                            test::sphereHit(Vec3::Zero(), 1.2));
-  return test::writeJson(dir / "painting.json", test::paintingJson({front, small}, {s}));
+  return test::writePainting(dir / "painting.json", {{"front", front}, {"small", small}}, {s});
 }
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }

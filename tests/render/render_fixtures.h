@@ -14,15 +14,15 @@
 #include <vector>
 
 #include "render/gl_context.h"
-#include "render/render_camera.h"
+#include "embed/camera.h"
+#include "paint/painting.h"
 #include "render/render_scene.h"
 #include "render/rgba_image.h"
 
 namespace overcoat::test {
 
-inline RenderCamera testCamera(const Vec3& eye = Vec3(0, 0, 5), int w = 160, int h = 120, double fovYDeg = 40.0) {
-  RenderCamera c;
-  c.name = "front";
+inline Camera testCamera(const Vec3& eye = Vec3(0, 0, 5), int w = 160, int h = 120, double fovYDeg = 40.0) {
+  Camera c;
   c.eye = eye;
   c.target = Vec3::Zero();
   c.up = Vec3::UnitY();
@@ -36,19 +36,19 @@ inline RenderCamera testCamera(const Vec3& eye = Vec3(0, 0, 5), int w = 160, int
 // each point placed on its ray where `depthOf(ray origin, direction)` says (world units
 // along the ray); empty optional = the ray misses.
 template <typename DepthAlongRay>
-RenderStroke paintStroke(const RenderCamera& camera, const std::vector<Eigen::Vector2d>& sPixels, double widthPixels,
+RenderStroke paintStroke(const Camera& camera, const std::vector<Eigen::Vector2d>& sPixels, double widthPixels,
                          const Vec4& color, int seq, DepthAlongRay&& depthOf, BrushShape shape = BrushShape::RoundHard) {
   RenderStroke s;
   s.seq = seq;
   s.color = color;
   s.brush.shape = shape;
   for (const Eigen::Vector2d& px : sPixels) {
-    const Vec3 o = camera.rayOrigin(px), d = camera.rayDirection(px);
-    const std::optional<double> t = depthOf(o, d);
+    const Ray ray = camera.rayThrough(px);
+    const std::optional<double> t = depthOf(ray.origin, ray.direction);
     if (!t) continue;
-    const Vec3 p = o + *t * d;
+    const Vec3 p = ray.at(*t);
     s.pointsWorld.push_back(p);
-    s.raysWorld.push_back(d);
+    s.raysWorld.push_back(ray.direction);
     s.widthWorld.push_back(widthPixels / camera.pixelsPerWorld(camera.viewDepth(p)));
     s.pressure.push_back(1.0);
   }
@@ -66,7 +66,7 @@ inline auto sphereHit(const Vec3& center, double radius, bool farSide = false) {
 }
 
 // Ray parameter where the ray reaches view depth `depth` of `camera`.
-inline auto atViewDepth(const RenderCamera& camera, double depth) {
+inline auto atViewDepth(const Camera& camera, double depth) {
   return [=](const Vec3& o, const Vec3& d) -> std::optional<double> {
     return (depth - camera.viewDepth(o)) / d.dot(camera.forward());
   };
@@ -79,31 +79,50 @@ inline std::vector<Eigen::Vector2d> imageLine(const Eigen::Vector2d& a, const Ei
   return out;
 }
 
-inline nlohmann::json vec3Json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-inline nlohmann::json cameraJson(const RenderCamera& c) {
-  return {{"name", c.name}, {"eye", vec3Json(c.eye)}, {"target", vec3Json(c.target)}, {"up", vec3Json(c.up)},
-          {"projection", c.projection == RenderProjection::Perspective ? "perspective" : "orthographic"},
-          {"fov_y_deg", c.fovYDeg}, {"ortho_height", c.orthoHeight}, {"width", c.widthPixels},
-          {"height", c.heightPixels}};
+// A valid painting (the paint module's model) with these named cameras and these strokes,
+// each painted in the first camera on the proxy "canvas" (data/meshes/sphere.obj) by an
+// input action of its own. The stroke's colour alpha times its opacity is the brush alpha.
+inline Painting testPainting(const std::vector<ScriptCamera>& cameras, const std::vector<RenderStroke>& strokes) {
+  Painting painting;
+  ScriptProxy canvas;
+  canvas.name = "canvas";
+  canvas.file = canvas.path = std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj";
+  painting.input.proxies = {canvas};
+  painting.input.cameras = cameras;
+  const Camera& camera = cameras.front().camera;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    const RenderStroke& r = strokes[i];
+    PaintingStroke s;
+    s.action = i;
+    s.seq = static_cast<std::size_t>(r.seq);
+    s.proxy = canvas.name;
+    s.camera = cameras.front().name;
+    s.brush.color = {r.color[0], r.color[1], r.color[2], r.color[3] * r.opacity};
+    s.brush.shape = brushShapeName(r.brush.shape);
+    s.pointsWorld = r.pointsWorld;
+    s.rays = r.raysWorld;
+    s.widthWorld = r.widthWorld;
+    s.pressure = r.pressure;
+    ScriptAction action;
+    action.camera = s.camera;
+    action.proxy = s.proxy;
+    action.brush = s.brush;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      s.sPixels.push_back(camera.project(r.pointsWorld[k]));
+      action.sPixels.push_back(s.sPixels.back());
+      action.pressure.push_back(r.pressure[k]);
+    }
+    painting.input.actions.push_back(action);
+    painting.strokes.push_back(std::move(s));
+  }
+  return painting;
 }
 
-inline nlohmann::json strokeJson(const RenderStroke& s) {
-  nlohmann::json points = nlohmann::json::array(), rays = nlohmann::json::array();
-  for (const Vec3& p : s.pointsWorld) points.push_back(vec3Json(p));
-  for (const Vec3& d : s.raysWorld) rays.push_back(vec3Json(d));
-  return {{"seq", s.seq}, {"points", points}, {"rays", rays}, {"width", s.widthWorld}, {"pressure", s.pressure},
-          {"color", {s.color[0], s.color[1], s.color[2], s.color[3]}},
-          {"brush", {{"shape", brushShapeName(s.brush.shape)}}}};
-}
-
-// An overcoat-painting v1 document with these cameras and strokes.
-inline nlohmann::json paintingJson(const std::vector<RenderCamera>& cameras, const std::vector<RenderStroke>& strokes) {
-  nlohmann::json doc = {{"format", "overcoat-painting"}, {"version", 1}, {"cameras", nlohmann::json::array()},
-                        {"strokes", nlohmann::json::array()}};
-  for (const RenderCamera& c : cameras) doc["cameras"].push_back(cameraJson(c));
-  for (const RenderStroke& s : strokes) doc["strokes"].push_back(strokeJson(s));
-  return doc;
+// Saves the painting as `path` (proxy files relative to its folder) and returns the path.
+inline std::string writePainting(const std::filesystem::path& path, const std::vector<ScriptCamera>& cameras,
+                                 const std::vector<RenderStroke>& strokes) {
+  savePainting(testPainting(cameras, strokes), path.string());
+  return path.string();
 }
 
 // A fresh folder under the temp directory for one test.

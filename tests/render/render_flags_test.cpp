@@ -44,8 +44,8 @@ TEST_CASE("Flag text forms parse, and bad ones are clear errors", "[render][flag
 
 TEST_CASE("Orbit and turntable cameras circle the painting's centre", "[render][flags]") {
   RenderScene scene;
-  RenderCamera base = test::testCamera(Vec3(3, 2, 4), 160, 120);
-  scene.cameras = {base};
+  Camera base = test::testCamera(Vec3(3, 2, 4), 160, 120);
+  scene.cameras = {{"front", base}};
   RenderStroke s;
   s.pointsWorld = {Vec3(-1, -1, -1), Vec3(1, 1, 1)};
   scene.strokes = {s};
@@ -54,24 +54,24 @@ TEST_CASE("Orbit and turntable cameras circle the painting's centre", "[render][
   spec.azimuthDeg = 90.0;
   spec.elevationDeg = 0.0;
   spec.distance = 6.0;
-  const RenderCamera side = orbitCamera(scene, base, spec);
+  const Camera side = orbitCamera(scene, base, spec);
   CHECK((side.eye - Vec3(6, 0, 0)).norm() < 1e-9);  // azimuth 90: on +X
   CHECK(side.target == Vec3::Zero());
   spec.elevationDeg = 90.0;  // straight down: still a valid camera
   CHECK_NOTHROW(orbitCamera(scene, base, spec).validate("top"));
   spec.distance.reset();
   spec.elevationDeg = 0.0;
-  const RenderCamera framed = orbitCamera(scene, base, spec);
+  const Camera framed = orbitCamera(scene, base, spec);
   // The bounding sphere (radius sqrt(3)) fits the vertical field of view.
   const double half = std::asin(std::sqrt(3.0) / (framed.eye - framed.target).norm()) * 180.0 / M_PI;
   CHECK(half < 0.5 * base.fovYDeg);
 
   TurntableSpec turn;
   turn.frames = 8;
-  const RenderCamera first = turntableCamera(scene, base, turn, 0);
+  const Camera first = turntableCamera(scene, base, turn, 0);
   // Frame 0 looks from the painting camera's direction.
   CHECK((first.eye - first.target).normalized().dot(base.eye.normalized()) == Approx(1.0));
-  const RenderCamera quarter = turntableCamera(scene, base, turn, 2);
+  const Camera quarter = turntableCamera(scene, base, turn, 2);
   const Eigen::Vector2d a0 = orbitAnglesOf(first, Vec3::Zero()), a2 = orbitAnglesOf(quarter, Vec3::Zero());
   CHECK(std::remainder(a2.x() - a0.x(), 360.0) == Approx(90.0));
   CHECK(a2.y() == Approx(a0.y()));
@@ -79,4 +79,41 @@ TEST_CASE("Orbit and turntable cameras circle the painting's centre", "[render][
   CHECK(turntableFrameName(0) == "frame_0000.png");
   CHECK(turntableFrameName(123) == "frame_0123.png");
   CHECK(turntableFrameName(12345) == "frame_12345.png");
+}
+
+TEST_CASE("The flags render and turntable share are checked before anything is loaded", "[render][flags]") {
+  RenderFlagText text;
+  text.size = "64x32";
+  text.background = "0,0,0,0.5";
+  text.depthOffset = "0.25";
+  text.showProxies = true;
+  text.hideStrokes = true;
+  const RenderFlags flags = parseRenderFlags(text);
+  REQUIRE(flags.sizePixels);
+  CHECK(*flags.sizePixels == std::pair<int, int>{64, 32});
+  CHECK(flags.options.background == Vec4(0, 0, 0, 0.5));
+  CHECK(*flags.options.depthOffset == 0.25);
+  CHECK(flags.options.showProxies);
+  CHECK_FALSE(flags.options.showStrokes);
+  text.depthOffset = "-1";
+  CHECK_THROWS_WITH(parseRenderFlags(text), Catch::Contains("--depth-offset") && Catch::Contains(">= 0"));
+  text.depthOffset.clear();
+  text.size = "0x4";
+  CHECK_THROWS_WITH(parseRenderFlags(text), Catch::Contains("--size"));
+  text.size.clear();
+  text.background = "2,0,0";
+  CHECK_THROWS_WITH(parseRenderFlags(text), Catch::Contains("--background"));
+
+  RenderScene scene;
+  scene.cameras = {{"front", test::testCamera(Vec3(0, 0, 5), 160, 120)}, {"side", test::testCamera(Vec3(5, 0, 0), 80, 60)}};
+  RenderFlags chosen;
+  CHECK(chooseCamera(scene, chosen).eye == Vec3(0, 0, 5));  // the first by default
+  chosen.camera = "side";
+  chosen.sizePixels = std::pair<int, int>{40, 30};
+  const Camera side = chooseCamera(scene, chosen);
+  CHECK(side.eye == Vec3(5, 0, 0));
+  CHECK(side.widthPixels == 40);
+  CHECK(side.heightPixels == 30);
+  chosen.camera = "top";
+  CHECK_THROWS_WITH(chooseCamera(scene, chosen), Catch::Contains("no camera named 'top'") && Catch::Contains("front, side"));
 }

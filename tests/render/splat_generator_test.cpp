@@ -18,7 +18,7 @@ double alphaOf(const SplatInstance& s) { return s.rgbaPremultiplied[3] / 65535.0
 }  // namespace
 
 TEST_CASE("Splats are spaced at a fraction of the projected diameter, ends included", "[render][splats]") {
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 400, 200);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 400, 200);
   const RenderStroke s = paintStroke(camera, imageLine({50, 100}, {350, 100}, 7), 10.0, Vec4(1, 0, 0, 1), 1,
                                      atViewDepth(camera, 5.0));
   const SplatList splats = generateSplats({s}, camera, {});
@@ -36,11 +36,11 @@ TEST_CASE("Splats are spaced at a fraction of the projected diameter, ends inclu
 }
 
 TEST_CASE("Width stored in world units scales with perspective in other views", "[render][splats]") {
-  const RenderCamera painted = testCamera(Vec3(0, 0, 5), 320, 240);
+  const Camera painted = testCamera(Vec3(0, 0, 5), 320, 240);
   const RenderStroke s = paintStroke(painted, imageLine({100, 120}, {220, 120}, 5), 12.0, Vec4(0, 0, 1, 1), 1,
                                      atViewDepth(painted, 5.0));
   for (double distance : {2.5, 5.0, 10.0, 20.0}) {
-    const RenderCamera view = testCamera(Vec3(0, 0, distance), 320, 240);
+    const Camera view = testCamera(Vec3(0, 0, distance), 320, 240);
     const SplatList splats = generateSplats({s}, view, {});
     REQUIRE_FALSE(splats.splats.empty());
     // Diameter = 12 px * 5 / distance: the same world width seen from further away.
@@ -51,7 +51,7 @@ TEST_CASE("Width stored in world units scales with perspective in other views", 
 }
 
 TEST_CASE("Positions are perspective-correct: each splat is the projection of a point on the 3D segment", "[render][splats]") {
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 320, 240, 60.0);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 320, 240, 60.0);
   RenderStroke s;
   s.seq = 0;
   s.pointsWorld = {Vec3(-1.0, -0.5, 3.0), Vec3(1.5, 0.5, -6.0)};  // depth 2 to 11
@@ -76,7 +76,7 @@ TEST_CASE("Positions are perspective-correct: each splat is the projection of a 
 }
 
 TEST_CASE("Eq. 10: a later stroke sorts nearer from its painting view, farther from behind", "[render][splats]") {
-  const RenderCamera front = testCamera(Vec3(0, 0, 5));
+  const Camera front = testCamera(Vec3(0, 0, 5));
   RenderStroke early = paintStroke(front, imageLine({60, 60}, {100, 60}, 3), 8.0, Vec4(1, 0, 0, 1), 1,
                                    atViewDepth(front, 5.0));
   RenderStroke late = early;
@@ -90,7 +90,7 @@ TEST_CASE("Eq. 10: a later stroke sorts nearer from its painting view, farther f
     CHECK(b.depthKeys[i] < a.depthKeys[i]);
     CHECK(a.depthKeys[i] - b.depthKeys[i] == Approx(0.01).epsilon(0.02));
   }
-  RenderCamera behind = testCamera(Vec3(0, 0, -5));
+  Camera behind = testCamera(Vec3(0, 0, -5));
   const SplatList c = generateSplats({early}, behind, options), d = generateSplats({late}, behind, options);
   REQUIRE(c.size() == d.size());
   REQUIRE(c.size() > 0);
@@ -98,7 +98,7 @@ TEST_CASE("Eq. 10: a later stroke sorts nearer from its painting view, farther f
 }
 
 TEST_CASE("Opacity is reached on the centre line whatever the spacing; pressure is a brush setting", "[render][splats]") {
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 200, 100);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 200, 100);
   RenderStroke s = paintStroke(camera, imageLine({40, 50}, {160, 50}, 4), 10.0, Vec4(0, 1, 0, 1), 1,
                                atViewDepth(camera, 5.0));
   s.opacity = 0.5;
@@ -125,7 +125,7 @@ TEST_CASE("Opacity is reached on the centre line whatever the spacing; pressure 
 }
 
 TEST_CASE("Strokes thinner than a pixel are drawn one pixel wide, proportionally fainter", "[render][splats]") {
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 200, 100);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 200, 100);
   const RenderStroke s = paintStroke(camera, imageLine({40, 50}, {160, 50}, 4), 0.25, Vec4(0, 0, 0, 1), 1,
                                      atViewDepth(camera, 5.0));
   const SplatList splats = generateSplats({s}, camera, {});
@@ -135,7 +135,7 @@ TEST_CASE("Strokes thinner than a pixel are drawn one pixel wide, proportionally
 }
 
 TEST_CASE("Parts behind a perspective camera are clipped; off-image strokes are culled", "[render][splats]") {
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 160, 120);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 160, 120);
   RenderStroke s;
   s.pointsWorld = {Vec3(0.0, 0.0, 0.0), Vec3(0.1, 0.0, 4.0), Vec3(0.2, 0.0, 8.0), Vec3(0.3, 0.1, 0.0)};
   s.raysWorld.assign(4, Vec3(0, 0, -1));
@@ -159,7 +159,7 @@ TEST_CASE("Parts behind a perspective camera are clipped; off-image strokes are 
 }
 
 TEST_CASE("Generation is deterministic and in stroke order", "[render][splats]") {
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 320, 240);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 320, 240);
   std::vector<RenderStroke> strokes;
   for (int k = 0; k < 300; ++k) {
     const double y = 10.0 + 0.7 * k;
@@ -176,7 +176,7 @@ TEST_CASE("Generation is deterministic and in stroke order", "[render][splats]")
 }
 
 TEST_CASE("The default depth offset spreads 5% of the painting's size over its sequence numbers", "[render][splats]") {
-  const RenderCamera camera = testCamera();
+  const Camera camera = testCamera();
   std::vector<RenderStroke> strokes;
   strokes.push_back(paintStroke(camera, imageLine({10, 10}, {150, 110}, 3), 4.0, Vec4(0, 0, 0, 1), 3,
                                 atViewDepth(camera, 5.0)));

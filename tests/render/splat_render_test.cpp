@@ -23,7 +23,7 @@ namespace {
 
 const Eigen::Vector4d kWhite(255, 255, 255, 255);
 
-RgbaImage renderScene(GlContext& context, const RenderScene& scene, const RenderCamera& camera,
+RgbaImage renderScene(GlContext& context, const RenderScene& scene, const Camera& camera,
                       const RenderOptions& options = {}) {
   PaintingRenderer renderer(context, scene);
   return renderer.render(camera, options);
@@ -41,9 +41,9 @@ double thicknessAt(const RgbaImage& image, int x) {
 
 TEST_CASE("A single stroke renders its colour where it was painted, and nothing elsewhere", "[render][gl]") {
   auto context = test::testContext();
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 160, 120);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 160, 120);
   RenderScene scene;
-  scene.cameras = {camera};
+  scene.cameras = {{"front", camera}};
   scene.strokes = {paintStroke(camera, imageLine({30, 60}, {130, 60}, 8), 10.0, Vec4(0.9, 0.2, 0.1, 1.0), 1,
                                sphereHit(Vec3::Zero(), 2.0))};
   REQUIRE(scene.strokes[0].size() == 8);
@@ -64,7 +64,7 @@ TEST_CASE("A single stroke renders its colour where it was painted, and nothing 
 
 TEST_CASE("From its painting camera a painting covers its 2D input strokes and little else", "[render][gl]") {
   auto context = test::testContext();
-  const RenderCamera camera = testCamera(Vec3(0.3, 0.4, 5), 200, 150);
+  const Camera camera = testCamera(Vec3(0.3, 0.4, 5), 200, 150);
   // 2D input: wavy strokes with varying pressure, embedded on a sphere (as the level set tool
   // does for level 0): every point on its ray, width = width_px * pressure at its depth.
   std::vector<RenderStroke> strokes;
@@ -126,7 +126,7 @@ TEST_CASE("From its painting camera a painting covers its 2D input strokes and l
 
 TEST_CASE("On one surface the later stroke is on top in the painting view", "[render][gl]") {
   auto context = test::testContext();
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 160, 120);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 160, 120);
   // A horizontal and a vertical stroke crossing at the image centre, on a sphere.
   const RenderStroke horizontal = paintStroke(camera, imageLine({40, 60}, {120, 60}, 9), 12.0, Vec4(1, 0, 0, 1), 1,
                                               sphereHit(Vec3::Zero(), 2.0));
@@ -149,8 +149,8 @@ TEST_CASE("On one surface the later stroke is on top in the painting view", "[re
 
 TEST_CASE("Across surfaces the nearer one wins, from the front and from behind", "[render][gl]") {
   auto context = test::testContext();
-  const RenderCamera front = testCamera(Vec3(0, 0, 5), 160, 120);
-  const RenderCamera back = testCamera(Vec3(0, 0, -5), 160, 120);
+  const Camera front = testCamera(Vec3(0, 0, 5), 160, 120);
+  const Camera back = testCamera(Vec3(0, 0, -5), 160, 120);
   // Red on the sphere's front, painted from the front; green on its back, painted from behind.
   // Both cover the image centre of either camera.
   const RenderStroke red = paintStroke(front, imageLine({50, 60}, {110, 60}, 7), 14.0, Vec4(1, 0, 0, 1), 1,
@@ -176,7 +176,7 @@ TEST_CASE("Across surfaces the nearer one wins, from the front and from behind",
 
 TEST_CASE("The width shrinks with distance as perspective says", "[render][gl]") {
   auto context = test::testContext();
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 200, 200, 40.0);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 200, 200, 40.0);
   // The same world-width stroke at view depth 3 and at depth 6, both centred on row 100.
   const double widthWorld = 0.3;
   const auto stroke = [&](double depth, double x0, double x1) {
@@ -244,12 +244,16 @@ TEST_CASE("Premultiplied over gives the expected colour for two known splats", "
 
 TEST_CASE("Proxies and centerlines draw over the painting; an unreadable proxy is a clear error", "[render][gl]") {
   auto context = test::testContext();
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 120, 90);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 120, 90);
   RenderScene scene;
   scene.strokes = {paintStroke(camera, imageLine({20, 45}, {100, 45}, 6), 6.0, Vec4(0, 0, 0, 1), 1,
                                sphereHit(Vec3::Zero(), 2.0))};
   REQUIRE(scene.strokes[0].size() == 6);
-  scene.proxies = {{"ball", "sphere.obj", std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj", Mat4::Identity()}};
+  ScriptProxy ball;
+  ball.name = "ball";
+  ball.file = "sphere.obj";
+  ball.path = std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj";
+  scene.proxies = {ball};
   PaintingRenderer renderer(*context, scene);
   RenderOptions plain;
   plain.background = Vec4(0, 0, 0, 1);
@@ -277,9 +281,17 @@ TEST_CASE("Proxies and centerlines draw over the painting; an unreadable proxy i
   CHECK(yellowRows <= 2);  // a one-pixel line, not the 6-pixel stroke
 
   RenderScene missing = scene;
-  missing.proxies[0].resolvedPath = "/nonexistent/ball.obj";
+  missing.proxies[0].path = "/nonexistent/ball.obj";
   PaintingRenderer bad(*context, missing);
   CHECK_THROWS_WITH(bad.render(camera, proxies), Catch::Contains("/nonexistent/ball.obj"));
+
+  // A proxy the painting hides is not previewed (and its file is not even read).
+  RenderScene hidden = missing;
+  hidden.proxies[0].visible = false;
+  PaintingRenderer hiddenRenderer(*context, hidden);
+  const RgbaImage none = hiddenRenderer.render(camera, proxies);
+  CHECK(hiddenRenderer.proxyPreviews().empty());
+  CHECK(pixel(none, 60, 35) == Eigen::Vector4d(0, 0, 0, 255));
 }
 
 TEST_CASE("Point sprites and instanced quads, textured and analytic masks, draw the same pixels", "[render][gl]") {
@@ -370,7 +382,7 @@ TEST_CASE("The EGL backend renders what OSMesa renders (where an EGL display exi
     return;
   }
   CHECK(egl->backendName() == "egl");
-  const RenderCamera camera = testCamera(Vec3(0, 0, 5), 96, 64);
+  const Camera camera = testCamera(Vec3(0, 0, 5), 96, 64);
   RenderScene scene;
   scene.strokes = {paintStroke(camera, imageLine({20, 32}, {76, 32}, 6), 9.0, Vec4(0.2, 0.6, 0.9, 1), 1,
                                sphereHit(Vec3::Zero(), 2.0), BrushShape::RoundSoft)};

@@ -1,35 +1,23 @@
-// Splat renderer benchmark (issue 6, render.table1 / render.fill_baseline of issue 8):
-// synthetic paintings with the splat counts of the paper's Table 1 at 1280x720, headless.
-// Per scene: splat generation, back-to-front sort (std::sort, tbb::parallel_sort and the
-// parallel radix sort side by side) and draw (gather + upload + instanced draw, until
-// glFinish returns), next to the paper's GPU times; and a full-screen blended-quad fill
-// baseline through the same shader and blending, measured in the same run and scaled to
-// the same fragment count. Prints figures; asserts nothing.
-//
-//   render_bench [--quick] [--backend auto|osmesa|egl] [--diameter PX] [--reps N] [--json OUT.json] [--only SCENE]
+#include "render_cases.h"
 
-#include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
-#include <fstream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "bench_timer.h"
+#include "embed/camera.h"
 #include "render/gl_context.h"
 #include "render/render_target.h"
 #include "render/splat_generator.h"
 #include "render/splat_renderer.h"
 #include "render/splat_sorter.h"
 
-using namespace overcoat;
-using namespace overcoat::bench;
+namespace overcoat::bench {
 
 namespace {
 
@@ -57,7 +45,7 @@ struct Sphere {
 // A painting-like scene: strokes on several overlapping spheres (so surfaces overlap in
 // depth), short strokes following random directions, brush widths around `diameterPx` at
 // paint time with pressure, in paint order. `lengthPx` is each stroke's length on the image.
-std::vector<RenderStroke> syntheticPainting(const RenderCamera& camera, int strokes, double lengthPx,
+std::vector<RenderStroke> syntheticPainting(const Camera& camera, int strokes, double lengthPx,
                                             double diameterPx, bool paintBrushesOnly, std::uint32_t seed) {
   const std::vector<Sphere> spheres = {{Vec3(0, 0, 0), 1.3},        {Vec3(-1.6, 0.4, -0.8), 0.9},
                                        {Vec3(1.7, -0.3, -0.5), 1.0}, {Vec3(0.3, 1.2, 0.4), 0.6},
@@ -76,7 +64,7 @@ std::vector<RenderStroke> syntheticPainting(const RenderCamera& camera, int stro
   while (static_cast<int>(out.size()) < strokes) {
     const Sphere& s = spheres[rng() % spheres.size()];
     // Start inside the sphere's image disc.
-    const Eigen::Vector2d c = camera.project(s.center);
+    const Vec2 c = camera.project(s.center);
     const double rPx = s.radius * camera.pixelsPerWorld(camera.viewDepth(s.center)) * 0.95;
     const double a = 2 * M_PI * u01(rng), r = rPx * std::sqrt(u01(rng)), dir = 2 * M_PI * u01(rng);
     const Eigen::Vector2d start = c + r * Eigen::Vector2d(std::cos(a), std::sin(a));
@@ -91,7 +79,8 @@ std::vector<RenderStroke> syntheticPainting(const RenderCamera& camera, int stro
     bool ok = true;
     for (int i = 0; i < 5 && ok; ++i) {
       const Eigen::Vector2d px = start + i * step + Eigen::Vector2d(0, 0.15 * lengthPx * std::sin(1.3 * i));
-      const Vec3 o = camera.rayOrigin(px), d = camera.rayDirection(px);
+      const Ray ray = camera.rayThrough(px);
+      const Vec3 o = ray.origin, d = ray.direction;
       double t = 0.0;
       ok = hit(s, o, d, t);
       if (!ok) break;
@@ -128,54 +117,32 @@ struct SceneResult {
   std::string name;
   std::size_t strokes = 0, splats = 0;
   std::uint64_t fragments = 0;
-  double generateMs = 0, sortStdMs = 0, sortTbbMs = 0, sortRadixMs = 0, paperMs = 0;
-  std::vector<double> drawMs;      // per configuration
-  std::vector<double> drawMinMs;   // per configuration, fastest repetition
-  std::vector<double> baselineMs;  // fill baseline per configuration, for the same fragment count
-  std::size_t autoConfig = 0;      // the configuration SplatPrimitive/BrushMaskSource Auto picks
+  bool paperScene = true;           // one of the paper's five rows (not the brush variant)
+  RepeatStats generate, sortRadix;  // ms
+  double sortStdMs = 0, sortTbbMs = 0, paperMs = 0;
+  std::vector<RepeatStats> draw;      // ms, per configuration
+  std::vector<RepeatStats> baseline;  // fill baseline ms per configuration, for the same fragment count
+  std::size_t autoConfig = 0;         // the configuration SplatPrimitive/BrushMaskSource Auto picks
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 double ms(double seconds) { return 1e3 * seconds; }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  bool quick = false;
-  std::string backendName = "auto", jsonPath, only;
-  double diameterPx = 8.0;
-  int reps = 5;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--quick") quick = true;
-    else if (a == "--backend" && i + 1 < argc) backendName = argv[++i];
-    else if (a == "--diameter" && i + 1 < argc) diameterPx = std::stod(argv[++i]);
-    else if (a == "--reps" && i + 1 < argc) reps = std::stoi(argv[++i]);
-    else if (a == "--json" && i + 1 < argc) jsonPath = argv[++i];
-    else if (a == "--only" && i + 1 < argc) only = argv[++i];
-    else {
-      std::fprintf(stderr, "usage: render_bench [--quick] [--backend auto|osmesa|egl] [--diameter PX] [--reps N] [--json OUT] [--only SCENE]\n");
-      return 2;
-    }
-  }
-  if (quick) reps = 1;
-  const int width = quick ? 640 : 1280, height = quick ? 360 : 720;
+BenchResults renderCases(const BenchOptions& opts) {
+  const int reps = opts.quick ? 1 : 5;
+  const int width = opts.quick ? 640 : 1280, height = opts.quick ? 360 : 720;
   // --quick shrinks the image by 2 a side, so the same scenes keep their splat counts but
   // with a quarter of the fragments: a smoke run, not a measurement.
-  const double diameter = quick ? 0.5 * diameterPx : diameterPx;
+  const double diameter = opts.quick ? 0.5 * opts.brushDiameterPixels : opts.brushDiameterPixels;
 
-  std::unique_ptr<GlContext> context = createHeadlessContext(parseGlBackend(backendName, "--backend"));
+  std::unique_ptr<GlContext> context = createHeadlessContext(parseGlBackend(opts.glBackend, "--backend"));
   const GlFunctions& gl = context->gl();
-  std::printf("# render_bench: %s\n# GL: %s\n# TBB threads: %d; image %dx%d; brush diameter %.1f px at paint time "
-              "(uniform 0.5x..1.5x), spacing 0.15 of the diameter; %d repetitions (median) after a warm-up\n",
-              machineDescription().c_str(), context->describe().c_str(), tbb::info::default_concurrency(), width, height,
-              diameter, reps);
+  std::printf("  GL: %s; image %dx%d; brush diameter %.1f px at paint time (uniform 0.5x..1.5x), spacing 0.15 of "
+              "the diameter\n",
+              context->describe().c_str(), width, height, diameter);
 
-  RenderCamera camera;
+  Camera camera;
   camera.eye = Vec3(0.0, 0.2, 6.0);
   camera.target = Vec3::Zero();
   camera.widthPixels = width;
@@ -192,14 +159,9 @@ int main(int argc, char** argv) {
       if (configs()[k].options.primitive == automatic.primitive() && configs()[k].options.masks == automatic.masks())
         autoConfig = k;
   }
-  std::printf("# default (auto) splat renderer here: %s\n", configs()[autoConfig].name);
   std::vector<SceneResult> results;
   std::vector<Table1Row> rows(std::begin(kTable1), std::end(kTable1));
-  if (quick) rows = {kTable1[0], kTable1[2]};
-  if (!only.empty())
-    rows.erase(std::remove_if(rows.begin(), rows.end(),
-                              [&](const Table1Row& r) { return std::string(r.name).find(only) == std::string::npos; }),
-               rows.end());
+  if (opts.quick) rows = {kTable1[0], kTable1[2]};
 
   for (const Table1Row& row : rows) {
     // Fit the stroke length so the scene has the row's splat count (within ~1%).
@@ -217,20 +179,24 @@ int main(int argc, char** argv) {
     SceneResult r;
     r.name = row.name;
     r.paperMs = row.paperMs;
+    r.paperScene = !row.paintBrushesOnly;
     r.strokes = strokes.size();
     r.autoConfig = autoConfig;
     // Steady state: the generator and the list keep their storage from frame to frame, as in
     // the app and in turntables (the first frame also pays for fresh memory).
     SplatGenerator generator;
     SplatList splats;
-    r.generateMs = ms(medianSeconds(reps, [&] { generator.generate(strokes, camera, options, splats); }));
+    r.generate = repeatSeconds(1, reps, [&] { generator.generate(strokes, camera, options, splats); }).scaled(1e3);
     r.splats = splats.size();
     std::vector<std::uint32_t> order;
-    r.sortStdMs = ms(medianSeconds(reps, [&] { order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::StdSort); }));
-    r.sortTbbMs =
-        ms(medianSeconds(reps, [&] { order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::TbbParallelSort); }));
-    r.sortRadixMs =
-        ms(medianSeconds(reps, [&] { order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::ParallelRadix); }));
+    r.sortStdMs =
+        ms(repeatSeconds(1, reps, [&] { order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::StdSort); }).median);
+    r.sortTbbMs = ms(repeatSeconds(1, reps, [&] {
+                       order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::TbbParallelSort);
+                     }).median);
+    r.sortRadix =
+        repeatSeconds(1, reps, [&] { order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::ParallelRadix); })
+            .scaled(1e3);
 
     // Fill baseline: full-screen quads through the same programs and blending, as many as
     // the splats' fragments fill, timed and scaled to exactly that fragment count.
@@ -270,59 +236,83 @@ int main(int argc, char** argv) {
         gl.Finish();
         const double fillSeconds = nowSeconds() - t0;
         if (rep < 0) continue;
-        drawTimes[k].push_back(drawSeconds);
-        fillTimes[k].push_back(fillSeconds);
+        drawTimes[k].push_back(ms(drawSeconds));
+        fillTimes[k].push_back(ms(fillSeconds) * static_cast<double>(r.fragments) / static_cast<double>(quads * screen));
       }
     for (std::size_t k = 0; k < n; ++k) {
-      r.drawMs.push_back(ms(median(drawTimes[k])));
-      r.drawMinMs.push_back(ms(*std::min_element(drawTimes[k].begin(), drawTimes[k].end())));
-      r.baselineMs.push_back(ms(median(fillTimes[k])) * static_cast<double>(r.fragments) /
-                             static_cast<double>(quads * screen));
+      r.draw.push_back(statsOf(drawTimes[k]));
+      r.baseline.push_back(statsOf(fillTimes[k]));
     }
     results.push_back(r);
   }
 
-  std::printf("\nwith the default (%s) renderer:\n", configs()[autoConfig].name);
-  std::printf("%-17s %7s %7s %9s %6s %8s %8s %8s %8s %8s %9s %9s %9s %9s\n", "scene", "strokes", "splats", "fragments",
-              "layers", "gen_ms", "sort_ms", "draw_ms", "total", "paper", "total/pap", "fill_ms", "draw/fill",
-              "gen+sort");
-  for (const SceneResult& r : results) {
-    const double draw = r.drawMs[r.autoConfig], total = r.generateMs + r.sortRadixMs + draw;
-    std::printf("%-17s %7zu %7zu %8.1fM %6.1f %8.1f %8.1f %8.1f %8.1f %8.0f %9.2f %9.1f %9.2f %8.0f%%\n", r.name.c_str(),
-                r.strokes, r.splats, r.fragments / 1e6, double(r.fragments) / (double(width) * height), r.generateMs,
-                r.sortRadixMs, draw, total, r.paperMs, total / r.paperMs, r.baselineMs[r.autoConfig],
-                draw / r.baselineMs[r.autoConfig], 100.0 * (r.generateMs + r.sortRadixMs) / total);
-  }
-  std::printf("\ndraw ms by splat renderer configuration, median / fastest of the repetitions (interleaved); in "
-              "brackets: median draw / fill baseline\n%-17s",
+  std::printf("  draw ms by splat renderer configuration, median / fastest (interleaved); in brackets: median draw "
+              "/ fill baseline\n  %-17s",
               "scene");
   for (const Config& c : configs()) std::printf(" %26s", c.name);
   std::printf("\n");
   for (const SceneResult& r : results) {
-    std::printf("%-17s", r.name.c_str());
+    std::printf("  %-17s", r.name.c_str());
     for (std::size_t k = 0; k < configs().size(); ++k)
-      std::printf(" %8.1f / %6.1f (%5.2f)", r.drawMs[k], r.drawMinMs[k], r.drawMs[k] / r.baselineMs[k]);
+      std::printf(" %8.1f / %6.1f (%5.2f)", r.draw[k].median, r.draw[k].min, r.draw[k].median / r.baseline[k].median);
     std::printf("\n");
   }
-  std::printf("\nsort of the same keys, ms (median): std::sort | tbb::parallel_sort | parallel radix\n");
+  std::printf("  sort of the same keys, ms (median): std::sort | tbb::parallel_sort | parallel radix\n");
   for (const SceneResult& r : results)
-    std::printf("%-17s %8.2f %8.2f %8.2f\n", r.name.c_str(), r.sortStdMs, r.sortTbbMs, r.sortRadixMs);
+    std::printf("  %-17s %8.2f %8.2f %8.2f\n", r.name.c_str(), r.sortStdMs, r.sortTbbMs, r.sortRadix.median);
 
-  if (!jsonPath.empty()) {
-    nlohmann::json out = {{"machine", {{"cpu", machineDescription()}, {"gl", context->describe()}}},
-                          {"results", nlohmann::json::array()}};
-    for (const SceneResult& r : results) {
-      const double draw = r.drawMs[r.autoConfig], fill = r.baselineMs[r.autoConfig];
-      const double total = r.generateMs + r.sortRadixMs + draw;
-      out["results"].push_back({{"name", "render.table1." + r.name}, {"value", total}, {"unit", "ms"},
-                                {"peer", "paper (GPU, 2011)"}, {"peer_value", r.paperMs}, {"ratio", total / r.paperMs},
-                                {"generate_ms", r.generateMs}, {"sort_ms", r.sortRadixMs}, {"draw_ms", draw},
-                                {"splats", r.splats}, {"fragments", r.fragments},
-                                {"renderer", configs()[r.autoConfig].name}});
-      out["results"].push_back({{"name", "render.fill_baseline." + r.name}, {"value", fill}, {"unit", "ms"},
-                                {"peer", "splat draw"}, {"peer_value", draw}, {"ratio", draw / fill}});
+  const int threads = tbb::info::default_concurrency();
+  BenchResults out;
+  double totalSum = 0.0, paperSum = 0.0, fillSum = 0.0, drawSum = 0.0, worstShare = 0.0;
+  for (const SceneResult& r : results) {
+    const RepeatStats& draw = r.draw[r.autoConfig];
+    const RepeatStats& fill = r.baseline[r.autoConfig];
+    const double total = r.generate.median + r.sortRadix.median + draw.median;
+    const double share = (r.generate.median + r.sortRadix.median) / total;
+    // The frame's spread: generate and sort medians plus the draw's fastest / slowest.
+    const RepeatStats frame{total, r.generate.median + r.sortRadix.median + draw.min,
+                            r.generate.median + r.sortRadix.median + draw.max, draw.repetitions};
+    BenchResult t = timedResult("render.table1." + r.name, frame, "ms", threads);
+    t.peer = "paper's Table 1 time (GPU, 2011; quoted)";
+    t.peerValue = r.paperMs;
+    nlohmann::json perConfig = nlohmann::json::object();
+    for (std::size_t k = 0; k < configs().size(); ++k)
+      perConfig[configs()[k].name] = {{"draw_ms", r.draw[k].median}, {"fill_ms", r.baseline[k].median}};
+    t.extra = {{"strokes", r.strokes},         {"splats", r.splats},
+               {"fragments", r.fragments},     {"layers", double(r.fragments) / (double(width) * height)},
+               {"generate_ms", r.generate.median}, {"sort_ms", r.sortRadix.median},
+               {"draw_ms", draw.median},       {"gen_sort_share", share},
+               {"renderer", configs()[r.autoConfig].name}, {"image", std::to_string(width) + "x" + std::to_string(height)},
+               {"paper_scene", r.paperScene},  {"configurations", perConfig},
+               {"sort_std_ms", r.sortStdMs},   {"sort_tbb_ms", r.sortTbbMs}};
+    out.push_back(t);
+    BenchResult f = timedResult("render.fill_baseline." + r.name, fill, "ms", threads);
+    f.peer = "splat draw, same fragment count and run";
+    f.peerValue = draw.median;
+    f.extra = {{"draw_over_fill", draw.median / fill.median}, {"fragments", r.fragments}};
+    out.push_back(f);
+    if (r.paperScene) {
+      totalSum += total;
+      paperSum += r.paperMs;
+      fillSum += fill.median;
+      drawSum += draw.median;
+      worstShare = std::max(worstShare, share);
     }
-    std::ofstream(jsonPath) << out.dump(2) << "\n";
   }
-  return 0;
+  BenchResult table = plainResult("render.table1", totalSum, "ms");
+  table.peer = "paper's Table 1 times summed (GPU, 2011; quoted)";
+  table.peerValue = paperSum;
+  table.threads = threads;
+  table.extra = {{"summed_over", "the paper's scenes measured (--quick: two, at 640x360)"},
+                 {"worst_gen_sort_share", worstShare}, {"gl", context->describe()}};
+  out.insert(out.begin(), table);
+  BenchResult fill = plainResult("render.fill_baseline", fillSum, "ms");
+  fill.peer = "splat draw summed over the same scenes";
+  fill.peerValue = drawSum;
+  fill.threads = threads;
+  fill.extra = {{"draw_over_fill", drawSum / fillSum}};
+  out.insert(out.begin() + 1, fill);
+  return out;
 }
+
+}  // namespace overcoat::bench

@@ -1,0 +1,157 @@
+#include "field_cases.h"
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <string>
+
+#include "bench_meshes.h"
+#include "cgal_peer.h"
+#include "field/proxy_field.h"
+#include "mesh/mesh_import.h"
+#include "mesh/mesh_validation.h"
+
+namespace overcoat::bench {
+namespace {
+
+// Microseconds per query over `points`, one warm-up pass then `reps` timed passes, on the
+// calling thread only (parallel = false) or on every TBB thread.
+template <typename Query>
+RepeatStats microsPerQuery(const std::vector<Vec3>& points, int reps, bool parallel, Query&& query) {
+  std::atomic<double> sink{0.0};  // keeps the compiler from dropping the queries
+  const RepeatStats s = repeatSeconds(1, reps, [&] {
+    if (parallel) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256), [&](const auto& r) {
+        double local = 0.0;
+        for (std::size_t i = r.begin(); i != r.end(); ++i) local += query(points[i]);
+        sink.fetch_add(local, std::memory_order_relaxed);
+      });
+    } else {
+      double local = 0.0;
+      for (const Vec3& p : points) local += query(p);
+      sink.fetch_add(local, std::memory_order_relaxed);
+    }
+  });
+  return s.scaled(1e6 / static_cast<double>(points.size()));
+}
+
+TriangleMesh paperScaleTorus() {
+  TriangleMesh mesh = bumpyTorus(320, 160);
+  prepareProxyMesh(mesh);
+  return mesh;
+}
+
+}  // namespace
+
+BenchResults fieldExactQueryCase(const BenchOptions& options) {
+  const std::size_t count = options.quick ? 4000 : 50000;
+  const int reps = options.quick ? 3 : 5;
+  const TriangleMesh mesh = paperScaleTorus();
+  const double buildStart = nowSeconds();
+  const ProxyField field(mesh);
+  const double buildSeconds = nowSeconds() - buildStart;
+  const MeshDistance& distance = field.meshDistance();
+  const double diag = distance.bounds().diagonal();
+  const std::vector<Vec3> uniform = uniformPoints(distance.bounds().scaled(1.5), count, 1);
+  const std::vector<Vec3> near = nearSurfacePoints(mesh, 0.02 * diag, count, 2);
+  const double cgalStart = nowSeconds();
+  const CgalClosestPoint cgal(mesh);
+  const double cgalBuildSeconds = nowSeconds() - cgalStart;
+
+  const auto ours = [&](const Vec3& p) { return distance.query(p).signedDistance; };
+  const auto peer = [&](const Vec3& p) { return cgal.distance(p); };
+  BenchResults out;
+  const nlohmann::json meshInfo = {{"mesh", "bumpy torus"}, {"triangles", mesh.triangles.size()}, {"points", count},
+                                   {"bvh_build_s", buildSeconds}, {"cgal_build_s", cgalBuildSeconds}};
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    for (const auto& [label, points] : {std::pair<const char*, const std::vector<Vec3>*>{"uniform", &uniform},
+                                        std::pair<const char*, const std::vector<Vec3>*>{"near", &near}}) {
+      const RepeatStats us = microsPerQuery(*points, reps, false, ours);
+      const RepeatStats cgalUs = microsPerQuery(*points, reps, false, peer);
+      const std::string name = std::string(label) == "uniform" ? "field.exact_query" : "field.exact_query.near";
+      BenchResult r = timedResult(name, us, "us/query", 1);
+      r.peer = "CGAL AABB_tree closest point, same points";
+      r.peerValue = cgalUs.median;
+      r.extra = meshInfo;
+      r.extra["points_set"] = std::string(label) == "uniform" ? "uniform in 1.5x bbox" : "within 2% of the diagonal";
+      r.extra["peer_min"] = cgalUs.min;
+      r.extra["peer_max"] = cgalUs.max;
+      r.extra["unseeded_us"] =
+          microsPerQuery(*points, reps, false, [&](const Vec3& p) { return distance.queryUnseeded(p).signedDistance; })
+              .median;
+      out.push_back(r);
+    }
+  }
+  {
+    const int threads = tbb::info::default_concurrency();
+    BenchResult r = timedResult("field.exact_query.uniform_all_threads", microsPerQuery(uniform, reps, true, ours),
+                                "us/query", threads);
+    r.peer = "CGAL AABB_tree, all threads";
+    r.peerValue = microsPerQuery(uniform, reps, true, peer).median;
+    out.push_back(r);
+  }
+
+  // Brute force on the 1,280-triangle sphere: the same-mesh ratio, and its per-triangle cost
+  // scaled to the torus's triangle count (what brute force would take on it).
+  {
+    TriangleMesh small = importMesh(std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj");
+    prepareProxyMesh(small);
+    const MeshDistance smallDistance(small);
+    const std::vector<Vec3> pts = uniformPoints(smallDistance.bounds().scaled(1.5), count / 4, 5);
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const RepeatStats brute =
+        microsPerQuery(pts, reps, false, [&](const Vec3& p) { return smallDistance.queryBruteForce(p).signedDistance; });
+    const RepeatStats fast =
+        microsPerQuery(pts, reps, false, [&](const Vec3& p) { return smallDistance.query(p).signedDistance; });
+    BenchResult same = timedResult("field.exact_query.brute_force_same_mesh", fast, "us/query", 1);
+    same.peer = "brute force, same 1,280-triangle sphere";
+    same.peerValue = brute.median;
+    out.push_back(same);
+    const double scale = static_cast<double>(mesh.triangles.size()) / static_cast<double>(small.triangles.size());
+    BenchResult scaled = out.front();  // ours on the torus, uniform points
+    scaled.name = "field.exact_query.brute_force";
+    scaled.peer = "brute force on the 1,280-triangle sphere, scaled to the torus's triangles";
+    scaled.peerValue = brute.median * scale;
+    scaled.extra = {{"brute_us_small_mesh", brute.median}, {"small_triangles", small.triangles.size()},
+                    {"scale", scale}};
+    out.push_back(scaled);
+  }
+  return out;
+}
+
+BenchResults fieldSculptScalingCase(const BenchOptions& options) {
+  const std::size_t count = options.quick ? 4000 : 50000;
+  const int reps = options.quick ? 3 : 5;
+  const TriangleMesh mesh = paperScaleTorus();
+  ProxyField sculpted(mesh);
+  const double diag = sculpted.meshDistance().bounds().diagonal();
+  const std::vector<Vec3> near = nearSurfacePoints(mesh, 0.02 * diag, count, 2);
+  // Radius 1% of the diagonal, four points each, both signs: about 4 overlap a surface point at 10,000.
+  const std::vector<SculptStroke> sculpts = surfaceSculpts(mesh, 10000, 0.01 * diag, 4);
+  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  const auto q = [&](const Vec3& p) { return sculpted.sample(p).value; };
+  BenchResults out;
+  RepeatStats base;
+  std::size_t added = 0;
+  for (const std::size_t target : {std::size_t{0}, std::size_t{100}, std::size_t{1000}, std::size_t{10000}}) {
+    while (added < target) sculpted.addSculpt(sculpts[added++]);
+    const RepeatStats us = microsPerQuery(near, reps, false, q);
+    if (target == 0) {
+      base = us;
+      continue;
+    }
+    BenchResult r = timedResult(target == 10000 ? "field.sculpt_scaling"
+                                                : "field.sculpt_scaling." + std::to_string(target) + "_strokes",
+                                us, "us/query", 1);
+    r.peer = "same points, no sculpt strokes";
+    r.peerValue = base.median;
+    r.extra = {{"sculpt_strokes", target}, {"points", count}, {"radius_world", 0.01 * diag}};
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace overcoat::bench

@@ -1,0 +1,14 @@
+#pragma once
+// Exact-field benchmark cases (issue 2, issue 8):
+//   field.exact_query     signed query on the ~100k-triangle bumpy torus against CGAL's AABB
+//                         tree and brute force, one thread;
+//   field.sculpt_scaling  query time at 10,000 sculpt strokes over the time at none.
+
+#include "bench_result.h"
+
+namespace overcoat::bench {
+
+BenchResults fieldExactQueryCase(const BenchOptions& options);
+BenchResults fieldSculptScalingCase(const BenchOptions& options);
+
+}  // namespace overcoat::bench

@@ -1,0 +1,20 @@
+#pragma once
+// Splat-renderer benchmark cases (issue 6, issue 8), headless (OSMesa's llvmpipe here, EGL
+// where a GPU exists):
+//   render.table1         synthetic paintings with the splat counts of the paper's Table 1 at
+//                         1280x720: ms split into generate, sort and draw, against the
+//                         paper's times (quoted constants: GPU, 2011);
+//   render.fill_baseline  full-screen blended quads through the same program and blending,
+//                         scaled to the splats' fragment count, measured in the same run.
+// Both come from one measurement (draw and fill interleaved per repetition).
+
+#include "bench_result.h"
+
+namespace overcoat::bench {
+
+// Results named render.table1[.SCENE[...]] and render.fill_baseline[.SCENE]. Prints the
+// per-configuration draw table and the sort comparison to stdout. Throws GlError when no
+// headless OpenGL 3.3 context can be made.
+BenchResults renderCases(const BenchOptions& options);
+
+}  // namespace overcoat::bench

@@ -1,0 +1,231 @@
+#pragma once
+// The painting app: one GLFW window with Dear ImGui panels over the rendered painting.
+// The frame loop follows the Dear ImGui GLFW/OpenGL3 example (poll, new frame, UI, render,
+// swap) inside this object; there are no globals. Real GLFW callbacks and scripted events
+// (--play) call the same input handlers below.
+//
+// Threading: stroke embedding, re-embedding, file loading and the .vdb export run on one
+// worker thread. Every change to the document goes through a FIFO of tasks that run on the
+// UI thread only while the worker is idle, so the canvas the worker reads is never synced
+// under it, and a Ctrl+Z pressed while a stroke embeds applies after that stroke.
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/app_options.h"
+#include "app/background_job.h"
+#include "app/input_event.h"
+#include "app/message_log.h"
+#include "app/navigation.h"
+#include "app/recovery_store.h"
+#include "app/stroke_capture.h"
+#include "app/viewport_camera.h"
+#include "paint/document.h"
+#include "paint/document_canvas.h"
+#include "render/painting_renderer.h"
+
+struct GLFWwindow;
+
+namespace overcoat::app {
+
+class WindowGlContext;
+class ViewTexture;
+class TabletPressure;
+class RecentFiles;
+
+// What a file-path dialog is asked for.
+enum class PathPurpose { Open, SaveAs, ImportProxy, ReplaceProxy, ExportObj, ExportCurves, ExportVdb, ExportPng, ExportTurntable };
+
+class App {
+ public:
+  // Opens the window (throws when there is no display or no OpenGL 3.3) and starts loading
+  // options.file; a file that cannot be opened is a message, not an exception. `events`:
+  // the --play events (event_script.h), played one per frame once the file has loaded.
+  App(AppOptions options, std::vector<InputEvent> events);
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  // The frame loop. Returns the exit code: 0, or 1 when a scripted run could not write its
+  // --screenshot or --save output.
+  int run();
+
+  // Input handlers. Positions in window pixels, origin top-left; mods: kMod* bits.
+  void onCursorPos(const Vec2& pWindow);
+  void onMouseButton(MouseButton button, bool pressed, int mods);
+  void onScroll(const Vec2& pWindow, double steps, int mods);
+  void onKey(int key, bool pressed, int mods);
+  void onChar(unsigned int codepoint);
+  void onToolChange(const ToolChange& change);
+  void onBrushChange(const BrushChange& change);
+
+  const MessageLog& messages() const { return messages_; }
+
+ private:
+  // --- frame loop (app.cpp)
+  void initWindow();
+  void initImGui();
+  void frame();
+  void playScriptedEvents();
+  void dispatch(const InputEvent& event);
+  bool scriptFinished() const;
+  void feedImGuiPointer();
+  void renderView();
+  void drawViewport();
+  bool overUi(const Vec2& pWindow) const;
+  Vec2 toCameraPixels(const Vec2& pWindow) const;
+  Camera viewCamera() const;
+  double inputTimeSeconds() const;
+  void post(MessageLevel level, const std::string& text);
+
+  // --- the document and its tasks (app_document.cpp)
+  void enqueue(std::function<void()> task);
+  // Runs `work` on the worker, then `done` on the UI thread.
+  void startJob(std::function<void()> work, std::function<void()> done);
+  void pumpTasks();
+  bool busy() const;
+  void execute(std::unique_ptr<DocumentCommand> command);
+  void documentChanged();
+  void undo();
+  void redo();
+  void finishStroke();
+  void submitAction(ScriptAction action);
+  void eraseAlong(const std::vector<Vec2>& pathPixels, double radiusPixels);
+  void setDocument(Document document, const std::string& origin);
+  void setCanvasMode(FieldMode mode);
+  void importProxy(const std::string& path);
+  void reembedWithProxies(std::vector<ScriptProxy> proxies, const std::string& name);
+  void frameAll();
+  Aabb contentBounds() const;
+
+  // --- files (app_files.cpp)
+  void newDocument();
+  void openFile(const std::string& path);
+  void saveTo(const std::string& path);
+  void save();
+  void exportTo(PathPurpose purpose, const std::string& path);
+  void stepTurntable();
+  void autosaveTick();
+  void offerRecovery();
+  void guardUnsaved(std::function<void()> then);
+
+  // --- panels (app_panels.cpp)
+  void drawUi();
+  void drawMenuBar();
+  void drawSidePanel();
+  void drawToolSection();
+  void drawBrushSection();
+  void drawProxySection();
+  void drawCameraSection();
+  void drawHistorySection();
+  void drawStatsSection();
+  void drawCacheSection();
+  void drawMessagesSection();
+  void drawPathDialog();
+  void drawConfirmDialog();
+  void drawRecoveryWindow();
+  void drawToast();
+  void openPathDialog(PathPurpose purpose, std::string initial);
+  void rememberUiRect();
+
+  AppOptions options_;
+  GLFWwindow* window_ = nullptr;
+  std::unique_ptr<WindowGlContext> context_;
+  std::unique_ptr<ViewTexture> viewTexture_;
+  std::unique_ptr<TabletPressure> tablet_;
+  bool imguiReady_ = false;
+
+  // The model and its derived state.
+  Document document_;
+  std::unique_ptr<DocumentCanvas> canvas_;
+  PaintSettings settings_;          // what the next stroke uses (committed with it)
+  std::string selectedProxy_;
+  std::uint64_t renderedRevision_ = ~std::uint64_t(0);
+  std::unique_ptr<RenderScene> scene_;
+  std::unique_ptr<PaintingRenderer> renderer_;
+  RenderOptions renderOptions_;
+  FrameTimings lastFrame_;
+  double lastRenderMs_ = 0.0;
+  double lastEmbedMs_ = 0.0;
+  bool viewDirty_ = true;
+  bool proxyPreviewFailed_ = false;            // this renderer could not load a proxy
+  std::set<std::string> reportedProxyErrors_;  // "name: error" already shown
+
+  // Tasks and the worker.
+  std::deque<std::function<void()>> tasks_;
+  BackgroundJob job_;
+  std::function<void()> jobDone_;
+  std::string jobLabel_;
+
+  // Input.
+  Vec2 pointerWindow_ = Vec2::Zero();
+  bool buttonDown_[3] = {false, false, false};
+  bool pressedThisFrame_[3] = {false, false, false};
+  Gesture gesture_ = Gesture::None;
+  MouseButton gestureButton_ = MouseButton::Left;
+  Vec2 gestureLastWindow_ = Vec2::Zero();
+  NavigationStyle navigation_ = NavigationStyle::Blender;
+  StrokeCapture capture_;
+  Camera captureCamera_;            // the view the stroke in progress is painted in
+  std::vector<Vec2> erasePath_;     // camera pixels
+  bool turntablePreview_ = false;
+  ViewportCamera viewport_;
+  Vec2 windowToCamera_ = Vec2::Ones();
+  std::vector<std::array<float, 4>> uiRects_;      // x0, y0, x1, y1 of this frame's windows
+  std::vector<std::array<float, 4>> lastUiRects_;  // those of the frame before, for hit tests
+  bool uiWantsKeyboard_ = false;
+  bool uiItemActive_ = false;
+  bool popupOpen_ = false;
+  std::string windowTitle_;
+
+  // Scripted run.
+  std::vector<InputEvent> events_;
+  std::size_t nextEvent_ = 0;
+  int waitFrames_ = 0;
+  int settleFrames_ = 0;
+  long frameCount_ = 0;
+  bool scriptStarted_ = false;
+  bool scriptOutputsDone_ = false;
+  bool finished_ = false;
+  int exitCode_ = 0;
+
+  // Files.
+  std::unique_ptr<RecentFiles> recent_;
+  std::unique_ptr<RecoveryStore> recovery_;
+  std::vector<RecoveryCandidate> recoveryOffers_;
+  std::uint64_t autosavedRevision_ = 0;
+  double lastAutosaveSeconds_ = 0.0;
+  double autosaveIntervalSeconds_ = 30.0;
+  bool pathDialogOpen_ = false;
+  PathPurpose pathPurpose_ = PathPurpose::Open;
+  std::string pathInput_;
+  std::function<void()> confirmThen_;
+  bool confirmRequested_ = false;
+  bool pathDialogRequested_ = false;
+  struct Turntable {
+    std::string folder;
+    int frames = 72;
+    int next = 0;
+    Camera base;
+  };
+  std::optional<Turntable> turntable_;
+  int turntableFrames_ = 72;
+  int exportWidth_ = 0, exportHeight_ = 0;  // 0: the window's size
+
+  // Panel state.
+  char cameraName_[64] = "view";
+  char presetName_[64] = "preset";
+  std::array<float, 3> proxyTranslate_ = {0, 0, 0};
+  std::array<float, 3> proxyRotateDeg_ = {0, 0, 0};
+  float proxyScale_ = 1.0f;
+  std::string proxyTransformFor_;   // the proxy the fields above were read from
+
+  MessageLog messages_;
+};
+
+}  // namespace overcoat::app

@@ -1,0 +1,222 @@
+#include "paint/document_canvas.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+#include "embed/cached_embedding.h"
+#include "embed/sculpt_tool.h"
+#include "util/error.h"
+
+namespace overcoat {
+namespace {
+
+bool sameSculpt(const SculptStroke& a, const SculptStroke& b) {
+  return a.radius == b.radius && a.amplitude == b.amplitude && a.pointsWorld == b.pointsWorld;
+}
+
+// The sculpts the document puts on `proxy`, in paint order.
+std::vector<SculptStroke> documentSculpts(const DocumentState& state, const std::string& proxy) {
+  std::vector<SculptStroke> out;
+  for (const DocumentAction& a : state.actions)
+    if (a.input.proxy == proxy)
+      for (const PaintingSculpt& s : a.sculpts) out.push_back({s.pointsWorld, s.radius, s.amplitude});
+  return out;
+}
+
+// The levels the document paints `proxy` on (and 0, where sculpts and previews live).
+std::vector<double> documentLevels(const DocumentState& state, const std::string& proxy) {
+  std::set<double> levels = {0.0, state.settings.level};
+  if (state.settings.tool == PaintTool::Hair || state.settings.tool == PaintTool::Feather)
+    levels.insert(state.settings.endLevel);
+  for (const DocumentAction& a : state.actions) {
+    if (a.input.proxy != proxy) continue;
+    levels.insert(a.input.tool.level);
+    if (a.input.type == ActionType::Stroke && a.input.tool.crossesLevels()) levels.insert(a.input.tool.endLevel);
+  }
+  return {levels.begin(), levels.end()};
+}
+
+}  // namespace
+
+void DocumentCanvas::sync(const DocumentState& state) {
+  // Drop proxies the document no longer has.
+  for (auto it = entries_.begin(); it != entries_.end();) {
+    if (state.findProxy(it->first)) {
+      ++it;
+      continue;
+    }
+    scene_.remove(it->first);
+    it = entries_.erase(it);
+  }
+
+  for (const ScriptProxy& p : state.proxies) {
+    auto found = entries_.find(p.name);
+    if (found != entries_.end() && (found->second.path != p.path || found->second.worldFromMesh != p.worldFromMesh)) {
+      scene_.remove(p.name);
+      entries_.erase(found);
+      found = entries_.end();
+    }
+    if (found == entries_.end()) {
+      Entry entry;
+      entry.path = p.path;
+      entry.worldFromMesh = p.worldFromMesh;
+      try {
+        Proxy& proxy = scene_.addProxy(p.name, p.path, p.worldFromMesh);
+        if (options_.mode == FieldMode::Cached)
+          entry.cache = std::make_unique<FieldCache>(*proxy.field, options_.cache);
+      } catch (const Error& e) {
+        scene_.remove(p.name);
+        entry.error = e.what();
+      }
+      found = entries_.emplace(p.name, std::move(entry)).first;
+    }
+    Entry& entry = found->second;
+    Proxy* proxy = scene_.find(p.name);
+    if (!proxy) continue;
+
+    // Take back sculpts beyond the common prefix, then add the document's.
+    const std::vector<SculptStroke> wanted = documentSculpts(state, p.name);
+    std::size_t common = 0;
+    while (common < wanted.size() && common < entry.sculpts.size() && sameSculpt(wanted[common], entry.sculpts[common]))
+      ++common;
+    while (entry.sculpts.size() > common) {
+      const SculptStroke removed = proxy->field->removeLastSculpt();
+      entry.sculpts.pop_back();
+      if (entry.cache) entry.cache->invalidate(removed.supportBounds());
+    }
+    for (std::size_t i = common; i < wanted.size(); ++i) {
+      proxy->field->addSculpt(wanted[i]);
+      entry.sculpts.push_back(wanted[i]);
+      if (entry.cache) entry.cache->invalidate(wanted[i].supportBounds());
+    }
+    if (entry.cache) addLevels(p.name, documentLevels(state, p.name));
+  }
+}
+
+void DocumentCanvas::addLevels(const std::string& proxy, const std::vector<double>& levels) {
+  const auto it = entries_.find(proxy);
+  if (it == entries_.end() || !it->second.cache) return;
+  std::vector<double> active = it->second.cache->activeLevels();
+  const std::set<double> have(active.begin(), active.end());
+  bool changed = false;
+  for (double l : levels)
+    if (!have.count(l)) {
+      active.push_back(l);
+      changed = true;
+    }
+  if (changed) {
+    std::sort(active.begin(), active.end());
+    it->second.cache->setActiveLevels(active);
+  }
+}
+
+const ProxyField* DocumentCanvas::exactField(const std::string& proxy) const {
+  const Proxy* p = scene_.find(proxy);
+  return p ? p->field.get() : nullptr;
+}
+
+const CanvasField* DocumentCanvas::paintField(const std::string& proxy) const {
+  if (const FieldCache* c = cache(proxy)) return c;
+  return exactField(proxy);
+}
+
+const FieldCache* DocumentCanvas::cache(const std::string& proxy) const {
+  const auto it = entries_.find(proxy);
+  return it == entries_.end() ? nullptr : it->second.cache.get();
+}
+
+const MeshReport* DocumentCanvas::meshReport(const std::string& proxy) const {
+  const Proxy* p = scene_.find(proxy);
+  return p ? &p->report : nullptr;
+}
+
+std::string DocumentCanvas::error(const std::string& proxy) const {
+  const auto it = entries_.find(proxy);
+  if (it == entries_.end()) return "proxy '" + proxy + "' is not in the canvas";
+  return it->second.error;
+}
+
+ActionEmbedding embedAction(const DocumentCanvas& canvas, const DocumentState& state, const ScriptAction& action) {
+  const auto start = std::chrono::steady_clock::now();
+  const ProxyField* exact = canvas.exactField(action.proxy);
+  if (!exact) throw ArgumentError("proxy '" + action.proxy + "'", "has no field: " + canvas.error(action.proxy));
+  const ScriptCamera* camera = state.findCamera(action.camera);
+  if (!camera) throw ArgumentError("stroke", "unknown camera '" + action.camera + "'");
+  const FieldCache* cache = canvas.cache(action.proxy);
+  const CanvasOptions& options = canvas.options();
+
+  StrokeEmbedderOptions embedOptions = options.embedder;
+  if (embedOptions.lengthScaleWorld <= 0.0) {
+    // The proxy mesh's own size: fixed while sculpting grows the field's bounds.
+    const double half = 0.5 * exact->meshDistance().bounds().extent().maxCoeff();
+    embedOptions.lengthScaleWorld = half > 0.0 ? half : 1.0;
+  }
+  const StrokeEmbedder embedder(*canvas.paintField(action.proxy), embedOptions);
+
+  ScreenStroke screen;
+  screen.sPixels = action.sPixels;
+  screen.pressure = action.pressure;
+  screen.widthPixels = action.type == ActionType::Stroke ? action.brush.widthPixels : 1.0;
+  ToolSettings tool = action.tool;
+  if (action.type == ActionType::Sculpt) tool = ToolSettings{EmbedTool::LevelSet, action.tool.level, 0.0, {}};
+
+  StrokeEmbedding embedding = embedder.embed(camera->camera, screen, tool);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  ActionEmbedding result;
+  result.action.input = action;
+  for (EmbeddedStroke& piece : embedding.pieces) {
+    StrokeReport report;
+    report.piece = piece.piece;
+    report.pieces = piece.pieceCount;
+    report.splits = embedding.splits;
+    report.inputPoints = action.sPixels.size();
+    report.anyHit = embedding.anyHit;
+    report.milliseconds = ms;
+    if (cache) {
+      const CrossCheckResult check =
+          crossCheckAndPolish(*cache, embedder, camera->camera, piece, options.polishIterations);
+      report.maxErrorVoxels = check.maxErrorVoxels;
+      report.polished = check.polished;
+      if (check.polished) report.polish = check.polish;
+    }
+    report.points = piece.size();
+    report.insertedPoints = piece.insertedPoints;
+    report.fallbacks = piece.fallbacks;
+    report.optimization = piece.optimization;
+
+    if (action.type == ActionType::Stroke) {
+      PaintingStroke s;
+      s.piece = piece.piece;
+      s.pieces = piece.pieceCount;
+      s.proxy = action.proxy;
+      s.camera = action.camera;
+      s.tool = action.tool;
+      s.brush = action.brush;
+      s.pointsWorld = piece.pointsWorld;
+      for (const Ray& r : piece.problem.rays) s.rays.push_back(r.direction);
+      s.widthWorld = piece.widthWorld;
+      s.pressure = piece.pressure;
+      s.sPixels = piece.sPixels;
+      report.kind = "stroke";
+      result.action.pieces.push_back(std::move(s));
+    } else {
+      // Each piece's K is measured on the field before this action.
+      const SculptStroke sculpt = makeSculptStroke(*exact, piece.pointsWorld, action.heightWorld, action.radiusWorld);
+      PaintingSculpt s;
+      s.proxy = action.proxy;
+      s.pointsWorld = sculpt.pointsWorld;
+      s.radius = sculpt.radius;
+      s.amplitude = sculpt.amplitude;
+      s.height = action.heightWorld;
+      s.level = action.tool.level;
+      report.kind = "sculpt";
+      result.action.sculpts.push_back(std::move(s));
+    }
+    result.reports.push_back(std::move(report));
+  }
+  return result;
+}
+
+}  // namespace overcoat

@@ -1,0 +1,79 @@
+#pragma once
+// The live canvas of a document: each proxy's exact field with the document's sculpts
+// applied and, in cached mode, its sparse cache. Derived state, never saved: sync() brings
+// it in line with the document after any command, undo or redo.
+//
+// Threading: embedAction() only reads the canvas and may run on a worker thread, as long
+// as sync() does not run at the same time (the app waits for its worker first).
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cache/field_cache.h"
+#include "embed/stroke_embedder.h"
+#include "field/canvas_scene.h"
+#include "paint/document.h"
+#include "paint/paint_report.h"
+
+namespace overcoat {
+
+enum class FieldMode { Exact, Cached };
+
+struct CanvasOptions {
+  FieldMode mode = FieldMode::Exact;
+  FieldCacheOptions cache;
+  StrokeEmbedderOptions embedder;   // lengthScaleWorld <= 0: each proxy mesh's largest half extent
+  int polishIterations = 30;        // cached mode: exact-field iterations for a stroke over tolerance
+};
+
+class DocumentCanvas {
+ public:
+  explicit DocumentCanvas(CanvasOptions options = {}) : options_(std::move(options)) {}
+
+  // Loads proxies that are new or whose file or transform changed, drops removed ones,
+  // and applies or takes back sculpts so each field has exactly the document's. A proxy
+  // that cannot be loaded (missing or bad file) gets no field; error() says why.
+  void sync(const DocumentState& state);
+
+  // Cached mode: make sure the cache of `proxy` keeps bands at these levels too (sync adds
+  // the levels the document's actions and settings use).
+  void addLevels(const std::string& proxy, const std::vector<double>& levels);
+
+  // The proxy's exact field, or nullptr when it has none (unknown, or failed to load).
+  const ProxyField* exactField(const std::string& proxy) const;
+  // The field strokes are embedded on: the cache in cached mode, else the exact field.
+  const CanvasField* paintField(const std::string& proxy) const;
+  const FieldCache* cache(const std::string& proxy) const;
+  const MeshReport* meshReport(const std::string& proxy) const;
+  // Why the proxy has no field ("" when it has one).
+  std::string error(const std::string& proxy) const;
+
+  const CanvasOptions& options() const { return options_; }
+
+ private:
+  struct Entry {
+    std::string path;
+    Mat4 worldFromMesh;
+    std::string error;
+    std::vector<SculptStroke> sculpts;  // applied to the field, in order
+    std::unique_ptr<FieldCache> cache;
+  };
+  CanvasOptions options_;
+  CanvasScene scene_;
+  std::map<std::string, Entry> entries_;
+};
+
+struct ActionEmbedding {
+  DocumentAction action;
+  std::vector<StrokeReport> reports;  // one per piece (index left 0: the caller numbers)
+};
+
+// Embeds one action of `state` (its proxy and camera must exist there) on the canvas:
+// a stroke's pieces, or a sculpt's kernels (measured on the current field, not yet added:
+// adding it is the document's job). Throws ArgumentError when the proxy has no field or
+// the action cannot be embedded.
+ActionEmbedding embedAction(const DocumentCanvas& canvas, const DocumentState& state, const ScriptAction& action);
+
+}  // namespace overcoat

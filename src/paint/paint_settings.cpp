@@ -1,0 +1,49 @@
+#include "paint/paint_settings.h"
+
+#include <array>
+
+namespace overcoat {
+
+namespace {
+constexpr std::array<std::pair<PaintTool, const char*>, 5> kToolNames = {{{PaintTool::LevelSet, "level_set"},
+                                                                          {PaintTool::Hair, "hair"},
+                                                                          {PaintTool::Feather, "feather"},
+                                                                          {PaintTool::Sculpt, "sculpt"},
+                                                                          {PaintTool::Erase, "erase"}}};
+}  // namespace
+
+const char* paintToolName(PaintTool tool) {
+  for (const auto& [t, name] : kToolNames)
+    if (t == tool) return name;
+  return "level_set";
+}
+
+bool parsePaintTool(const std::string& name, PaintTool& tool) {
+  for (const auto& [t, n] : kToolNames)
+    if (name == n) {
+      tool = t;
+      return true;
+    }
+  return false;
+}
+
+ToolSettings PaintSettings::toolSettings() const {
+  ToolSettings s;
+  s.level = level;
+  s.jitter = jitter;
+  if (tool == PaintTool::Hair || tool == PaintTool::Feather) {
+    s.tool = tool == PaintTool::Hair ? EmbedTool::Hair : EmbedTool::Feather;
+    s.endLevel = endLevel;
+  }
+  return s;
+}
+
+bool PaintSettings::operator==(const PaintSettings& o) const {
+  return tool == o.tool && level == o.level && endLevel == o.endLevel && jitter.amount == o.jitter.amount &&
+         jitter.per == o.jitter.per && jitter.seed == o.jitter.seed && sculptHeightWorld == o.sculptHeightWorld &&
+         sculptRadiusWorld == o.sculptRadiusWorld && brush.color == o.brush.color &&
+         brush.widthPixels == o.brush.widthPixels && brush.shape == o.brush.shape &&
+         pressureFromSpeed == o.pressureFromSpeed;
+}
+
+}  // namespace overcoat

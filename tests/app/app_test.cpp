@@ -1,0 +1,272 @@
+// overcoat-app scripted runs (issue 7), under Xvfb: each case writes an event script, runs
+// the app on a sphere proxy, and checks the painting it saved and the real pixels of its
+// screenshot against a run without the events.
+
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "paint/document.h"
+#include "paint/document_canvas.h"
+#include "paint/painting.h"
+#include "run_command.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using overcoat::test::CommandResult;
+using overcoat::test::runCommand;
+
+namespace {
+
+// The window: the sphere (radius 1, 5 units away, 40 degree fov) is centred at (480, 300)
+// with a radius of about 168 pixels, to the right of the 280-pixel side panel.
+constexpr int kWidth = 960, kHeight = 600;
+
+struct Png {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;
+  std::array<int, 3> at(int x, int y) const {
+    const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4;
+    return {rgba[i], rgba[i + 1], rgba[i + 2]};
+  }
+};
+
+Png readPng(const fs::path& path) {
+  Png p;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &p.width, &p.height, &channels, 4);
+  REQUIRE(data != nullptr);
+  p.rgba.assign(data, data + static_cast<std::size_t>(p.width) * p.height * 4);
+  stbi_image_free(data);
+  return p;
+}
+
+// Pixels in [x0, x1) x [y0, y1) where some channel differs by more than 40.
+int differingPixels(const Png& a, const Png& b, int x0, int y0, int x1, int y1) {
+  REQUIRE(a.width == b.width);
+  REQUIRE(a.height == b.height);
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const auto pa = a.at(x, y), pb = b.at(x, y);
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(pa[c] - pb[c]) > 40) {
+          ++n;
+          break;
+        }
+    }
+  return n;
+}
+
+class AppRun {
+ public:
+  explicit AppRun(const std::string& name) : dir_(fs::temp_directory_path() / ("overcoat_app_test_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "state");
+    // An input script with the sphere proxy and one camera, no actions: the app replays it
+    // into a new document.
+    const json script = {
+        {"format", "overcoat-input"},
+        {"version", 1},
+        {"proxies", json::array({{{"name", "ball"}, {"file", std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj"}}})},
+        {"cameras", json::array({{{"name", "front"},
+                                  {"eye", {0, 0, 5}},
+                                  {"target", {0, 0, 0}},
+                                  {"up", {0, 1, 0}},
+                                  {"projection", "perspective"},
+                                  {"fov_y_deg", 40},
+                                  {"width", 640},
+                                  {"height", 480}}})},
+        {"actions", json::array()}};
+    std::ofstream(dir_ / "scene.json") << script.dump(2);
+  }
+  ~AppRun() { fs::remove_all(dir_); }
+
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+  // Runs the app on `file` (default: the sphere scene) with these events.
+  CommandResult run(const json& events, const std::string& extraArgs, const std::string& file = "") {
+    const fs::path eventsPath = dir_ / ("events" + std::to_string(runs_++) + ".json");
+    std::ofstream(eventsPath) << json{{"events", events}}.dump(1);
+    const std::string target = file.empty() ? (dir_ / "scene.json").string() : file;
+    const std::string command = "OVERCOAT_APP_STATE_DIR='" + (dir_ / "state").string() + "' timeout 300 '" +
+                                OVERCOAT_APP + "' '" + target + "' --size " + std::to_string(kWidth) + "x" +
+                                std::to_string(kHeight) + " --play '" + eventsPath.string() + "' " + extraArgs;
+    CommandResult r = runCommand(command);
+    INFO("command: " << command << "\nstderr:\n" << r.err);
+    return r;
+  }
+
+ private:
+  fs::path dir_;
+  int runs_ = 0;
+};
+
+json wait(int frames) { return {{"type", "wait"}, {"frames", frames}}; }
+
+// A left-button (or other) drag from (x0, y0) to (x1, y1) in `steps` moves.
+void drag(json& events, const std::string& button, double x0, double y0, double x1, double y1, int steps) {
+  events.push_back({{"type", "down"}, {"button", button}, {"x", x0}, {"y", y0}});
+  for (int i = 1; i <= steps; ++i) {
+    const double t = double(i) / steps;
+    events.push_back({{"type", "move"}, {"x", x0 + t * (x1 - x0)}, {"y", y0 + t * (y1 - y0)}});
+  }
+  events.push_back({{"type", "up"}, {"button", button}, {"x", x1}, {"y", y1}});
+}
+
+// A blue stroke across the front of the sphere, from (420, 300) to (540, 300).
+json strokeEvents() {
+  json e = json::array();
+  e.push_back({{"type", "brush"}, {"color", {0.1, 0.2, 0.9, 1.0}}, {"width_px", 14}});
+  e.push_back({{"type", "tool"}, {"name", "level_set"}, {"level", 0.0}});
+  drag(e, "left", 420, 300, 540, 300, 12);
+  e.push_back(wait(2));
+  return e;
+}
+
+overcoat::Painting loadSaved(const fs::path& path) {
+  REQUIRE(fs::exists(path));
+  return overcoat::loadPainting(path.string());
+}
+
+}  // namespace
+
+TEST_CASE("a scripted stroke over the proxy is embedded, saved and drawn", "[app]") {
+  AppRun app("stroke");
+  const CommandResult base = app.run(json::array({wait(2)}), "--screenshot '" + app.path("base.png").string() + "' --quit-after-play");
+  REQUIRE(base.exitCode == 0);
+  const CommandResult painted = app.run(strokeEvents(), "--screenshot '" + app.path("stroke.png").string() +
+                                                            "' --save '" + app.path("stroke.json").string() + "'");
+  INFO(painted.err);
+  REQUIRE(painted.exitCode == 0);
+
+  const overcoat::Painting painting = loadSaved(app.path("stroke.json"));
+  REQUIRE(painting.strokes.size() >= 1);
+  for (const overcoat::PaintingStroke& s : painting.strokes) {
+    CHECK(s.proxy == "ball");
+    REQUIRE(s.pointsWorld.size() >= 2);
+    for (const overcoat::Vec3& p : s.pointsWorld) {
+      CHECK(std::abs(p.norm() - 1.0) < 0.05);  // on the level-0 surface of the unit sphere
+      CHECK(p.z() > 0.5);                      // its front, facing the camera
+    }
+    CHECK(s.brush.widthPixels == 14.0);
+  }
+
+  const Png before = readPng(app.path("base.png")), after = readPng(app.path("stroke.png"));
+  REQUIRE(before.width == kWidth);
+  REQUIRE(before.height == kHeight);
+  // Along the stroke the pixels changed; far from it they did not.
+  const int along = differingPixels(before, after, 425, 294, 535, 306);
+  CHECK(along > 110 * 12 / 2);
+  CHECK(differingPixels(before, after, 700, 60, 940, 200) == 0);
+  // And the stroke is blue there.
+  const auto c = after.at(480, 300);
+  CHECK(c[2] > c[0] + 60);
+}
+
+TEST_CASE("Ctrl+Z removes the stroke and Ctrl+Shift+Z restores it", "[app]") {
+  AppRun app("undo");
+  REQUIRE(app.run(json::array({wait(2)}), "--screenshot '" + app.path("base.png").string() + "' --quit-after-play").exitCode == 0);
+  REQUIRE(app.run(strokeEvents(), "--save '" + app.path("stroke.json").string() + "'").exitCode == 0);
+
+  json undo = strokeEvents();
+  undo.push_back({{"type", "key"}, {"key", "Z"}, {"mods", {"ctrl"}}});
+  undo.push_back(wait(2));
+  REQUIRE(app.run(undo, "--screenshot '" + app.path("undo.png").string() + "' --save '" + app.path("undo.json").string() + "'").exitCode == 0);
+
+  json redo = undo;
+  redo.push_back({{"type", "key"}, {"key", "Z"}, {"mods", {"ctrl", "shift"}}});
+  redo.push_back(wait(2));
+  REQUIRE(app.run(redo, "--screenshot '" + app.path("redo.png").string() + "' --save '" + app.path("redo.json").string() + "'").exitCode == 0);
+
+  const overcoat::Painting painted = loadSaved(app.path("stroke.json"));
+  const overcoat::Painting undone = loadSaved(app.path("undo.json"));
+  const overcoat::Painting redone = loadSaved(app.path("redo.json"));
+  REQUIRE(painted.strokes.size() >= 1);
+  CHECK(undone.strokes.empty());
+  REQUIRE(redone.strokes.size() == painted.strokes.size());
+  for (std::size_t i = 0; i < painted.strokes.size(); ++i) {
+    REQUIRE(redone.strokes[i].pointsWorld.size() == painted.strokes[i].pointsWorld.size());
+    for (std::size_t k = 0; k < painted.strokes[i].pointsWorld.size(); ++k)
+      CHECK((redone.strokes[i].pointsWorld[k] - painted.strokes[i].pointsWorld[k]).norm() < 1e-9);
+  }
+
+  const Png base = readPng(app.path("base.png")), undoPng = readPng(app.path("undo.png")), redoPng = readPng(app.path("redo.png"));
+  CHECK(differingPixels(base, undoPng, 425, 294, 535, 306) < 20);   // the stroke is gone
+  CHECK(differingPixels(base, redoPng, 425, 294, 535, 306) > 600);  // and back
+}
+
+TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
+  AppRun app("sculpt");
+  REQUIRE(app.run(json::array({wait(2)}), "--screenshot '" + app.path("base.png").string() + "' --quit-after-play").exitCode == 0);
+  json e = json::array();
+  e.push_back({{"type", "tool"}, {"name", "sculpt"}, {"level", 0.0}, {"height", 0.3}, {"radius", 0.35}});
+  // Down the sphere's right side, just inside its silhouette (x about 648).
+  drag(e, "left", 625, 250, 625, 350, 10);
+  e.push_back(wait(2));
+  const CommandResult r = app.run(e, "--screenshot '" + app.path("sculpt.png").string() + "' --save '" + app.path("sculpt.json").string() + "'");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+
+  const overcoat::Painting painting = loadSaved(app.path("sculpt.json"));
+  REQUIRE(painting.sculpts.size() >= 1);
+  CHECK(painting.strokes.empty());
+  CHECK(painting.sculpts.front().height == Approx(0.3));
+  CHECK(painting.settings.tool == overcoat::PaintTool::Sculpt);
+
+  // The field moved: 0.15 outside the unsculpted sphere along the centerline is now inside.
+  overcoat::Document document(painting);
+  overcoat::DocumentCanvas canvas;
+  canvas.sync(document.state());
+  const overcoat::ProxyField* field = canvas.exactField("ball");
+  REQUIRE(field != nullptr);
+  for (const overcoat::Vec3& p : painting.sculpts.front().pointsWorld) {
+    const overcoat::Vec3 outside = p.normalized() * (p.norm() + 0.15);
+    CHECK(field->sample(outside).value < 0.0);
+  }
+
+  // The preview grew past the old silhouette, right of x = 648.
+  const Png before = readPng(app.path("base.png")), after = readPng(app.path("sculpt.png"));
+  CHECK(differingPixels(before, after, 652, 250, 720, 350) > 300);
+}
+
+TEST_CASE("a middle-button orbit drag changes the view", "[app]") {
+  AppRun app("orbit");
+  REQUIRE(app.run(strokeEvents(), "--screenshot '" + app.path("stroke.png").string() + "' --quit-after-play").exitCode == 0);
+  json e = strokeEvents();
+  drag(e, "middle", 700, 300, 800, 300, 10);  // Blender: middle drag orbits, 40 degrees
+  e.push_back(wait(2));
+  REQUIRE(app.run(e, "--screenshot '" + app.path("orbit.png").string() + "' --quit-after-play").exitCode == 0);
+  const Png before = readPng(app.path("stroke.png")), after = readPng(app.path("orbit.png"));
+  // The stroke turned away with the sphere.
+  CHECK(differingPixels(before, after, 425, 294, 535, 306) > 300);
+}
+
+TEST_CASE("opening a missing or bad file shows a message and keeps running", "[app]") {
+  AppRun app("badfile");
+  std::ofstream(app.path("broken.json")) << "{\"format\": \"overcoat-painting\", ";
+  std::ofstream(app.path("wrong.json")) << json{{"format", "something-else"}}.dump();
+  for (const std::string name : {"missing.json", "broken.json", "wrong.json"}) {
+    const fs::path file = app.path(name);
+    const fs::path shot = app.path(name + ".png");
+    const CommandResult r = app.run(json::array({wait(3)}), "--screenshot '" + shot.string() + "' --quit-after-play", file.string());
+    INFO(name << ":\n" << r.err);
+    CHECK(r.exitCode == 0);
+    CHECK(r.err.find("cannot open " + file.string()) != std::string::npos);
+    CHECK(fs::exists(shot));  // it kept running to the end of the script
+  }
+}
+
+TEST_CASE("a bad event file is refused before a window opens, naming the place", "[app]") {
+  AppRun app("badevents");
+  std::ofstream(app.path("bad_events.json")) << json{{"events", {{{"type", "down"}, {"button", "fourth"}, {"x", 1}, {"y", 2}}}}}.dump();
+  const CommandResult r = runCommand("'" + std::string(OVERCOAT_APP) + "' --play '" + app.path("bad_events.json").string() + "'");
+  CHECK(r.exitCode == 2);
+  CHECK(r.err.find("bad_events.json") != std::string::npos);
+  CHECK(r.err.find("events[0].button") != std::string::npos);
+}

@@ -1,0 +1,282 @@
+// The document model: undo and redo are exact over every command type, save/load/save is
+// byte-identical, old and unknown versions, a missing proxy, re-embedding after a move,
+// and replay of a saved painting's input.
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "paint/document.h"
+#include "paint/document_canvas.h"
+#include "paint/document_commands.h"
+#include "paint/script_replay.h"
+#include "script_files.h"
+#include "util/error.h"
+
+using namespace overcoat;
+
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// What a save would write, byte for byte.
+std::string bytesOf(const Document& d) { return paintingToJson(d.painting(), "/tmp").dump(1); }
+
+Painting replayed(const test::TempFolder& folder) {
+  const std::string path = folder.file("script.json");
+  test::writeJson(path, test::validScript());
+  return replayInputScript(loadInputScript(path)).painting;
+}
+
+Mat4 translation(double x, double y, double z) {
+  Mat4 m = Mat4::Identity();
+  m(0, 3) = x;
+  m(1, 3) = y;
+  m(2, 3) = z;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("a document groups strokes and sculpts by action and numbers them back the same", "[paint][document]") {
+  const test::TempFolder folder("doc-group");
+  const Painting painting = replayed(folder);
+  const Document doc(painting);
+  REQUIRE(doc.state().actions.size() == 3);
+  CHECK(doc.state().actions[0].pieces.size() == 1);
+  CHECK(doc.state().actions[1].sculpts.size() == 1);
+  CHECK(paintingToJson(doc.painting(), "/tmp").dump() == paintingToJson(painting, "/tmp").dump());
+}
+
+TEST_CASE("undo and redo over every command type give back the document byte for byte", "[paint][document]") {
+  const test::TempFolder folder("doc-undo");
+  Document doc(replayed(folder));
+  DocumentCanvas canvas;
+  canvas.sync(doc.state());
+
+  // One new stroke and one new sculpt embedded on the live canvas, as the app does.
+  ScriptAction stroke = doc.state().actions[0].input;
+  for (Vec2& p : stroke.sPixels) p.y() += 30.0;
+  ScriptAction sculpt = doc.state().actions[1].input;
+  for (Vec2& p : sculpt.sPixels) p.y() += 60.0;
+
+  std::vector<std::string> bytes = {bytesOf(doc)};
+  const auto run = [&](std::unique_ptr<DocumentCommand> c) {
+    doc.execute(std::move(c));
+    canvas.sync(doc.state());
+    bytes.push_back(bytesOf(doc));
+    CHECK(bytes.back() != bytes[bytes.size() - 2]);  // every command changes the document
+  };
+  run(addActionCommand(embedAction(canvas, doc.state(), stroke).action));
+  run(addActionCommand(embedAction(canvas, doc.state(), sculpt).action));
+  run(removeActionsCommand({0, 2}));
+  ScriptProxy extra = doc.state().proxies[0];
+  extra.name = "second";
+  run(addProxyCommand(extra));
+  run(setProxyTransformCommand("second", translation(3, 0, 0)));
+  run(setProxyVisibleCommand("ball", false));
+  ScriptCamera view = doc.state().cameras[0];
+  view.name = "side";
+  view.camera.eye = Vec3(5, 0, 0);
+  run(setCameraCommand(view));
+  view.camera.eye = Vec3(4, 1, 0);
+  run(setCameraCommand(view));  // replaces the view of that name
+  run(removeCameraCommand("side"));
+  PaintSettings settings = doc.state().settings;
+  settings.tool = PaintTool::Hair;
+  settings.brush.color = {0.2, 0.4, 0.6, 0.8};
+  run(setSettingsCommand(settings));
+  run(setBrushesCommand({{"ink", Brush{{0, 0, 0, 1}, 2.0, "round"}}, {"wash", Brush{{0, 0, 1, 0.3}, 30.0, "soft"}}}));
+  run(removeProxyCommand("second"));
+  DocumentState moved = doc.state();
+  moved.proxies[0].worldFromMesh = translation(0, 0, 0.1);
+  run(replaceCanvasCommand("Re-embed", moved.proxies, reembedActions(moved, "doc")));
+  run(removeProxyCommand("ball"));  // takes its strokes with it
+
+  const std::size_t n = bytes.size() - 1;
+  REQUIRE(doc.undoNames().size() == n);
+  for (std::size_t k = n; k-- > 0;) {
+    REQUIRE(doc.undo());
+    canvas.sync(doc.state());
+    REQUIRE(bytesOf(doc) == bytes[k]);
+  }
+  CHECK(!doc.undo());
+  for (std::size_t k = 1; k <= n; ++k) {
+    REQUIRE(doc.redo());
+    canvas.sync(doc.state());
+    REQUIRE(bytesOf(doc) == bytes[k]);
+  }
+  CHECK(!doc.redo());
+}
+
+TEST_CASE("undo restores the canvas: a sculpt undone leaves the field as before", "[paint][document]") {
+  const test::TempFolder folder("doc-sculpt-undo");
+  Document doc(replayed(folder));
+  DocumentCanvas canvas;
+  canvas.sync(doc.state());
+  const Vec3 probe(0.0, 0.55, 0.75);
+  const double before = canvas.exactField("ball")->sample(probe).value;
+  ScriptAction sculpt = doc.state().actions[1].input;
+  sculpt.heightWorld = 0.1;
+  doc.execute(addActionCommand(embedAction(canvas, doc.state(), sculpt).action));
+  canvas.sync(doc.state());
+  CHECK(canvas.exactField("ball")->sculpts().size() == 2);
+  doc.undo();
+  canvas.sync(doc.state());
+  CHECK(canvas.exactField("ball")->sculpts().size() == 1);
+  CHECK(canvas.exactField("ball")->sample(probe).value == before);
+}
+
+TEST_CASE("modified follows the saved state through undo and redo", "[paint][document]") {
+  const test::TempFolder folder("doc-modified");
+  Document doc(replayed(folder));
+  CHECK(!doc.modified());
+  doc.execute(setProxyVisibleCommand("ball", false));
+  CHECK(doc.modified());
+  saveDocument(doc, folder.file("p.json"));
+  CHECK(!doc.modified());
+  doc.undo();
+  CHECK(doc.modified());
+  doc.redo();
+  CHECK(!doc.modified());
+  CHECK_THROWS_AS(doc.execute(removeCameraCommand("front")), ArgumentError);  // strokes were painted from it
+  CHECK_THROWS_AS(doc.execute(removeActionsCommand({99})), ArgumentError);
+  CHECK(!doc.modified());  // a refused command changes nothing
+}
+
+TEST_CASE("save, load, save is byte-identical", "[paint][document]") {
+  const test::TempFolder folder("doc-bytes");
+  Document doc(replayed(folder));
+  doc.execute(setBrushesCommand({{"ink", Brush{{0.1, 0.2, 0.3, 1}, 2.5, "flat"}}}));
+  PaintSettings s = doc.state().settings;
+  s.tool = PaintTool::Sculpt;
+  s.jitter = {0.02, JitterPer::Point, 77};
+  doc.execute(setSettingsCommand(s));
+  doc.execute(setProxyVisibleCommand("ball", false));
+  const std::string a = folder.file("a.json"), b = folder.file("b.json");
+  saveDocument(doc, a);
+  Document back = loadDocument(a);
+  CHECK(back.state().settings == s);
+  CHECK(back.state().brushes == doc.state().brushes);
+  CHECK(!back.state().proxies[0].visible);
+  saveDocument(back, b);
+  CHECK(readFile(a) == readFile(b));
+  // Loading never modifies the file it loads.
+  const auto stamp = std::filesystem::last_write_time(a);
+  loadDocument(a);
+  CHECK(std::filesystem::last_write_time(a) == stamp);
+}
+
+TEST_CASE("a version 1 painting loads with default settings; newer and older versions are refused",
+          "[paint][document]") {
+  const test::TempFolder folder("doc-version");
+  const std::string path = folder.file("p.json");
+  savePainting(replayed(folder), path);
+  nlohmann::json j = nlohmann::json::parse(readFile(path));
+  CHECK(j["version"] == 2);
+
+  nlohmann::json v1 = j;
+  v1["version"] = 1;
+  v1.erase("brushes");
+  v1.erase("settings");
+  test::writeJson(path, v1);
+  const Painting old = loadPainting(path);
+  CHECK(old.loadedVersion == 1);
+  CHECK(old.settings == PaintSettings{});
+  CHECK(old.strokes.size() == 2);
+
+  nlohmann::json v1WithSettings = j;
+  v1WithSettings["version"] = 1;
+  test::writeJson(path, v1WithSettings);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("brushes"));  // version 1 had no brushes
+
+  for (int version : {0, 3}) {
+    nlohmann::json bad = j;
+    bad["version"] = version;
+    test::writeJson(path, bad);
+    try {
+      loadPainting(path);
+      FAIL("version " << version << " loaded");
+    } catch (const FormatError& e) {
+      const std::string what = e.what();
+      CHECK(what.find(path) != std::string::npos);
+      CHECK(what.find("version") != std::string::npos);
+      CHECK(what.find(version == 3 ? "newer" : "unsupported") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("a painting whose proxy file is missing opens with its strokes and the proxy marked", "[paint][document]") {
+  const test::TempFolder folder("doc-missing");
+  const std::string mesh = folder.file("ball.obj");
+  std::filesystem::copy_file(test::dataPath("meshes/sphere.obj"), mesh);
+  nlohmann::json script = test::validScript();
+  script["proxies"][0]["file"] = "ball.obj";
+  test::writeJson(folder.file("script.json"), script);
+  const Painting painting = replayInputScript(loadInputScript(folder.file("script.json"))).painting;
+  savePainting(painting, folder.file("p.json"));
+  std::filesystem::remove(mesh);
+
+  const Document doc = loadDocument(folder.file("p.json"));
+  REQUIRE(doc.state().proxies.size() == 1);
+  CHECK(doc.state().proxies[0].missing);
+  CHECK(doc.painting().strokes.size() == painting.strokes.size());
+  DocumentCanvas canvas;
+  canvas.sync(doc.state());
+  CHECK(canvas.exactField("ball") == nullptr);
+  CHECK(canvas.error("ball").find("ball.obj") != std::string::npos);
+  CHECK_THROWS_AS(embedAction(canvas, doc.state(), doc.state().actions[0].input), ArgumentError);
+}
+
+TEST_CASE("re-embedding after moving a proxy moves its strokes with it", "[paint][document]") {
+  const test::TempFolder folder("doc-reembed");
+  Document doc(replayed(folder));
+  const Vec3 shift(0.0, 0.3, -0.2);  // within what the front camera still sees
+  std::vector<ScriptProxy> proxies = doc.state().proxies;
+  proxies[0].worldFromMesh = translation(shift.x(), shift.y(), shift.z());
+  DocumentState moved = doc.state();
+  moved.proxies = proxies;
+  const std::vector<DocumentAction> actions = reembedActions(moved, "doc");
+  REQUIRE(actions.size() == doc.state().actions.size());
+
+  // Every re-embedded level set point lies on the moved canvas's level.
+  DocumentCanvas canvas;
+  DocumentState after = moved;
+  after.actions = actions;
+  canvas.sync(after);
+  const DocumentAction& before = doc.state().actions[0];
+  const DocumentAction& now = actions[0];
+  REQUIRE(now.pieces.size() == 1);
+  for (const Vec3& p : now.pieces[0].pointsWorld)
+    CHECK(std::abs(canvas.exactField("ball")->sample(p).value - now.input.tool.level) < 0.03);
+  // Points stay on their view rays: seen from the front they move back with the proxy.
+  Vec3 meanBefore = Vec3::Zero(), meanNow = Vec3::Zero();
+  for (const Vec3& p : before.pieces[0].pointsWorld) meanBefore += p / double(before.pieces[0].pointsWorld.size());
+  for (const Vec3& p : now.pieces[0].pointsWorld) meanNow += p / double(now.pieces[0].pointsWorld.size());
+  const Vec3 moveWorld = meanNow - meanBefore;
+  CHECK(moveWorld.z() < -0.2);
+  // The sculpt was re-embedded on the moved proxy's surface and re-measured there.
+  REQUIRE(now.input.type == ActionType::Stroke);
+  REQUIRE(actions[1].sculpts.size() == 1);
+  for (const Vec3& p : actions[1].sculpts[0].pointsWorld)
+    CHECK(std::abs(canvas.exactField("ball")->sampleProxy(p).value) < 0.03);
+  CHECK(actions[1].sculpts[0].pointsWorld[0].z() < doc.state().actions[1].sculpts[0].pointsWorld[0].z() - 0.1);
+}
+
+TEST_CASE("a new document with no proxy and no view saves and opens again", "[paint][document]") {
+  const test::TempFolder folder("doc-empty");
+  Document doc;
+  const std::string a = folder.file("a.json"), b = folder.file("b.json");
+  saveDocument(doc, a);
+  Document back = loadDocument(a);
+  CHECK(back.state().proxies.empty());
+  CHECK(back.state().cameras.empty());
+  saveDocument(back, b);
+  CHECK(readFile(a) == readFile(b));
+}
