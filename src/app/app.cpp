@@ -8,6 +8,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -186,6 +187,8 @@ void App::frame() {
     renderedRevision_ = document_.revision();
     viewDirty_ = true;
   }
+  // The level preview follows the tool's level (slider, keys, scripted tool events).
+  if (wantedLevelPreview() != renderedLevelPreview_) viewDirty_ = true;
   if (viewDirty_ && fbW > 0 && fbH > 0) renderView();
 
   ImGui_ImplOpenGL3_NewFrame();
@@ -423,21 +426,33 @@ Camera App::viewCamera() const {
   return viewport_.camera(std::max(fbW, 1), std::max(fbH, 1));
 }
 
+std::optional<LevelPreview> App::wantedLevelPreview() const {
+  // Shown while a tool that embeds on the level is active and the level is not 0 (at 0 it
+  // is the proxy preview itself), for the selected proxy.
+  if (!showLevelPreview_ || proxyPreviewFailed_ || selectedProxy_.empty() || settings_.level == 0.0) return std::nullopt;
+  if (settings_.tool == PaintTool::Erase) return std::nullopt;
+  return LevelPreview{selectedProxy_, settings_.level};
+}
+
 void App::renderView() {
   viewDirty_ = false;
+  renderedLevelPreview_ = wantedLevelPreview();
   if (!renderer_) return;
   const auto t0 = std::chrono::steady_clock::now();
   RenderOptions options = renderOptions_;
   if (proxyPreviewFailed_) options.showProxies = false;
+  options.levelPreview = renderedLevelPreview_;
   try {
     try {
       viewTexture_->upload(renderer_->render(viewCamera(), options, &lastFrame_));
     } catch (const Error& e) {
-      if (!options.showProxies) throw;
-      // A proxy whose file is gone: draw the strokes without the preview, say why once.
+      if (!options.showProxies && !options.levelPreview) throw;
+      // A proxy whose file is gone: draw the strokes without the previews, say why once.
       proxyPreviewFailed_ = true;
       post(MessageLevel::Error, std::string("proxy preview off: ") + e.what());
       options.showProxies = false;
+      options.levelPreview.reset();
+      renderedLevelPreview_.reset();
       viewTexture_->upload(renderer_->render(viewCamera(), options, &lastFrame_));
     }
   } catch (const Error& e) {
@@ -465,9 +480,15 @@ void App::drawViewport() {
                                : ImGui::ColorConvertFloat4ToU32(ImVec4(float(b.color[0]), float(b.color[1]),
                                                                        float(b.color[2]), float(b.color[3])));
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const float w = sculpt ? 2.0f : float(b.widthPixels * capture_.pressures()[i] / windowToCamera_.x());
-      if (i > 0) draw->AddLine(toWindow(points[i - 1]), toWindow(points[i]), color, w);
-      if (!sculpt) draw->AddCircleFilled(toWindow(points[i]), 0.5f * w, color);
+      // Pressure scales width and opacity as the brush says (paint/brush.h), as it will render.
+      const double p = std::clamp(capture_.pressures()[i], 0.0, 1.0);
+      const double widthScale = 1.0 + b.pressureToWidth * (p - 1.0), alphaScale = 1.0 + b.pressureToOpacity * (p - 1.0);
+      const float w = sculpt ? 2.0f : float(b.widthPixels * widthScale / windowToCamera_.x());
+      ImU32 c = color;
+      if (!sculpt)
+        c = ImGui::ColorConvertFloat4ToU32(ImVec4(float(b.color[0]), float(b.color[1]), float(b.color[2]), float(b.color[3] * alphaScale)));
+      if (i > 0) draw->AddLine(toWindow(points[i - 1]), toWindow(points[i]), c, w);
+      if (!sculpt) draw->AddCircleFilled(toWindow(points[i]), 0.5f * w, c);
     }
   }
   for (std::size_t i = 1; i < erasePath_.size() && gesture_ == Gesture::Paint; ++i)

@@ -80,6 +80,8 @@ class App {
   bool overUi(const Vec2& pWindow) const;
   Vec2 toCameraPixels(const Vec2& pWindow) const;
   Camera viewCamera() const;
+  // The level preview the view should show now (docs/app.md), or none.
+  std::optional<LevelPreview> wantedLevelPreview() const;
   double inputTimeSeconds() const;
   void post(MessageLevel level, const std::string& text);
 
@@ -154,6 +156,8 @@ class App {
   double lastEmbedMs_ = 0.0;
   bool viewDirty_ = true;
   bool proxyPreviewFailed_ = false;            // this renderer could not load a proxy
+  bool showLevelPreview_ = true;               // the level set of the selected proxy, translucent
+  std::optional<LevelPreview> renderedLevelPreview_;  // what the view texture shows
   std::set<std::string> reportedProxyErrors_;  // "name: error" already shown
 
   // Tasks and the worker.

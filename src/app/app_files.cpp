@@ -201,6 +201,7 @@ void App::offerRecovery() {
       LoadedDocument loaded;
       loaded.document = loadDocument(c.autosavePath);
       loaded.document.setPath("");  // never overwrite the original without asking: Save As
+      loaded.document.markUnsaved();  // quitting right after a recovery asks first
       setDocument(std::move(loaded.document), "");
       RecoveryStore::discard(c);
       post(MessageLevel::Info, "recovered the autosave of " + (c.sourcePath.empty() ? std::string("an unsaved painting") : c.sourcePath) +

@@ -7,6 +7,7 @@
 #include <imgui_stdlib.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -203,6 +204,12 @@ void App::drawBrushSection() {
       if (ImGui::Selectable(s, b.shape == s)) b.shape = s;
     ImGui::EndCombo();
   }
+  float toWidth = float(b.pressureToWidth), toOpacity = float(b.pressureToOpacity);
+  if (ImGui::SliderFloat("pressure > width", &toWidth, 0.0f, 1.0f, "%.2f")) b.pressureToWidth = std::clamp(double(toWidth), 0.0, 1.0);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: pressure leaves the width alone; 1: width proportional to pressure");
+  if (ImGui::SliderFloat("pressure > opacity", &toOpacity, 0.0f, 1.0f, "%.2f"))
+    b.pressureToOpacity = std::clamp(double(toOpacity), 0.0, 1.0);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: pressure leaves the opacity alone; 1: opacity proportional to pressure");
   int pressure = settings_.pressureFromSpeed ? 1 : 0;
   ImGui::RadioButton(tablet_->available() ? "tablet pen" : "constant", &pressure, 0);
   ImGui::SameLine();
@@ -362,6 +369,8 @@ void App::drawCacheSection() {
   changed |= ImGui::Checkbox("proxies", &renderOptions_.showProxies);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("centerlines", &renderOptions_.showCenterlines);
+  changed |= ImGui::Checkbox("level preview", &showLevelPreview_);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The tool's level set on the selected proxy, translucent, while the level is not 0");
   if (changed) viewDirty_ = true;
   float bg[3] = {float(renderOptions_.background[0]), float(renderOptions_.background[1]), float(renderOptions_.background[2])};
   if (ImGui::ColorEdit3("background", bg)) {

@@ -16,6 +16,7 @@
 #include "cache/field_cache.h"
 #include "cli/canvas_source.h"
 #include "cli/cli_command.h"
+#include "util/progress_bar.h"
 #include "util/error.h"
 
 namespace overcoat::cli {
@@ -102,21 +103,27 @@ int run(const Options& o, bool voxelGiven) {
   const std::vector<Vec3>& points = band.pointsWorld;
   const double n = static_cast<double>(points.size());
 
+  // Six phases, each a step of the bar: cold fill, exact, cached, batch, errors, eager.
+  ProgressBar bar("comparing", 6, o.quiet);
   // Lazy: a cold batch fills what the points need; then warm single samples and batches.
   std::vector<FieldSample> cached;
   const auto coldStart = std::chrono::steady_clock::now();
   cache.sampleBatch(points, cached);
   const double coldSeconds = seconds(coldStart);
   const FieldCacheStats filled = cache.stats();
+  bar.update(1);
   double sink = 0.0;  // keeps the timed loops from being optimized away
   const double exactSeconds = medianPassSeconds([&] {
     for (const Vec3& p : points) sink += field.sample(p).value;
   });
+  bar.update(2);
   const double cachedSeconds = medianPassSeconds([&] {
     for (const Vec3& p : points) sink += cache.sample(p).value;
   });
+  bar.update(3);
   std::vector<FieldSample> batch;
   const double batchSeconds = medianPassSeconds([&] { cache.sampleBatch(points, batch); });
+  bar.update(4);
 
   std::vector<double> error(points.size());
   std::size_t flips = 0, flipsBeyond = 0;
@@ -129,6 +136,7 @@ int run(const Options& o, bool voxelGiven) {
     }
   }
   const Percentiles err = percentiles(error);
+  bar.update(5);
 
   // Eager: the mesh's SDF band wide enough to interpolate anywhere within the level's band.
   // meshToSignedDistanceField grows bands from the surface only, so a level far from it
@@ -146,6 +154,8 @@ int run(const Options& o, bool voxelGiven) {
     eagerErr = percentiles(eagerError);
   }
 
+  bar.update(6);
+  bar.finish();
   const FieldCacheStats s = cache.stats();
   const double exactUs = exactSeconds / n * 1e6, cachedUs = cachedSeconds / n * 1e6, batchUs = batchSeconds / n * 1e6;
   const double featureShare = double(filled.featureFallbacks) / n;

@@ -65,8 +65,9 @@ int run(const Options& o, bool voxelGiven) {
   // Seeds on every part of the zero level: the proxy's vertices and the sculpt centerlines.
   std::vector<Vec3> seeds = field.meshDistance().mesh().vertices;
   for (const SculptStroke& s : field.sculpts()) seeds.insert(seeds.end(), s.pointsWorld.begin(), s.pointsWorld.end());
-  // Progress on a terminal only, so that logs and pipes stay clean.
-  const bool terminal = ::isatty(2);
+  // Progress on a terminal only, so that logs and pipes stay clean; none with --quiet. The
+  // band's size is not known until it is filled, so this counts leaves instead of a bar.
+  const bool terminal = !o.quiet && ::isatty(2);
   cache.fillBands(seeds, [terminal](std::size_t leaves) {
     if (terminal) std::fprintf(stderr, "\rfilling the band: %zu leaves", leaves);
     return true;

@@ -10,6 +10,13 @@ struct Brush {
   std::array<double, 4> color = {0.0, 0.0, 0.0, 1.0};  // r, g, b, a in 0..1 (a is the opacity)
   double widthPixels = 8.0;                             // at full pressure, in the painting view
   std::string shape = "round";                          // one of brushShapes()
+  // How much pen pressure scales the width and the opacity, each in 0..1: 0 pressure has no
+  // effect, 1 fully proportional (width_px * pressure, alpha * pressure), in between linear:
+  // scale = 1 + k * (pressure - 1). The defaults are what every brush did before these were
+  // settings: the embedder stores width = width_px * pressure * world size of a pixel, and
+  // the opacity ignored pressure.
+  double pressureToWidth = 1.0;
+  double pressureToOpacity = 0.0;
 
   bool operator==(const Brush&) const = default;
 };

@@ -75,6 +75,8 @@ class Document {
   // saved state counts as unmodified).
   bool modified() const { return stateId() != savedId_; }
   void markSaved() { savedId_ = stateId(); }
+  // Marks the state as not saved anywhere (a recovered autosave): modified until saved.
+  void markUnsaved() { savedId_ = kNeverSaved; }
 
   // Where it was loaded from or last saved to ("" for a new document).
   const std::string& path() const { return path_; }
@@ -85,6 +87,7 @@ class Document {
     std::unique_ptr<DocumentCommand> command;
     std::uint64_t id;
   };
+  static constexpr std::uint64_t kNeverSaved = ~std::uint64_t{0};  // no history entry has this id
   std::uint64_t stateId() const { return undo_.empty() ? 0 : undo_.back().id; }
 
   DocumentState state_;

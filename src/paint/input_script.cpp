@@ -67,13 +67,15 @@ void parsePoints(const JsonReader& r, ScriptAction& a, const InputScriptLimits& 
 }
 
 Brush parseBrush(const JsonReader& r) {
-  r.allowOnly({"color", "width_px", "shape"});
+  r.allowOnly({"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"});
   Brush b;
   const JsonReader color = r.member("color");
   color.arraySize(4, 4);
   for (std::size_t i = 0; i < 4; ++i) b.color[i] = color.element(i).numberIn(0.0, 1.0);
   b.widthPixels = r.member("width_px").numberIn(0.0, 1e5);
   if (auto shape = r.optionalMember("shape")) b.shape = shape->choice({"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"});
+  if (auto k = r.optionalMember("pressure_to_width")) b.pressureToWidth = k->numberIn(0.0, 1.0);
+  if (auto k = r.optionalMember("pressure_to_opacity")) b.pressureToOpacity = k->numberIn(0.0, 1.0);
   return b;
 }
 
@@ -251,6 +253,11 @@ nlohmann::json inputScriptToJson(const InputScript& script,
       if (a.hasJitter)
         j["jitter"] = {{"amount", a.tool.jitter.amount}, {"per", jitterPerName(a.tool.jitter.per)}, {"seed", a.tool.jitter.seed}};
       j["brush"] = {{"color", a.brush.color}, {"width_px", a.brush.widthPixels}, {"shape", a.brush.shape}};
+      // Written only where not the defaults (brush.h), so older scripts save unchanged.
+      const Brush defaults;
+      if (a.brush.pressureToWidth != defaults.pressureToWidth) j["brush"]["pressure_to_width"] = a.brush.pressureToWidth;
+      if (a.brush.pressureToOpacity != defaults.pressureToOpacity)
+        j["brush"]["pressure_to_opacity"] = a.brush.pressureToOpacity;
     }
     j["points"] = points;
     actions.push_back(std::move(j));

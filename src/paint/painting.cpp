@@ -40,10 +40,18 @@ std::string relativeTo(const std::string& path, const std::string& folder) {
   return rel.empty() ? absPath.string() : rel.string();
 }
 
+// The pressure settings are written only where they differ from the defaults, so files
+// from before they existed save unchanged.
 nlohmann::json brushToJson(const Brush& b) {
-  return {{"color", b.color}, {"width_px", b.widthPixels}, {"shape", b.shape}};
+  nlohmann::json j = {{"color", b.color}, {"width_px", b.widthPixels}, {"shape", b.shape}};
+  const Brush defaults;
+  if (b.pressureToWidth != defaults.pressureToWidth) j["pressure_to_width"] = b.pressureToWidth;
+  if (b.pressureToOpacity != defaults.pressureToOpacity) j["pressure_to_opacity"] = b.pressureToOpacity;
+  return j;
 }
 
+// `keys`: what the object may hold (a version-1 stroke brush may not hold the optional
+// pressure_to_width / pressure_to_opacity, which version 2 added).
 Brush readBrush(const JsonReader& r, std::initializer_list<const char*> keys) {
   r.allowOnly(keys);
   Brush b;
@@ -51,6 +59,8 @@ Brush readBrush(const JsonReader& r, std::initializer_list<const char*> keys) {
   for (std::size_t k = 0; k < 4; ++k) b.color[k] = color[k];
   b.widthPixels = r.member("width_px").numberIn(0.0, 1e5);
   b.shape = r.member("shape").choice({"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"});
+  if (auto k = r.optionalMember("pressure_to_width")) b.pressureToWidth = k->numberIn(0.0, 1.0);
+  if (auto k = r.optionalMember("pressure_to_opacity")) b.pressureToOpacity = k->numberIn(0.0, 1.0);
   return b;
 }
 
@@ -87,7 +97,7 @@ PaintSettings readSettings(const JsonReader& r) {
   s.sculptHeightWorld = height.number();
   if (!(std::abs(s.sculptHeightWorld) < 0.95 * s.sculptRadiusWorld))
     height.fail("the sculpt height must be below 0.95 x the sculpt radius in magnitude");
-  s.brush = readBrush(r.member("brush"), {"color", "width_px", "shape"});
+  s.brush = readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"});
   s.pressureFromSpeed = r.member("pressure_from_speed").boolean();
   return s;
 }
@@ -253,7 +263,9 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
       s.tool.endLevel = l[1];
     }
     s.tool.jitter = readJitter(r.member("jitter"));
-    s.brush = readBrush(r.member("brush"), {"color", "width_px", "shape"});
+    s.brush = version == 1 ? readBrush(r.member("brush"), {"color", "width_px", "shape"})
+                           : readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width",
+                                                           "pressure_to_opacity"});
     const std::vector<double> topColor = readNumberArray(r.member("color"), 4, 0.0, 1.0);
     for (std::size_t k = 0; k < 4; ++k)
       if (topColor[k] != s.brush.color[k]) r.member("color").fail("does not match brush.color");
@@ -282,7 +294,7 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
     for (std::size_t i = 0, n = brushes.arraySize(0, 10000); i < n; ++i) {
       const JsonReader r = brushes.element(i);
       NamedBrush b;
-      b.brush = readBrush(r, {"name", "color", "width_px", "shape"});
+      b.brush = readBrush(r, {"name", "color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"});
       const JsonReader name = r.member("name");
       b.name = name.string();
       if (b.name.empty()) name.fail("a brush name must not be empty");

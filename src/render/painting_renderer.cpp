@@ -54,26 +54,44 @@ PaintingRenderer::PaintingRenderer(GlContext& context, const RenderScene& scene,
 
 PaintingRenderer::~PaintingRenderer() = default;
 
+struct PaintingRenderer::LoadedProxy {
+  std::string name;
+  TriangleMesh mesh;
+  std::unique_ptr<ProxyField> field;
+  std::size_t sculpts = 0;
+};
+
+const PaintingRenderer::LoadedProxy& PaintingRenderer::loadProxy(const ScriptProxy& proxy) {
+  for (const auto& loaded : loaded_)
+    if (loaded->name == proxy.name) return *loaded;
+  auto loaded = std::make_unique<LoadedProxy>();
+  loaded->name = proxy.name;
+  MeshImportOptions import;
+  import.worldFromMesh = proxy.worldFromMesh;
+  loaded->mesh = importMesh(proxy.path, import);
+  prepareProxyMesh(loaded->mesh);
+  loaded->field = std::make_unique<ProxyField>(loaded->mesh);
+  for (const PaintingSculpt& s : scene_.sculpts) {
+    if (s.proxy != proxy.name) continue;
+    loaded->field->addSculpt(SculptStroke{s.pointsWorld, s.radius, s.amplitude});
+    ++loaded->sculpts;
+  }
+  loaded_.push_back(std::move(loaded));
+  return *loaded_.back();
+}
+
 void PaintingRenderer::prepareProxies() {
   if (proxiesPrepared_) return;
   context_.makeCurrent();
   if (!proxies_) proxies_ = std::make_unique<ProxyMeshRenderer>(context_.gl());
   for (const ScriptProxy& proxy : scene_.proxies) {
     if (!proxy.visible) continue;  // hidden in the painting: it still holds strokes, but is not previewed
-    MeshImportOptions import;
-    import.worldFromMesh = proxy.worldFromMesh;
-    TriangleMesh mesh = importMesh(proxy.path, import);
-    prepareProxyMesh(mesh);
+    const LoadedProxy& loaded = loadProxy(proxy);
     ProxyPreviewInfo info;
     info.name = proxy.name;
-    info.baseTriangles = mesh.triangles.size();
-    ProxyField field(mesh);
-    for (const PaintingSculpt& s : scene_.sculpts) {
-      if (s.proxy != proxy.name) continue;
-      field.addSculpt(SculptStroke{s.pointsWorld, s.radius, s.amplitude});
-      ++info.sculpts;
-    }
-    const PreviewMesh preview = sculptedPreviewMesh(mesh, field, {}, &info.sculpted);
+    info.baseTriangles = loaded.mesh.triangles.size();
+    info.sculpts = loaded.sculpts;
+    const PreviewMesh preview = sculptedPreviewMesh(loaded.mesh, *loaded.field, {}, &info.sculpted);
     info.previewTriangles = preview.triangles.size();
     for (const Vec3& p : preview.positionsWorld) proxyBounds_.extend(p);
     proxies_->add(preview);
@@ -82,12 +100,40 @@ void PaintingRenderer::prepareProxies() {
   proxiesPrepared_ = true;
 }
 
+const PreviewMesh* PaintingRenderer::levelPreviewMesh(const LevelPreview& preview) {
+  if (levelKey_ && *levelKey_ == preview) return levelPreview_.triangles.empty() ? nullptr : &levelPreview_;
+  const ScriptProxy* proxy = nullptr;
+  for (const ScriptProxy& p : scene_.proxies)
+    if (p.name == preview.proxy && p.visible) proxy = &p;
+  context_.makeCurrent();
+  levelPreview_ = PreviewMesh{};
+  levelBounds_ = Aabb{};
+  if (levelMesh_) levelMesh_->clear();
+  levelKey_ = preview;
+  if (!proxy) return nullptr;
+  try {
+    const LoadedProxy& loaded = loadProxy(*proxy);
+    SculptedPreviewOptions options;
+    options.level = preview.level;
+    levelPreview_ = sculptedPreviewMesh(loaded.mesh, *loaded.field, options);
+  } catch (...) {
+    levelKey_.reset();  // try again next time rather than caching the failure
+    throw;
+  }
+  ++levelPreviewBuilds_;
+  for (const Vec3& p : levelPreview_.positionsWorld) levelBounds_.extend(p);
+  if (!levelMesh_) levelMesh_ = std::make_unique<ProxyMeshRenderer>(context_.gl());
+  levelMesh_->add(levelPreview_);
+  return &levelPreview_;
+}
+
 RgbaImage PaintingRenderer::render(const Camera& camera, const RenderOptions& options, FrameTimings* timings) {
   camera.validate("camera");
   context_.makeCurrent();
   const GlFunctions& gl = context_.gl();
   FrameTimings t;
   if (options.showProxies) prepareProxies();
+  const bool showLevel = options.levelPreview && levelPreviewMesh(*options.levelPreview) != nullptr;
   if (!target_ || target_->width() != camera.widthPixels || target_->height() != camera.heightPixels) {
     target_.reset();  // free the old one before allocating the new size
     target_ = std::make_unique<RenderTarget>(gl, camera.widthPixels, camera.heightPixels);
@@ -115,13 +161,15 @@ RgbaImage PaintingRenderer::render(const Camera& camera, const RenderOptions& op
     t.splats = frameSplats_->size();
   }
 
-  if (options.showProxies || options.showCenterlines) {
+  if (options.showProxies || options.showCenterlines || showLevel) {
     Aabb bounds = scene_.contentBounds();
     if (options.showProxies) bounds.extend(proxyBounds_);
+    if (showLevel) bounds.extend(levelBounds_);
     double nearDepth = 0.0, farDepth = 0.0;
     if (depthRange(camera, bounds, nearDepth, farDepth)) {
       const Eigen::Matrix4d clipFromWorld = camera.clipFromWorld(nearDepth, farDepth);
       if (options.showProxies) proxies_->draw(camera, clipFromWorld, options.proxyColor);
+      if (showLevel) levelMesh_->draw(camera, clipFromWorld, options.levelPreviewColor);
       if (options.showCenterlines) {
         if (!centerlines_) centerlines_ = std::make_unique<CenterlineRenderer>(gl, scene_.strokes);
         centerlines_->draw(clipFromWorld);

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "render/gl_context.h"
@@ -24,6 +25,14 @@ struct SplatList;
 class CenterlineRenderer;
 class RenderTarget;
 
+// The level preview (the app's level slider, docs/app.md): one proxy's mesh moved onto a
+// level set of its sculpted field (SculptedPreviewOptions::level), drawn translucent.
+struct LevelPreview {
+  std::string proxy;   // the proxy's name in the scene
+  double level = 0.0;  // field units (0: the sculpted surface, > 0 outside)
+  bool operator==(const LevelPreview&) const = default;
+};
+
 struct RenderOptions {
   Vec4 background = Vec4(1.0, 1.0, 1.0, 1.0);  // straight RGBA 0..1
   std::optional<double> depthOffset;           // C of eq. 10, world units; empty: defaultDepthOffset
@@ -31,6 +40,10 @@ struct RenderOptions {
   bool showProxies = false;                    // translucent, sculpted proxy preview over the painting
   bool showCenterlines = false;                // stroke centerlines over everything
   Vec4 proxyColor = Vec4(0.55, 0.62, 0.75, 0.4);  // straight RGB and opacity of the preview
+  // Drawn over everything else, also when showProxies is off; nothing for an unknown or
+  // hidden proxy.
+  std::optional<LevelPreview> levelPreview;
+  Vec4 levelPreviewColor = Vec4(0.95, 0.55, 0.15, 0.35);  // straight RGB and opacity
   SplatSortAlgorithm sort = kDefaultSplatSort;
 };
 
@@ -72,6 +85,13 @@ class PaintingRenderer {
   // when proxies are shown. Throws IoError/FormatError naming the proxy file.
   void prepareProxies();
   const std::vector<ProxyPreviewInfo>& proxyPreviews() const { return previews_; }
+  // The level preview mesh of `preview.proxy` at `preview.level`, built on first use and
+  // kept until another proxy or level is asked for (the scene, sculpts included, is fixed
+  // for the renderer's life, so that is the whole cache key). nullptr for an unknown or
+  // hidden proxy. Throws IoError/FormatError naming the proxy file.
+  const PreviewMesh* levelPreviewMesh(const LevelPreview& preview);
+  // How many level preview meshes were built: once per proxy and level, not per frame.
+  std::size_t levelPreviewBuilds() const { return levelPreviewBuilds_; }
   const SplatRenderer& splatRenderer() const { return *splats_; }
 
  private:
@@ -86,6 +106,16 @@ class PaintingRenderer {
   std::vector<ProxyPreviewInfo> previews_;
   Aabb proxyBounds_;
   bool proxiesPrepared_ = false;
+
+  // A proxy's mesh (world units) and its field with the scene's sculpts, loaded once.
+  struct LoadedProxy;
+  const LoadedProxy& loadProxy(const ScriptProxy& proxy);
+  std::vector<std::unique_ptr<LoadedProxy>> loaded_;
+  std::unique_ptr<ProxyMeshRenderer> levelMesh_;   // holds the one mesh of levelKey_
+  std::optional<LevelPreview> levelKey_;
+  PreviewMesh levelPreview_;
+  Aabb levelBounds_;
+  std::size_t levelPreviewBuilds_ = 0;
 };
 
 // Renders one image of `scene` through `camera` in a fresh headless context (auto backend).

@@ -25,6 +25,8 @@ class ProxyMeshRenderer {
   // colorStraight: RGB and opacity (alpha) of the proxy.
   void draw(const Camera& camera, const Eigen::Matrix4d& clipFromWorld, const Eigen::Vector4d& colorStraight);
   std::size_t size() const { return meshes_.size(); }
+  // Frees every added mesh.
+  void clear() { meshes_.clear(); }
 
  private:
   struct GpuMesh {

@@ -32,10 +32,22 @@ namespace {
 
 std::string at(const char* array, std::size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
 
+// The diameter at a point for the brush's pressureToWidth k (paint/brush.h), world units.
+// A painting stores widthStored = W * pressure (W = width_px * world size of a pixel), which
+// is k = 1; the brush asks for W * (1 + k (pressure - 1)) = widthStored * ((1 - k) / pressure + k).
+// At k = 1 this is widthStored exactly. Where the pressure is about 0 the stored width
+// holds no W, so W comes from the stroke's camera (`fullWidthWorld`), as the embedder made it.
+double widthForPressureSetting(double widthStored, double pressure, double k, double fullWidthWorld) {
+  if (pressure > 1e-6) return widthStored * ((1.0 - k) / pressure + k);
+  return k * widthStored + (1.0 - k) * fullWidthWorld;
+}
+
 // A painted stroke as the splat generator takes it. The brush's alpha is the stroke's
 // opacity (paint/brush.h: "a is the opacity"), so the colour is kept opaque and the alpha
-// goes to `opacity` once, never squared.
-RenderStroke renderStroke(const PaintingStroke& s, const std::string& file, std::size_t index) {
+// goes to `opacity` once, never squared. The brush's pressure settings: the width is
+// rescaled here (widthForPressureSetting), so the splat generator's pressureToWidth stays 0;
+// pressureToOpacity is the generator's own.
+RenderStroke renderStroke(const PaintingStroke& s, const Camera* camera, const std::string& file, std::size_t index) {
   RenderStroke r;
   if (s.seq > static_cast<std::size_t>(INT_MAX))
     throw FormatError(file, at("strokes", index) + ".seq",
@@ -45,7 +57,14 @@ RenderStroke renderStroke(const PaintingStroke& s, const std::string& file, std:
   r.pointsWorld = s.pointsWorld;
   r.raysWorld = s.rays;
   r.widthWorld = s.widthWorld;
+  if (s.brush.pressureToWidth != 1.0)
+    for (std::size_t i = 0; i < r.widthWorld.size() && i < s.pressure.size(); ++i) {
+      const double full = camera ? s.brush.widthPixels * camera->worldPerPixel(s.pointsWorld[i]) : 0.0;
+      r.widthWorld[i] = widthForPressureSetting(s.widthWorld[i], s.pressure[i], s.brush.pressureToWidth, full);
+    }
   r.pressure = s.pressure;
+  r.brush.pressureToWidth = 0.0;
+  r.brush.pressureToOpacity = s.brush.pressureToOpacity;
   r.color = Vec4(s.brush.color[0], s.brush.color[1], s.brush.color[2], 1.0);
   r.opacity = s.brush.color[3];
   const std::optional<BrushShape> shape = parseBrushShape(s.brush.shape);
@@ -71,8 +90,10 @@ RenderScene renderSceneFromPainting(const Painting& painting, const std::string&
                               std::to_string(kMaxImageSidePixels) + " pixels a side)");
   }
   scene.strokes.reserve(painting.strokes.size());
-  for (std::size_t i = 0; i < painting.strokes.size(); ++i)
-    scene.strokes.push_back(renderStroke(painting.strokes[i], file, i));
+  for (std::size_t i = 0; i < painting.strokes.size(); ++i) {
+    const ScriptCamera* camera = painting.input.findCamera(painting.strokes[i].camera);
+    scene.strokes.push_back(renderStroke(painting.strokes[i], camera ? &camera->camera : nullptr, file, i));
+  }
   scene.proxies = painting.input.proxies;
   scene.sculpts = painting.sculpts;
   return scene;

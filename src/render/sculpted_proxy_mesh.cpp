@@ -40,21 +40,22 @@ std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
   return (static_cast<std::uint64_t>(a) << 32) | b;
 }
 
-// Moves p along unit n onto f = 0 by Newton steps on g(s) = f(p + s n); returns the point
-// and |f| there. Steps are limited so a vertex cannot jump through the canvas.
-Vec3 newtonAlongNormal(const ProxyField& field, const Vec3& p, const Vec3& n, int steps, double maxStep,
+// Moves p along unit n onto f = level by Newton steps on g(s) = f(p + s n) - level, from
+// s = level (a distance field's level-l set lies about l along the normal); returns the
+// point and |f - level| there. Steps are limited so a vertex cannot jump through the canvas.
+Vec3 newtonAlongNormal(const ProxyField& field, const Vec3& p, const Vec3& n, double level, int steps, double maxStep,
                        double& residual) {
-  double s = 0.0;
-  FieldSample f = field.sample(p);
-  for (int k = 0; k < steps && std::abs(f.value) > 1e-12; ++k) {
+  double s = level;
+  FieldSample f = field.sample(p + s * n);
+  for (int k = 0; k < steps && std::abs(f.value - level) > 1e-12; ++k) {
     double slope = f.gradient.dot(n);
     // Nearly tangent gradient: fall back to a unit slope (the field is about a distance).
     if (std::abs(slope) < 0.2) slope = slope < 0.0 ? -0.2 : 0.2;
-    const double step = std::clamp(-f.value / slope, -maxStep, maxStep);
+    const double step = std::clamp(-(f.value - level) / slope, -maxStep, maxStep);
     s += step;
     f = field.sample(p + s * n);
   }
-  residual = std::abs(f.value);
+  residual = std::abs(f.value - level);
   return p + s * n;
 }
 
@@ -67,7 +68,8 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
   mesh.positionsWorld = base.vertices;
   mesh.triangles = base.triangles;
   const std::vector<SculptStroke>& sculpts = field.sculpts();
-  if (sculpts.empty()) {
+  const double level = options.level;
+  if (sculpts.empty() && level == 0.0) {
     mesh.normalsWorld = vertexNormals(mesh.positionsWorld, mesh.triangles);
     if (stats) *stats = local;
     return mesh;
@@ -82,26 +84,32 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
   // Which points the sculpts reach, through the same kind of index the field uses.
   SculptIndex index(std::max(2.0 * meanRadius, 1e-9));
   for (std::size_t j = 0; j < sculpts.size(); ++j) index.add(static_cast<std::uint32_t>(j), sculpts[j]);
-  const auto sculpted = [&](const Vec3& p) { return index.evaluate(p, sculpts).contributing > 0; };
-  const double maxStep = std::max(0.5 * minRadius, 1e-9);
+  const auto sculpted = [&](const Vec3& p) { return !sculpts.empty() && index.evaluate(p, sculpts).contributing > 0; };
+  // Unsculpted, the level-l set is about l along the normal (the start of the Newton steps),
+  // so steps of |l| / 2 suffice there; a sculpt moves the surface by up to its amplitude.
+  const double maxStep = sculpts.empty() ? std::max(0.5 * std::abs(level), 1e-9) : std::max(0.5 * minRadius, 1e-9);
   const int steps = options.newtonSteps + static_cast<int>(std::ceil(maxHeight / maxStep));
 
-  std::vector<Vec3> moved;
-  std::vector<char> inRegion;
+  std::vector<Vec3> moved, offset;  // onto the level set; and offset by `level` along the normal
+  std::vector<char> inRegion;       // inside a sculpt's support: refined where stretched
   const auto project = [&]() {
     const std::size_t n = mesh.positionsWorld.size();
     const std::vector<Vec3> normals = vertexNormals(mesh.positionsWorld, mesh.triangles);
     moved = mesh.positionsWorld;
+    offset.resize(n);
     inRegion.assign(n, 0);
     std::vector<double> residual(n, 0.0);
+    std::vector<char> isMoved(n, 0);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        if (!sculpted(mesh.positionsWorld[i])) continue;
-        inRegion[i] = 1;
-        moved[i] = newtonAlongNormal(field, mesh.positionsWorld[i], normals[i], steps, maxStep, residual[i]);
+        offset[i] = mesh.positionsWorld[i] + level * normals[i];
+        inRegion[i] = sculpted(mesh.positionsWorld[i]) ? 1 : 0;
+        if (!inRegion[i] && level == 0.0) continue;  // on the zero level already
+        isMoved[i] = 1;
+        moved[i] = newtonAlongNormal(field, mesh.positionsWorld[i], normals[i], level, steps, maxStep, residual[i]);
       }
     });
-    local.movedVertices = static_cast<std::size_t>(std::count(inRegion.begin(), inRegion.end(), 1));
+    local.movedVertices = static_cast<std::size_t>(std::count(isMoved.begin(), isMoved.end(), 1));
     local.maxResidual = residual.empty() ? 0.0 : *std::max_element(residual.begin(), residual.end());
   };
 
@@ -116,7 +124,8 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
         const std::uint32_t a = t[k], b = t[(k + 1) % 3];
         const Vec3 mid = 0.5 * (mesh.positionsWorld[a] + mesh.positionsWorld[b]);
         if (!inRegion[a] && !inRegion[b] && !sculpted(mid)) continue;
-        const double rest = (mesh.positionsWorld[b] - mesh.positionsWorld[a]).norm();
+        // Stretch against the edge offset to the level unsculpted, so a uniform offset is none.
+        const double rest = (offset[b] - offset[a]).norm();
         const double now = (moved[b] - moved[a]).norm();
         if (rest > 0.0) local.maxStretch = std::max(local.maxStretch, now / rest);
         if ((now > options.stretchLimit * rest || now > maxEdge) && rest > 1e-9 * maxEdge)

@@ -3,6 +3,8 @@
 // vertices inside sculpt supports are moved along their normals onto the sculpted zero
 // level set, with edges split (midpoint, on the unmoved mesh) where the move stretches
 // them, so bumps smaller than the proxy's triangles still show. The field is never changed.
+// With options.level = l the whole copy is moved onto the level-l set instead: the app's
+// level preview (docs/app.md).
 
 #include <array>
 #include <cstdint>
@@ -20,7 +22,10 @@ struct PreviewMesh {
 };
 
 struct SculptedPreviewOptions {
-  int newtonSteps = 12;               // per vertex, along its normal to f = 0
+  // The level set the mesh is moved onto, field units (0: the sculpted surface; > 0 outside).
+  // At a level l != 0 every vertex moves: from l along its normal, Newton steps to f = l.
+  double level = 0.0;
+  int newtonSteps = 12;               // per vertex, along its normal to f = level
   double stretchLimit = 1.5;          // split an edge whose moved length exceeds this times its unmoved length
   double maxEdgeOverRadius = 0.5;     // and, inside a support, any edge longer than this times the smallest radius
   int maxRounds = 8;                  // refinement rounds
@@ -31,7 +36,7 @@ struct SculptedPreviewStats {
   std::size_t movedVertices = 0;
   std::size_t splitEdges = 0;
   int rounds = 0;
-  double maxResidual = 0.0;    // largest |f| at a moved vertex after the Newton steps, field units
+  double maxResidual = 0.0;    // largest |f - level| at a moved vertex after the Newton steps, field units
   double maxStretch = 1.0;     // largest moved / unmoved edge length left in the sculpted region
 };
 
@@ -39,8 +44,8 @@ struct SculptedPreviewStats {
 std::vector<Vec3> vertexNormals(const std::vector<Vec3>& positions,
                                 const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
-// The preview of `base` (world units) on `field`, which holds the sculpt strokes. With no
-// sculpts this is base with its normals.
+// The preview of `base` (world units) on `field`, which holds the sculpt strokes, at
+// options.level. With no sculpts and level 0 this is base with its normals.
 PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& field,
                                 const SculptedPreviewOptions& options = {}, SculptedPreviewStats* stats = nullptr);
 

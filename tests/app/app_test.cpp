@@ -235,6 +235,29 @@ TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
   CHECK(differingPixels(before, after, 652, 250, 720, 350) > 300);
 }
 
+TEST_CASE("the level of the level set tool shows as a translucent preview around the proxy", "[app]") {
+  AppRun app("level");
+  const auto levelEvents = [](double level) {
+    return json::array({{{"type", "tool"}, {"name", "level_set"}, {"level", level}}, wait(2)});
+  };
+  REQUIRE(app.run(levelEvents(0.0), "--screenshot '" + app.path("zero.png").string() + "' --quit-after-play").exitCode == 0);
+  const CommandResult r = app.run(levelEvents(0.3), "--screenshot '" + app.path("level.png").string() +
+                                                         "' --save '" + app.path("level.json").string() + "'");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(loadSaved(app.path("level.json")).settings.level == Approx(0.3));
+  const Png zero = readPng(app.path("zero.png")), level = readPng(app.path("level.png"));
+  // The sphere's silhouette is at x = 648 on the right (312 on the left); its level-0.3 set
+  // (radius 1.3) reaches about 700 (260, under the panel). Between them the preview is new;
+  // far away nothing changed, and the preview is translucent (the background shows through).
+  CHECK(differingPixels(zero, level, 655, 280, 690, 320) > 35 * 40 * 3 / 4);
+  CHECK(differingPixels(zero, level, 290, 280, 305, 320) > 15 * 40 * 3 / 4);  // and on the left
+  CHECK(differingPixels(zero, level, 760, 60, 940, 200) == 0);
+  const auto before = zero.at(670, 300), after = level.at(670, 300);
+  CHECK(after[0] > 120);
+  CHECK(after[2] < before[2] - 40);  // orange-tinted: blue drops most
+}
+
 TEST_CASE("a middle-button orbit drag changes the view", "[app]") {
   AppRun app("orbit");
   REQUIRE(app.run(strokeEvents(), "--screenshot '" + app.path("stroke.png").string() + "' --quit-after-play").exitCode == 0);

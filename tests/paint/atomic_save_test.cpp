@@ -12,18 +12,12 @@
 #include <thread>
 
 #include "paint/atomic_file.h"
+#include "run_command.h"
 #include "script_files.h"
 
 using namespace overcoat;
 
 namespace {
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Large enough that writing it takes a while, so kills land mid-write.
 std::string content(char fill) { return std::string(1, fill) + std::string(24 << 20, fill) + "\n"; }
@@ -55,7 +49,7 @@ TEST_CASE("a writer killed with SIGKILL mid-save leaves the previous file intact
     REQUIRE(WIFSIGNALED(status));
     CHECK(WTERMSIG(status) == SIGKILL);
 
-    const std::string now = readFile(path);
+    const std::string now = test::slurp(path);
     const bool intact = now == oldContent || now == newContent;
     CHECK(intact);
     // A temporary file left by the killed writer shows the kill landed during a write.

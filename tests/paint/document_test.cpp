@@ -11,19 +11,13 @@
 #include "paint/document_canvas.h"
 #include "paint/document_commands.h"
 #include "paint/script_replay.h"
+#include "run_command.h"
 #include "script_files.h"
 #include "util/error.h"
 
 using namespace overcoat;
 
 namespace {
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // What a save would write, byte for byte.
 std::string bytesOf(const Document& d) { return paintingToJson(d.painting(), "/tmp").dump(1); }
@@ -148,6 +142,10 @@ TEST_CASE("modified follows the saved state through undo and redo", "[paint][doc
   CHECK_THROWS_AS(doc.execute(removeCameraCommand("front")), ArgumentError);  // strokes were painted from it
   CHECK_THROWS_AS(doc.execute(removeActionsCommand({99})), ArgumentError);
   CHECK(!doc.modified());  // a refused command changes nothing
+  doc.markUnsaved();  // e.g. a recovered autosave
+  CHECK(doc.modified());
+  doc.markSaved();
+  CHECK(!doc.modified());
 }
 
 TEST_CASE("save, load, save is byte-identical", "[paint][document]") {
@@ -166,7 +164,7 @@ TEST_CASE("save, load, save is byte-identical", "[paint][document]") {
   CHECK(back.state().brushes == doc.state().brushes);
   CHECK(!back.state().proxies[0].visible);
   saveDocument(back, b);
-  CHECK(readFile(a) == readFile(b));
+  CHECK(test::slurp(a) == test::slurp(b));
   // Loading never modifies the file it loads.
   const auto stamp = std::filesystem::last_write_time(a);
   loadDocument(a);
@@ -178,7 +176,7 @@ TEST_CASE("a version 1 painting loads with default settings; newer and older ver
   const test::TempFolder folder("doc-version");
   const std::string path = folder.file("p.json");
   savePainting(replayed(folder), path);
-  nlohmann::json j = nlohmann::json::parse(readFile(path));
+  nlohmann::json j = nlohmann::json::parse(test::slurp(path));
   CHECK(j["version"] == 2);
 
   nlohmann::json v1 = j;
@@ -278,5 +276,5 @@ TEST_CASE("a new document with no proxy and no view saves and opens again", "[pa
   CHECK(back.state().proxies.empty());
   CHECK(back.state().cameras.empty());
   saveDocument(back, b);
-  CHECK(readFile(a) == readFile(b));
+  CHECK(test::slurp(a) == test::slurp(b));
 }

@@ -1,4 +1,6 @@
 #include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
 
 #include "paint/painting.h"
 #include "paint/script_replay.h"
@@ -13,6 +15,13 @@ InputScript scriptIn(const test::TempFolder& folder, const nlohmann::json& json)
   const std::string path = folder.file("script.json");
   test::writeJson(path, json);
   return loadInputScript(path);
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
 }
 
 }  // namespace
@@ -115,4 +124,68 @@ TEST_CASE("exact and cached replays agree", "[paint][replay][cache]") {
     INFO("stroke " << i << ": exact vs cached differ by up to " << worst / voxel << " voxels");
     CHECK(worst < 0.5 * voxel);
   }
+}
+
+TEST_CASE("the brush's pressure settings round-trip; absent keys are the defaults", "[paint][painting]") {
+  const test::TempFolder folder("pressure-keys");
+  nlohmann::json script = test::validScript();
+  script["actions"][0]["brush"]["pressure_to_width"] = 0.25;
+  script["actions"][0]["brush"]["pressure_to_opacity"] = 0.75;
+  ReplayResult r = replayInputScript(scriptIn(folder, script));
+  REQUIRE(r.painting.strokes.size() == 2);
+  CHECK(r.painting.input.actions[0].brush.pressureToWidth == 0.25);
+  CHECK(r.painting.strokes[0].brush.pressureToWidth == 0.25);
+  CHECK(r.painting.strokes[0].brush.pressureToOpacity == 0.75);
+  // The hair stroke's brush names neither: the defaults, which are today's behaviour.
+  CHECK(r.painting.strokes[1].brush.pressureToWidth == 1.0);
+  CHECK(r.painting.strokes[1].brush.pressureToOpacity == 0.0);
+  r.painting.settings.brush.pressureToOpacity = 0.5;
+  NamedBrush preset;
+  preset.name = "faint";
+  preset.brush.pressureToWidth = 0.0;
+  r.painting.brushes.push_back(preset);
+
+  const std::string path = folder.file("painting.json"), again = folder.file("again.json");
+  savePainting(r.painting, path);
+  const nlohmann::json j = nlohmann::json::parse(readBytes(path));
+  CHECK(j["strokes"][0]["brush"]["pressure_to_width"] == 0.25);
+  CHECK(j["strokes"][0]["brush"]["pressure_to_opacity"] == 0.75);
+  CHECK(j["input"]["actions"][0]["brush"]["pressure_to_opacity"] == 0.75);
+  CHECK(j["settings"]["brush"]["pressure_to_opacity"] == 0.5);
+  CHECK(j["brushes"][0]["pressure_to_width"] == 0.0);
+  // Defaults are not written, so paintings from before these keys save unchanged.
+  CHECK_FALSE(j["strokes"][1]["brush"].contains("pressure_to_width"));
+  CHECK_FALSE(j["strokes"][1]["brush"].contains("pressure_to_opacity"));
+  CHECK_FALSE(j["settings"]["brush"].contains("pressure_to_width"));
+
+  const Painting back = loadPainting(path);
+  CHECK(back.strokes[0].brush == r.painting.strokes[0].brush);
+  CHECK(back.strokes[1].brush == r.painting.strokes[1].brush);
+  CHECK(back.input.actions[0].brush == r.painting.input.actions[0].brush);
+  CHECK(back.settings.brush.pressureToOpacity == 0.5);
+  REQUIRE(back.brushes.size() == 1);
+  CHECK(back.brushes[0].brush.pressureToWidth == 0.0);
+  savePainting(back, again);
+  CHECK(readBytes(again) == readBytes(path));  // save, load, save: the same bytes
+
+  // Out of range: refused, naming the key.
+  nlohmann::json bad = j;
+  bad["strokes"][0]["brush"]["pressure_to_width"] = 1.5;
+  test::writeJson(path, bad);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("strokes[0].brush.pressure_to_width"));
+  bad = j;
+  bad["settings"]["brush"]["pressure_to_opacity"] = -0.1;
+  test::writeJson(path, bad);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("settings.brush.pressure_to_opacity"));
+  // Version 1 had no such keys.
+  nlohmann::json v1 = j;
+  v1["version"] = 1;
+  v1.erase("brushes");
+  v1.erase("settings");
+  test::writeJson(path, v1);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("strokes[0].brush.pressure_to_") && Catch::Contains("unknown key"));
+  v1["strokes"][0]["brush"].erase("pressure_to_width");
+  v1["strokes"][0]["brush"].erase("pressure_to_opacity");
+  test::writeJson(path, v1);
+  CHECK(loadPainting(path).strokes[0].brush.pressureToWidth == 1.0);
 }

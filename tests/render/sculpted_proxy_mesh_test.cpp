@@ -54,3 +54,48 @@ TEST_CASE("Without sculpts the preview is the proxy itself", "[render][preview]"
   CHECK(preview.triangles == box.triangles);
   CHECK(stats.movedVertices == 0);
 }
+
+TEST_CASE("The level preview at level 0.2 of the unit sphere lies at radius 1.2", "[render][preview]") {
+  const TriangleMesh sphere = test::loadTestMesh("sphere.obj");
+  const ProxyField field(sphere);
+  for (double level : {0.2, -0.3}) {
+    INFO("level " << level);
+    SculptedPreviewOptions options;
+    options.level = level;
+    SculptedPreviewStats stats;
+    const PreviewMesh preview = sculptedPreviewMesh(sphere, field, options, &stats);
+    CHECK(stats.movedVertices == sphere.vertices.size());
+    CHECK(stats.maxResidual < 1e-4);
+    CHECK(preview.triangles == sphere.triangles);  // a uniform offset stretches nothing
+    REQUIRE(preview.positionsWorld.size() == sphere.vertices.size());
+    for (std::size_t i = 0; i < preview.positionsWorld.size(); ++i) {
+      const Vec3& p = preview.positionsWorld[i];
+      CHECK(p.norm() == Approx(1.0 + level).margin(2e-3));
+      CHECK(std::abs(field.sample(p).value - level) < 1e-3);
+      CHECK((p.normalized() - sphere.vertices[i].normalized()).norm() < 1e-2);  // moved along its (vertex) normal
+    }
+  }
+}
+
+TEST_CASE("The level preview of a sculpted proxy lies on that level of the sculpted field", "[render][preview]") {
+  const TriangleMesh sphere = test::loadTestMesh("sphere.obj");
+  ProxyField field(sphere);
+  const std::vector<Vec3> line = {Vec3(0, 0, 1), Vec3(0.25, 0.1, 0.96)};
+  SculptStroke bump{line, 0.35, 0.0};
+  bump.amplitude = field.amplitudeForHeight(line, 0.25);
+  field.addSculpt(bump);
+  SculptedPreviewOptions options;
+  options.level = 0.1;
+  SculptedPreviewStats stats;
+  const PreviewMesh preview = sculptedPreviewMesh(sphere, field, options, &stats);
+  CHECK(stats.maxResidual < 1e-3);
+  double highest = 0.0;
+  for (const Vec3& p : preview.positionsWorld) {
+    CHECK(std::abs(field.sample(p).value - 0.1) < 3e-3);
+    highest = std::max(highest, p.norm());
+  }
+  // The bump shows at this level too: above the unsculpted level-0.1 sphere (radius 1.1),
+  // if lower than at level 0, as the kernel falls off away from its centerline.
+  CHECK(highest > 1.15);
+  CHECK(stats.movedVertices == preview.positionsWorld.size());
+}
