@@ -5,7 +5,8 @@
 #                   (tests labelled asan_slow are left out there: docs/hardening.md says why);
 #   3. build-fuzz/  the libFuzzer targets (clang), each run briefly over its corpus (label fuzz).
 # Any failing stage fails the script (set -e). OVERCOAT_TEST_STAGES="release asan fuzz" picks
-# stages; OVERCOAT_FUZZ_SECONDS sets the seconds per fuzz target (default 30).
+# stages; each fuzz target replays a fixed seed and mutation count (tests/fuzz/CMakeLists.txt),
+# OVERCOAT_FUZZ_SECONDS caps its seconds (default 120).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -41,7 +42,7 @@ asan() {
 
 fuzz() {
   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DOVERCOAT_FUZZ=ON \
-    -DOVERCOAT_FUZZ_SECONDS="${OVERCOAT_FUZZ_SECONDS:-30}"
+    -DOVERCOAT_FUZZ_SECONDS="${OVERCOAT_FUZZ_SECONDS:-120}"
   cmake --build build-fuzz -j"$jobs"
   ctest --test-dir build-fuzz --output-on-failure -L fuzz
 }

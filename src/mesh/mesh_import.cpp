@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -120,49 +121,78 @@ void checkDeclaredCounts(const std::string& path, const TriangleLimit& limit) {
                                             std::to_string(needed) + " bytes, the file has " + std::to_string(size));
     return;
   }
-  if (hasExtension(path, ".ply") && head.compare(0, 3, "ply") == 0) {
-    const auto end = head.find("end_header");
-    // Fuzz finding: assimp 5.2 loops forever on a PLY header without end_header.
-    if (end == std::string::npos)
-      throw FormatError(path, "header", "a PLY header must end with an end_header line within its first 64 KiB");
-    std::istringstream lines(head.substr(0, end));
-    std::string line;
-    bool binary = false;
-    unsigned long long elementBytes = 0;  // the least bytes the declared elements need
-    unsigned long long count = 0, itemBytes = 0;  // the current element's count and least size of one
+  if (hasExtension(path, ".ply")) {
+    // Fuzz findings: assimp 5.2 loops forever or crashes on malformed PLY headers (no
+    // end_header line, a property line with a stray word, control bytes), so the header is
+    // checked line by line, strictly, before assimp sees the file.
+    static const std::set<std::string> kTypes = {"char",  "uchar",  "short", "ushort", "int",    "uint",
+                                                  "float", "double", "int8",  "uint8",  "int16",  "uint16",
+                                                  "int32", "uint32", "float32", "float64"};
     const auto typeBytes = [](const std::string& t) -> unsigned long long {
       if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
       if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
       if (t == "double" || t == "float64") return 8;
       return 4;
     };
+    bool binary = false, ended = false;
+    unsigned long long elementBytes = 0;          // the least bytes the declared elements need
+    unsigned long long count = 0, itemBytes = 0;  // the current element's count and least size of one
     const auto closeElement = [&] { elementBytes += count * std::max(itemBytes, binary ? 1ull : 2ull); };
-    for (std::size_t lineNo = 1; std::getline(lines, line); ++lineNo) {
+    std::size_t offset = 0;
+    for (std::size_t lineNo = 1; offset < head.size() && !ended; ++lineNo) {
+      const std::size_t newline = head.find('\n', offset);
+      if (newline == std::string::npos) break;
+      std::string line = head.substr(offset, newline - offset);
+      offset = newline + 1;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      const std::string where = "header line " + std::to_string(lineNo);
+      for (unsigned char c : line)
+        if (c < 0x20 && c != '\t') throw FormatError(path, where, "a control byte in the PLY header");
       std::istringstream words(line);
-      std::string keyword, name;
-      words >> keyword;
-      if (keyword == "format") {
-        words >> name;
-        binary = name != "ascii";
-      } else if (keyword == "property" && binary) {
-        words >> name;
-        if (name == "list") words >> name;  // a list needs at least its count
-        itemBytes += typeBytes(name);
+      std::vector<std::string> w;
+      for (std::string word; words >> word;) w.push_back(word);
+      if (lineNo == 1) {
+        if (w.size() != 1 || w[0] != "ply") throw FormatError(path, where, "a PLY file must start with a line 'ply'");
+        continue;
+      }
+      if (w.empty()) throw FormatError(path, where, "an empty line in the PLY header");
+      const std::string& keyword = w[0];
+      if (keyword == "comment" || keyword == "obj_info") continue;
+      if (keyword == "end_header") {
+        if (w.size() != 1) throw FormatError(path, where, "'end_header' takes nothing after it");
+        ended = true;
+      } else if (keyword == "format") {
+        if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
+          throw FormatError(path, where, "expected 'format ascii|binary_little_endian|binary_big_endian VERSION'");
+        binary = w[1] != "ascii";
+      } else if (keyword == "property") {
+        const bool list = w.size() == 5 && w[1] == "list";
+        if (!(w.size() == 3 && kTypes.count(w[1])) && !(list && kTypes.count(w[2]) && kTypes.count(w[3])))
+          throw FormatError(path, where, "expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
+        if (binary) itemBytes += list ? typeBytes(w[2]) : typeBytes(w[1]);  // a list needs at least its count
       } else if (keyword == "element") {
+        if (w.size() != 3) throw FormatError(path, where, "expected 'element NAME COUNT'");
         closeElement();
         itemBytes = 0;
-        long long declared = -1;
-        words >> name >> declared;
-        const std::string where = "header line " + std::to_string(lineNo);
-        if (declared < 0) throw FormatError(path, where, "element '" + name + "' has no valid count");
-        const auto n = static_cast<unsigned long long>(declared);
-        if (name == "face" && n > limit.triangles) throw FormatError(path, where, exceeds(n, "faces", limit));
-        if (name == "vertex" && n > 3ull * limit.triangles) throw FormatError(path, where, exceeds(n, "vertices", limit));
+        std::size_t used = 0;
+        unsigned long long n = 0;
+        try {
+          n = std::stoull(w[2], &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != w[2].size() || w[2][0] == '-')
+          throw FormatError(path, where, "element '" + w[1] + "' has no valid count");
+        if (w[1] == "face" && n > limit.triangles) throw FormatError(path, where, exceeds(n, "faces", limit));
+        if (w[1] == "vertex" && n > 3ull * limit.triangles) throw FormatError(path, where, exceeds(n, "vertices", limit));
         count = n;  // ASCII: an item has at least a digit and a newline
+      } else {
+        throw FormatError(path, where, "unknown PLY header keyword '" + keyword + "'");
       }
     }
+    if (!ended) throw FormatError(path, "header", "a PLY header must end with an end_header line within its first 64 KiB");
     closeElement();
-    const unsigned long long body = size - std::min<unsigned long long>(size, end + 10);
+    const unsigned long long body = size - std::min<unsigned long long>(size, offset);
     if (elementBytes > body)
       throw FormatError(path, "header", "truncated PLY: the declared elements need at least " +
                                             std::to_string(elementBytes) + " bytes, the file has " +

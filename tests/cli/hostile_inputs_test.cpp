@@ -531,6 +531,13 @@ TEST_CASE("hostile mesh: a PLY header without end_header is refused, not read fo
                                                           "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
                                                           180));
   const auto start = std::chrono::steady_clock::now();
-  requireRefused("info " + quote(ply), ply, {"header", "end_header"}, "");
+  requireRefused("info " + quote(ply), ply, {"header line 8", "control byte"}, "");
+  // More fuzz findings, each a hang or crash inside assimp: the header is checked line by line.
+  const std::string noEnd = f.write("send.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                                "property float y\nproperty float z\nsend_header\n0 0 0\n");
+  requireRefused("info " + quote(noEnd), noEnd, {"header line 7", "unknown PLY header keyword 'send_header'"}, "");
+  const std::string stray = f.write("stray.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float float y\n"
+                                                 "end_header\n0\n0\n0\n");
+  requireRefused("info " + quote(stray), stray, {"header line 4", "property TYPE NAME"}, "");
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
 }

@@ -1,12 +1,17 @@
 # libFuzzer targets (issue 9), built only in the clang fuzz configuration:
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DOVERCOAT_FUZZ=ON
-# Each target also runs briefly as a CTest test labelled "fuzz" (OVERCOAT_FUZZ_SECONDS each),
-# writing new inputs to a scratch folder so the committed corpus is only read.
-set(OVERCOAT_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs under CTest")
+# Each target also runs briefly as a CTest test labelled "fuzz": a fixed number of mutations
+# from a fixed seed (-seed=1 -runs=N, scaled by OVERCOAT_FUZZ_RUNS_SCALE), so CI replays the
+# same inputs every time and a red run is a reproducible finding, not the luck of the clock.
+# New inputs go to a fresh scratch folder so the committed corpus is only read. Long,
+# random campaigns are scripts/fuzz_campaign.sh's job.
+set(OVERCOAT_FUZZ_SECONDS 120 CACHE STRING "Upper bound on the seconds each fuzz target runs under CTest")
+set(OVERCOAT_FUZZ_RUNS_SCALE 1 CACHE STRING "Multiplies each fuzz target's CTest mutation count")
 
 # tests/sanitizers/lsan.supp names third-party leaks only (assimp keeps its singletons).
 function(overcoat_add_fuzzer name)
-  cmake_parse_arguments(F "" "CORPUS;DICT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(F "" "CORPUS;DICT;RUNS" "SOURCES;LIBS" ${ARGN})
+  math(EXPR runs "${F_RUNS} * ${OVERCOAT_FUZZ_RUNS_SCALE}")
   add_executable(${name} ${F_SOURCES})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
@@ -20,11 +25,15 @@ function(overcoat_add_fuzzer name)
   endif()
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp
-      sh -c "mkdir -p '${scratch}' && '$<TARGET_FILE:${name}>' -max_total_time=${OVERCOAT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 ${dict} '${scratch}' '${corpus}'")
+      sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && '$<TARGET_FILE:${name}>' -seed=1 -runs=${runs} -max_total_time=${OVERCOAT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix='${scratch}/' ${dict} '${scratch}' '${corpus}'")
   set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
 endfunction()
 
-overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh)
-overcoat_add_fuzzer(fuzz_input_script SOURCES fuzz_input_script.cpp LIBS overcoat_paint DICT json.dict CORPUS input_script)
-overcoat_add_fuzzer(fuzz_painting_load SOURCES fuzz_painting_load.cpp LIBS overcoat_paint DICT json.dict CORPUS painting)
-overcoat_add_fuzzer(fuzz_paint_replay SOURCES fuzz_paint_replay.cpp LIBS overcoat_paint DICT json.dict CORPUS paint_replay)
+# RUNS: about 20 s each under load on the 2-core development VM.
+overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh RUNS 4000)
+overcoat_add_fuzzer(fuzz_input_script SOURCES fuzz_input_script.cpp LIBS overcoat_paint DICT json.dict
+                    CORPUS input_script RUNS 4000)
+overcoat_add_fuzzer(fuzz_painting_load SOURCES fuzz_painting_load.cpp LIBS overcoat_paint DICT json.dict
+                    CORPUS painting RUNS 4000)
+overcoat_add_fuzzer(fuzz_paint_replay SOURCES fuzz_paint_replay.cpp LIBS overcoat_paint DICT json.dict
+                    CORPUS paint_replay RUNS 2500)
