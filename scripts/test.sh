@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 
 jobs="$(nproc)"
-stages="${OVERCOAT_TEST_STAGES:-release}"  # asan and fuzz join once verified on a clean clone
+stages="${OVERCOAT_TEST_STAGES:-release asan fuzz}"
 timings=()
 stage() {  # stage NAME COMMAND...: runs the command, records its time
   local name="$1" start=$SECONDS
@@ -37,7 +37,14 @@ asan() {
   ASAN_OPTIONS="detect_leaks=1" \
   LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800 -LE asan_slow
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800 -LE "asan_slow|render|app"
+  # The renderer and the app host Mesa (OSMesa, EGL, GLX under Xvfb), whose drivers are
+  # loaded and unloaded at run time: their leaks come from modules LSan can no longer name,
+  # so no suppression can match them. These tests run with leak checking off; ASan's memory
+  # errors and UBSan stay fatal.
+  ASAN_OPTIONS="detect_leaks=0" \
+  UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800 -L "render|app" -LE asan_slow
 }
 
 fuzz() {

@@ -18,8 +18,9 @@ add_library(overcoat_imgui_backends STATIC
   ${IMGUI_BACKEND_SOURCE_DIR}/imgui_impl_glfw.cpp ${IMGUI_BACKEND_SOURCE_DIR}/imgui_impl_opengl3.cpp)
 target_include_directories(overcoat_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_BACKEND_INCLUDE_DIR})
 target_link_libraries(overcoat_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw ${CMAKE_DL_LIBS})
-# Third-party sources: their warnings are not ours.
-target_compile_options(overcoat_imgui_backends PRIVATE -w)
+# Third-party sources: their warnings are not ours. Nor are their UBSan reports in sanitized
+# builds: ImGui's GL loader indexes one past its proc array through a union on purpose.
+target_compile_options(overcoat_imgui_backends PRIVATE -w -fno-sanitize=undefined)
 
 add_executable(overcoat-app
   main.cpp app.cpp app_document.cpp app_files.cpp app_panels.cpp app_options.cpp app_state_dir.cpp
