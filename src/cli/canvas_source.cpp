@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <sstream>
 
 #include "paint/painting.h"
 #include "util/error.h"
@@ -56,6 +57,19 @@ std::unique_ptr<CanvasSource> loadCanvasSource(const std::string& path, const st
                                        proxy.name + "')");
   source->proxy = &proxy;
   return source;
+}
+
+std::string flagNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+void checkVoxelsAcross(const ProxyField& field, double voxelWorld) {
+  const double across = field.meshDistance().bounds().diagonal() / voxelWorld;
+  if (across > kMaxVoxelsAcross)
+    throw ArgumentError("--voxel", flagNumber(voxelWorld) + " gives " + flagNumber(across) +
+                                       " voxels across the proxy; at most " + std::to_string(int(kMaxVoxelsAcross)));
 }
 
 }  // namespace overcoat::cli

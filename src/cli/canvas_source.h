@@ -22,4 +22,15 @@ struct CanvasSource {
 // none given for a painting of several proxies).
 std::unique_ptr<CanvasSource> loadCanvasSource(const std::string& path, const std::string& proxyName);
 
+// A flag value as the person typed it, more or less ("-1", "0.02", "nan"), for messages.
+std::string flagNumber(double v);
+
+// Most voxels across a proxy's bounding box a grid may have: keeps the eager comparison and
+// exports within memory.
+inline constexpr double kMaxVoxelsAcross = 4096.0;
+
+// Throws ArgumentError naming --voxel when voxelWorld gives more than kMaxVoxelsAcross
+// voxels across the proxy's bounding-box diagonal.
+void checkVoxelsAcross(const ProxyField& field, double voxelWorld);
+
 }  // namespace overcoat::cli

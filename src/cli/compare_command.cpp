@@ -34,21 +34,14 @@ struct Options {
   bool quiet = false;
 };
 
-constexpr double kMaxVoxelsAcross = 4096.0;  // keeps the eager comparison and exports within memory
-constexpr double kMaxEagerLevelVoxels = 32.0;
+constexpr double kMaxEagerLevelVoxels = 32.0;  // keeps the eager comparison within memory
 
-// A flag value as the person typed it, more or less ("-1", "0.02", "nan").
-std::string number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}  // keeps the eager comparison within memory
 
 void validate(const Options& o, bool voxelGiven) {
   if (voxelGiven && !(o.voxel > 0.0 && std::isfinite(o.voxel)))
-    throw ArgumentError("--voxel", "must be a positive number of world units, got " + number(o.voxel));
+    throw ArgumentError("--voxel", "must be a positive number of world units, got " + flagNumber(o.voxel));
   if (!(o.band > 0.0 && o.band <= 64.0))
-    throw ArgumentError("--band", "must be a number of voxels in (0, 64], got " + number(o.band));
+    throw ArgumentError("--band", "must be a number of voxels in (0, 64], got " + flagNumber(o.band));
   if (!std::isfinite(o.level)) throw ArgumentError("--level", "must be a finite number");
   if (o.samples < 1 || o.samples > 10'000'000)
     throw ArgumentError("--samples", "must be between 1 and 10,000,000, got " + std::to_string(o.samples));
@@ -84,10 +77,7 @@ int run(const Options& o, bool voxelGiven) {
   validate(o, voxelGiven);
   const std::unique_ptr<CanvasSource> source = loadCanvasSource(o.source, o.proxy);
   const ProxyField& field = *source->proxy->field;
-  const double diagonal = field.meshDistance().bounds().diagonal();
-  if (voxelGiven && diagonal / o.voxel > kMaxVoxelsAcross)
-    throw ArgumentError("--voxel", number(o.voxel) + " gives " + number(diagonal / o.voxel) +
-                                       " voxels across the proxy; at most " + std::to_string(int(kMaxVoxelsAcross)));
+  if (voxelGiven) checkVoxelsAcross(field, o.voxel);
   FieldCacheOptions options;
   options.voxelSize = voxelGiven ? o.voxel : 0.0;
   options.bandHalfWidthVoxels = o.band;
@@ -98,7 +88,7 @@ int run(const Options& o, bool voxelGiven) {
   try {
     band = sampleBandPoints(field, o.level, o.band * h, static_cast<std::size_t>(o.samples), o.seed);
   } catch (const ArgumentError& e) {
-    throw ArgumentError("--level " + number(o.level) + ", --samples " + std::to_string(o.samples), e.problem());
+    throw ArgumentError("--level " + flagNumber(o.level) + ", --samples " + std::to_string(o.samples), e.problem());
   }
   const std::vector<Vec3>& points = band.pointsWorld;
   const double n = static_cast<double>(points.size());
@@ -191,7 +181,7 @@ int run(const Options& o, bool voxelGiven) {
       j["eager_error_voxels"] = {{"p50", eagerErr.p50}, {"p99", eagerErr.p99}, {"max", eagerErr.max}};
     } else {  // null: not built (see eager_skipped)
       for (const char* key : {"eager_bytes", "eager_leaves", "eager_build_s"}) j[key] = nullptr;
-      j["eager_skipped"] = "level more than " + number(kMaxEagerLevelVoxels) + " voxels from the surface";
+      j["eager_skipped"] = "level more than " + flagNumber(kMaxEagerLevelVoxels) + " voxels from the surface";
     }
     std::cout << j.dump(2) << "\n";
   } else {

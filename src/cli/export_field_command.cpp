@@ -29,14 +29,6 @@ struct Options {
   bool quiet = false;
 };
 
-constexpr double kMaxVoxelsAcross = 4096.0;  // keeps the eager comparison and exports within memory
-
-// A flag value as the person typed it, more or less ("-1", "0.02", "nan").
-std::string number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 int run(const Options& o, bool voxelGiven) {
   std::string ext = std::filesystem::path(o.output).extension().string();
@@ -46,16 +38,13 @@ int run(const Options& o, bool voxelGiven) {
   const std::filesystem::path dir = std::filesystem::absolute(o.output).parent_path();
   if (!std::filesystem::is_directory(dir)) throw IoError(o.output, "", "the directory " + dir.string() + " does not exist");
   if (voxelGiven && !(o.voxel > 0.0 && std::isfinite(o.voxel)))
-    throw ArgumentError("--voxel", "must be a positive number of world units, got " + number(o.voxel));
+    throw ArgumentError("--voxel", "must be a positive number of world units, got " + flagNumber(o.voxel));
   if (!(o.band >= 1.0 && o.band <= 64.0))
-    throw ArgumentError("--band", "must be a number of voxels in [1, 64], got " + number(o.band));
+    throw ArgumentError("--band", "must be a number of voxels in [1, 64], got " + flagNumber(o.band));
 
   const std::unique_ptr<CanvasSource> source = loadCanvasSource(o.source, o.proxy);
   const ProxyField& field = *source->proxy->field;
-  const double diagonal = field.meshDistance().bounds().diagonal();
-  if (voxelGiven && diagonal / o.voxel > kMaxVoxelsAcross)
-    throw ArgumentError("--voxel", number(o.voxel) + " gives " + number(diagonal / o.voxel) +
-                                       " voxels across the proxy; at most " + std::to_string(int(kMaxVoxelsAcross)));
+  if (voxelGiven) checkVoxelsAcross(field, o.voxel);
   FieldCacheOptions options;
   options.voxelSize = voxelGiven ? o.voxel : 0.0;
   options.bandHalfWidthVoxels = o.band;

@@ -14,44 +14,12 @@
 #include "paint/document.h"
 #include "paint/document_commands.h"
 #include "paint/script_replay.h"
+#include "render/render_flags.h"
 #include "util/error.h"
 #include "util/progress_bar.h"
 
 namespace overcoat::cli {
 namespace {
-
-std::vector<double> numbersIn(const std::string& text, std::size_t count, const std::string& flag) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != part.size() || !std::isfinite(v))
-      throw ArgumentError(flag, "'" + part + "' is not a finite number (expected " + std::to_string(count) +
-                                    " comma-separated numbers)");
-    out.push_back(v);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (out.size() != count)
-    throw ArgumentError(flag, "expected " + std::to_string(count) + " comma-separated numbers, found " +
-                                  std::to_string(out.size()));
-  return out;
-}
-
-Mat4 checkedAffine(const Mat4& m, const std::string& flag) {
-  if (m(3, 0) != 0.0 || m(3, 1) != 0.0 || m(3, 2) != 0.0 || m(3, 3) != 1.0)
-    throw ArgumentError(flag, "the transform must be affine: its bottom row must be 0 0 0 1");
-  if (!(std::abs(m.topLeftCorner<3, 3>().determinant()) > 1e-12)) throw ArgumentError(flag, "the transform is singular");
-  return m;
-}
 
 struct StrokeMove {
   std::size_t action = 0, piece = 0;
@@ -131,12 +99,14 @@ CommandRegistration registerReembedCommand(CLI::App& parent) {
               throw ArgumentError("reembed", "nothing to change: give --file, --transform, --translate or --remove-sculpts");
             std::optional<Mat4> newTransform;
             if (!opt->transform.empty()) {
-              const std::vector<double> v = numbersIn(opt->transform, 16, "--transform");
-              newTransform = checkedAffine(Eigen::Map<const Mat4>(v.data()), "--transform");
+              const std::vector<double> v = parseNumberList(opt->transform, 16, "--transform");
+              newTransform = Eigen::Map<const Mat4>(v.data());
+              const std::string problem = transformProblem(*newTransform);
+              if (!problem.empty()) throw ArgumentError("--transform", problem);
             }
             std::optional<Vec3> shift;
             if (!opt->translate.empty()) {
-              const std::vector<double> v = numbersIn(opt->translate, 3, "--translate");
+              const std::vector<double> v = parseNumberList(opt->translate, 3, "--translate");
               shift = Vec3(v[0], v[1], v[2]);
             }
             if (!opt->file.empty()) {

@@ -24,20 +24,28 @@ std::vector<SculptStroke> documentSculpts(const DocumentState& state, const std:
   return out;
 }
 
-// The levels the document paints `proxy` on (and 0, where sculpts and previews live).
+// The levels the document paints `proxy` on, and those the tool settings would paint next.
 std::vector<double> documentLevels(const DocumentState& state, const std::string& proxy) {
-  std::set<double> levels = {0.0, state.settings.level};
+  std::vector<ScriptAction> actions;
+  for (const DocumentAction& a : state.actions) actions.push_back(a.input);
+  std::vector<double> levels = actionLevels(actions, proxy);
+  levels.push_back(state.settings.level);
   if (state.settings.tool == PaintTool::Hair || state.settings.tool == PaintTool::Feather)
-    levels.insert(state.settings.endLevel);
-  for (const DocumentAction& a : state.actions) {
-    if (a.input.proxy != proxy) continue;
-    levels.insert(a.input.tool.level);
-    if (a.input.type == ActionType::Stroke && a.input.tool.crossesLevels()) levels.insert(a.input.tool.endLevel);
-  }
-  return {levels.begin(), levels.end()};
+    levels.push_back(state.settings.endLevel);
+  return levels;  // addLevels ignores the repeats
 }
 
 }  // namespace
+
+std::vector<double> actionLevels(const std::vector<ScriptAction>& actions, const std::string& proxy) {
+  std::set<double> levels = {0.0};
+  for (const ScriptAction& a : actions) {
+    if (a.proxy != proxy) continue;
+    levels.insert(a.tool.level);
+    if (a.type == ActionType::Stroke && a.tool.crossesLevels()) levels.insert(a.tool.endLevel);
+  }
+  return {levels.begin(), levels.end()};
+}
 
 void DocumentCanvas::sync(const DocumentState& state) {
   // Drop proxies the document no longer has.
@@ -98,10 +106,10 @@ void DocumentCanvas::addLevels(const std::string& proxy, const std::vector<doubl
   const auto it = entries_.find(proxy);
   if (it == entries_.end() || !it->second.cache) return;
   std::vector<double> active = it->second.cache->activeLevels();
-  const std::set<double> have(active.begin(), active.end());
+  std::set<double> have(active.begin(), active.end());
   bool changed = false;
   for (double l : levels)
-    if (!have.count(l)) {
+    if (have.insert(l).second) {  // each new level once, even if `levels` repeats it
       active.push_back(l);
       changed = true;
     }

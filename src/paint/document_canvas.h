@@ -65,6 +65,9 @@ class DocumentCanvas {
   std::map<std::string, Entry> entries_;
 };
 
+// The levels `actions` paint `proxy` on, and 0 (where sculpts and previews live), sorted.
+std::vector<double> actionLevels(const std::vector<ScriptAction>& actions, const std::string& proxy);
+
 struct ActionEmbedding {
   DocumentAction action;
   std::vector<StrokeReport> reports;  // one per piece (index left 0: the caller numbers)

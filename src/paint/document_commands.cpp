@@ -83,18 +83,21 @@ class RemoveProxy final : public DocumentCommand {
   std::string name() const override { return "Remove proxy '" + name_ + "'"; }
   void apply(DocumentState& state) override {
     proxyNamed(state, name_);
-    before_ = state;  // the proxy and its actions, wherever they were
+    // The proxy and its actions, wherever they were; nothing else changes.
+    proxiesBefore_ = state.proxies;
+    actionsBefore_ = state.actions;
     std::erase_if(state.proxies, [&](const ScriptProxy& p) { return p.name == name_; });
     std::erase_if(state.actions, [&](const DocumentAction& a) { return a.input.proxy == name_; });
   }
   void revert(DocumentState& state) override {
-    state.proxies = std::move(before_.proxies);
-    state.actions = std::move(before_.actions);
+    state.proxies = std::move(proxiesBefore_);
+    state.actions = std::move(actionsBefore_);
   }
 
  private:
   std::string name_;
-  DocumentState before_;
+  std::vector<ScriptProxy> proxiesBefore_;
+  std::vector<DocumentAction> actionsBefore_;
 };
 
 // Replaces one value of the state and puts the old one back on revert.

@@ -47,9 +47,8 @@ Mat4 parseTransform(const JsonReader& r) {
   Mat4 m;
   for (int col = 0; col < 4; ++col)
     for (int row = 0; row < 4; ++row) m(row, col) = v[static_cast<std::size_t>(col * 4 + row)];
-  if (m(3, 0) != 0.0 || m(3, 1) != 0.0 || m(3, 2) != 0.0 || m(3, 3) != 1.0)
-    r.fail("the transform must be affine: its bottom row (elements 3, 7, 11, 15) must be 0 0 0 1");
-  if (!(std::abs(m.topLeftCorner<3, 3>().determinant()) > 1e-12)) r.fail("the transform is singular");
+  const std::string problem = transformProblem(m);
+  if (!problem.empty()) r.fail(problem);
   return m;
 }
 
@@ -205,6 +204,13 @@ InputScript loadInputScript(const std::string& path, const InputScriptLimits& li
   const nlohmann::json json = readJsonFile(path);
   const std::string folder = std::filesystem::path(path).parent_path().string();
   return parseInputScript(json, path, folder.empty() ? "." : folder, true, "", limits);
+}
+
+std::string transformProblem(const Mat4& m) {
+  if (m(3, 0) != 0.0 || m(3, 1) != 0.0 || m(3, 2) != 0.0 || m(3, 3) != 1.0)
+    return "the transform must be affine: its bottom row (elements 3, 7, 11, 15) must be 0 0 0 1";
+  if (!(std::abs(m.topLeftCorner<3, 3>().determinant()) > 1e-12)) return "the transform is singular";
+  return "";
 }
 
 nlohmann::json cameraToJson(const ScriptCamera& sc) {

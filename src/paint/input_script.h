@@ -82,6 +82,10 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
 nlohmann::json inputScriptToJson(const InputScript& script,
                                  const std::function<std::string(const ScriptProxy&)>& proxyFile);
 
+// Why `worldFromMesh` cannot be a proxy transform ("" when it can): its bottom row must be
+// 0 0 0 1 (affine) and its 3x3 part invertible.
+std::string transformProblem(const Mat4& worldFromMesh);
+
 // JSON of a camera as the script writes it (also used by the painting).
 nlohmann::json cameraToJson(const ScriptCamera& camera);
 

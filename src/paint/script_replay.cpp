@@ -1,7 +1,6 @@
 #include "paint/script_replay.h"
 
 #include <chrono>
-#include <set>
 
 #include "util/error.h"
 
@@ -26,15 +25,7 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
   }
   if (canvas.options().mode == FieldMode::Cached) {
     // Every level the script paints on, up front: the cache never has to widen mid-way.
-    for (const ScriptProxy& p : state.proxies) {
-      std::set<double> levels = {0.0};
-      for (const ScriptAction& a : actions) {
-        if (a.proxy != p.name) continue;
-        levels.insert(a.tool.level);
-        if (a.type == ActionType::Stroke && a.tool.crossesLevels()) levels.insert(a.tool.endLevel);
-      }
-      canvas.addLevels(p.name, {levels.begin(), levels.end()});
-    }
+    for (const ScriptProxy& p : state.proxies) canvas.addLevels(p.name, actionLevels(actions, p.name));
   }
 
   std::size_t strokes = 0, sculpts = 0;

@@ -44,6 +44,16 @@ double parseNumber(const std::string& text, const std::string& where) {
   return v;
 }
 
+std::vector<double> parseNumberList(const std::string& text, std::size_t count, const std::string& where) {
+  const std::vector<std::string> parts = splitOn(text, ',');
+  if (parts.size() != count)
+    throw ArgumentError(where, "expected " + std::to_string(count) + " comma-separated numbers, found " +
+                                   std::to_string(parts.size()));
+  std::vector<double> out;
+  for (const std::string& part : parts) out.push_back(parseNumber(part, where));
+  return out;
+}
+
 std::pair<int, int> parseImageSize(const std::string& text, const std::string& where) {
   const std::size_t x = text.find_first_of("xX");
   if (x == std::string::npos || text.find_first_of("xX", x + 1) != std::string::npos)

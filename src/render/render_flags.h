@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "render/orbit_camera.h"
 #include "render/painting_renderer.h"
@@ -28,6 +29,9 @@ std::pair<int, int> parseFrameRange(const std::string& text, int frames, const s
 
 // A finite number, the whole text.
 double parseNumber(const std::string& text, const std::string& where);
+
+// Exactly `count` comma-separated finite numbers ("0,0.2,0").
+std::vector<double> parseNumberList(const std::string& text, std::size_t count, const std::string& where);
 
 // "C" of eq. 10, a finite number >= 0 (world units per sequence number).
 double parseDepthOffset(const std::string& text, const std::string& where);
