@@ -119,9 +119,12 @@ BenchResults cacheSampleCase(const BenchOptions& options) {
   e.peerValue = cache.toleranceVoxels();
   e.extra = {{"p50", percentile(err, 0.5)}, {"max", percentile(err, 1.0)}};
   results.push_back(e);
-  BenchResult f = plainResult("cache.sample.sign_flips", static_cast<double>(flips), "samples");
-  f.extra = {{"beyond_tolerance", flipsBeyondTolerance}, {"of", pts.size()},
-             {"feature_fallbacks", cache.stats().featureFallbacks}};
+  // A flip counts where the exact value is farther from 0 than the tolerance: with every
+  // error within it, closer points may take either sign (they are within 0.05 voxel of the
+  // surface); those are reported beside it, as all_flips.
+  BenchResult f = plainResult("cache.sample.sign_flips", static_cast<double>(flipsBeyondTolerance), "samples");
+  f.extra = {{"all_flips", flips}, {"within_tolerance_of_zero", flips - flipsBeyondTolerance}, {"of", pts.size()},
+             {"tolerance_voxels", cache.toleranceVoxels()}, {"feature_fallbacks", cache.stats().featureFallbacks}};
   results.push_back(f);
   return results;
 }

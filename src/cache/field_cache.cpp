@@ -580,18 +580,21 @@ double FieldCache::levelDistanceBound(const Vec3& p, double level, const FieldSa
   Cell cell;
   bool cached = false, sculpted = false;
   SculptStepBound e;
+  const double gap = std::abs(s.value - level);
   if (locateCell(p, m.origin, m.invH, cell)) {
     float v[8];
     ShardedSharedLock lock(m.mutex);
     cached = m.gather(cell, v) == CellStatus::Hit;
     sculpted = !m.reachSculpts.empty();
-    if (cached && sculpted) e = m.reachIndex.stepBound(p, m.reachSculpts);
+    // The gap lets p's own index cell decide most steps (the 27-cell block only near its
+    // walls); the step taken below, gap / (sqrt(3) (1 + L)), is shorter than the one that
+    // decision assumes, so it stays safe.
+    if (cached && sculpted) e = m.reachIndex.stepBound(p, m.reachSculpts, gap);
   }
   if (!cached) return exact_.levelDistanceBound(p, level, s);
   // Each axis slope of the interpolant is a blend of corner differences, each at most the
   // field's Lipschitz constant L over the cell: |grad| <= sqrt(3) L. Strokes whose support
   // comes within sqrt(3) voxels of the segment are counted, and it never enters another.
-  const double gap = std::abs(s.value - level);
   if (!sculpted) return gap / kSqrt3;
   return std::min(gap / (kSqrt3 * (1.0 + e.lipschitz)), e.supportDistance);
 }

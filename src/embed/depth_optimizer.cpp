@@ -135,4 +135,64 @@ DepthOptimizerResult optimizeDepths(const CanvasField& field, const StrokeProble
   return result;
 }
 
+namespace {
+
+constexpr std::size_t kCoarseStride = 2;
+constexpr std::size_t kCoarseMinPoints = 16;  // below this the chain is solved directly
+
+bool innerPointsUnweighted(const StrokeProblem& problem) {
+  for (std::size_t i = 1; i + 1 < problem.size(); ++i)
+    if (problem.levelWeights[i] != 0.0) return false;
+  return true;
+}
+
+}  // namespace
+
+// The angle term couples neighbours only, so on a chain of n points L-BFGS needs of the
+// order of n iterations to bend the whole stroke (measured on a 100-point hair: still moving
+// 5 voxels between 200 and 2,000 iterations). The coarse chain gets the overall bend right;
+// the fine solve then only smooths the short wavelengths, which converge quickly.
+DepthOptimizerResult optimizeDepthsCoarseToFine(const CanvasField& field, const StrokeProblem& problem,
+                                                std::vector<double>& tRay, const DepthOptimizerOptions& options) {
+  const std::size_t n = problem.size();
+  if (n < kCoarseMinPoints || options.maxIterations <= 0 || !innerPointsUnweighted(problem))
+    return optimizeDepths(field, problem, tRay, options);
+
+  // Every kCoarseStride-th point, and the last.
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < n; i += kCoarseStride) keep.push_back(i);
+  if (keep.back() != n - 1) keep.push_back(n - 1);
+  StrokeProblem coarse;
+  coarse.weights = problem.weights;
+  // Segments k times longer: sum |dp|^2 grows about k-fold, sum (1 - cos)^2 of k-fold turns
+  // about k^3-fold; rescaled so the coarse chain balances the terms as the fine one does.
+  const double k = static_cast<double>(kCoarseStride);
+  coarse.weights.length /= k;
+  coarse.weights.angle /= k * k * k;
+  coarse.fixedPointWorld = problem.fixedPointWorld;
+  coarse.lengthScaleWorld = problem.lengthScaleWorld;
+  coarse.tMinRay = problem.tMinRay;
+  coarse.tMaxRay = problem.tMaxRay;
+  std::vector<double> coarseT;
+  for (const std::size_t i : keep) {
+    coarse.rays.push_back(problem.rays[i]);
+    coarse.targetLevels.push_back(problem.targetLevels[i]);
+    coarse.levelWeights.push_back(problem.levelWeights[i]);
+    coarseT.push_back(tRay[i]);
+  }
+  const DepthOptimizerResult coarseResult = optimizeDepthsCoarseToFine(field, coarse, coarseT, options);
+
+  // Depths between kept points linear in the index (neighbouring rays are nearly parallel).
+  for (std::size_t c = 0; c + 1 < keep.size(); ++c)
+    for (std::size_t i = keep[c]; i <= keep[c + 1]; ++i) {
+      const double u = static_cast<double>(i - keep[c]) / static_cast<double>(keep[c + 1] - keep[c]);
+      tRay[i] = (1.0 - u) * coarseT[c] + u * coarseT[c + 1];
+    }
+  DepthOptimizerResult result = optimizeDepths(field, problem, tRay, options);
+  result.iterations += coarseResult.iterations;
+  result.evaluations += coarseResult.evaluations;
+  result.fieldSamples += coarseResult.fieldSamples;
+  return result;
+}
+
 }  // namespace overcoat

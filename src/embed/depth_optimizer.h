@@ -17,7 +17,8 @@ struct DepthOptimizerOptions {
   double gradientTolerance = 1e-7;  // stop when |projected dE/d(t/L)|_inf falls below this
   int restarts = 3;              // fresh starts after a line search fails
   int pastIterations = 3;        // stop when E fell by less than relativeDecrease (relative)
-  double relativeDecrease = 1e-9;   //   over this many iterations
+  double relativeDecrease = 1e-7;   //   over this many iterations (1e-9 tripled the time of a
+                                    //   feather for a 1% lower E: measured, docs/embedding.md)
 };
 
 struct DepthOptimizerResult {
@@ -35,5 +36,13 @@ struct DepthOptimizerResult {
 // says why in `note`.
 DepthOptimizerResult optimizeDepths(const CanvasField& field, const StrokeProblem& problem, std::vector<double>& tRay,
                                     const DepthOptimizerOptions& options = {});
+
+// Same, coarse to fine, for strokes whose inner points have no level weight (hair and
+// feather, where only the angle and length terms hold the inner points): every
+// kCoarseStride-th point is solved first (recursively), the depths are interpolated back,
+// and the full problem starts from there. Other strokes go to optimizeDepths directly.
+// iterations, evaluations and fieldSamples count every level.
+DepthOptimizerResult optimizeDepthsCoarseToFine(const CanvasField& field, const StrokeProblem& problem,
+                                                std::vector<double>& tRay, const DepthOptimizerOptions& options = {});
 
 }  // namespace overcoat

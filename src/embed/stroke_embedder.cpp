@@ -87,7 +87,7 @@ void StrokeEmbedder::setDepthBounds(const Camera& camera, StrokeProblem& problem
 
 void StrokeEmbedder::optimize(const Camera& camera, EmbeddedStroke& piece) const {
   for (double& t : piece.tRay) t = std::clamp(t, piece.problem.tMinRay, piece.problem.tMaxRay);
-  piece.optimization = optimizeDepths(field_, piece.problem, piece.tRay, options_.optimizer);
+  piece.optimization = optimizeDepthsCoarseToFine(field_, piece.problem, piece.tRay, options_.optimizer);
   piece.updatePoints(camera);
 }
 

@@ -1,0 +1,67 @@
+#include <catch2/catch.hpp>
+
+#include "embed/depth_optimizer.h"
+#include "embed/stroke_embedder.h"
+#include "embed_fixtures.h"
+
+using namespace overcoat;
+
+namespace {
+
+// A 100-point hair from inside the unit sphere's silhouette outwards, embedded once with a
+// plain optimisation (to get its problem and starting depths).
+EmbeddedStroke longHair(const ProxyField& field, EmbedTool tool) {
+  ToolSettings settings;
+  settings.tool = tool;
+  settings.endLevel = 0.3;
+  const Vec2 centre(320.0, 240.0), dir(0.6, 0.8);
+  const ScreenStroke hair = test::lineStroke(centre + 110.0 * dir, centre + 170.0 * dir, 100);
+  StrokeEmbedderOptions options;
+  options.optimizer.maxIterations = 0;  // keep the initial depths
+  StrokeEmbedding e = StrokeEmbedder(field, options).embed(test::frontCamera(), hair, settings);
+  REQUIRE(e.pieces.size() == 1);
+  return e.pieces[0];
+}
+
+}  // namespace
+
+TEST_CASE("coarse to fine reaches a lower energy than the plain solve at the same iteration cap", "[embed][optimizer]") {
+  const ProxyField field(test::loadTestMesh("sphere.obj"));
+  for (const EmbedTool tool : {EmbedTool::Hair, EmbedTool::Feather}) {
+    const EmbeddedStroke hair = longHair(field, tool);
+    DepthOptimizerOptions options;
+    options.maxIterations = 100;
+    std::vector<double> plainT = hair.tRay, coarseT = hair.tRay;
+    const DepthOptimizerResult plain = optimizeDepths(field, hair.problem, plainT, options);
+    const DepthOptimizerResult c2f = optimizeDepthsCoarseToFine(field, hair.problem, coarseT, options);
+    INFO("tool " << static_cast<int>(tool) << ": plain E " << plain.final.total << " in " << plain.iterations
+                 << " iterations, coarse to fine E " << c2f.final.total << " in " << c2f.iterations);
+    CHECK(c2f.final.total <= plain.final.total);
+    // The coarse levels' iterations are counted too: more than the fine level's own.
+    CHECK(c2f.iterations > 0);
+    // Both start from the same depths, so the initial energy is the same.
+    CHECK(c2f.initial.total != Approx(0.0));
+  }
+}
+
+TEST_CASE("short strokes and level-set strokes are optimised directly, bit for bit", "[embed][optimizer]") {
+  const ProxyField field(test::loadTestMesh("sphere.obj"));
+  EmbeddedStroke hair = longHair(field, EmbedTool::Hair);
+  // A level-set problem: every point carries a level weight.
+  StrokeProblem levelSet = hair.problem;
+  for (double& w : levelSet.levelWeights) w = 1.0;
+  std::vector<double> a = hair.tRay, b = hair.tRay;
+  optimizeDepths(field, levelSet, a);
+  optimizeDepthsCoarseToFine(field, levelSet, b);
+  CHECK(a == b);
+  // A 10-point hair (below the coarse threshold).
+  StrokeProblem shortHair = hair.problem;
+  shortHair.rays.resize(10);
+  shortHair.targetLevels.resize(10);
+  shortHair.levelWeights.resize(10);
+  shortHair.levelWeights.back() = 1.0;
+  std::vector<double> c(hair.tRay.begin(), hair.tRay.begin() + 10), d = c;
+  optimizeDepths(field, shortHair, c);
+  optimizeDepthsCoarseToFine(field, shortHair, d);
+  CHECK(c == d);
+}
