@@ -13,7 +13,8 @@ namespace overcoat {
 struct DepthOptimizerOptions {
   int maxIterations = 200;       // L-BFGS iterations (each one line search)
   int maxLineSearch = 20;        // energy evaluations per line search
-  int history = 20;              // L-BFGS corrections kept (the angle term is stiff: 6 converges slowly)
+  int history = 8;               // L-BFGS corrections kept (coarse to fine, 20 cost a hair 1.9x the time
+                                 // for a 0.7% lower E; plain, 6 converged slowly: docs/embedding.md)
   double gradientTolerance = 1e-7;  // stop when |projected dE/d(t/L)|_inf falls below this
   int restarts = 3;              // fresh starts after a line search fails
   int pastIterations = 3;        // stop when E fell by less than relativeDecrease (relative)
