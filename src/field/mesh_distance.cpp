@@ -31,57 +31,58 @@ struct MeshDistanceQuery {
   TriangleClosestPoint best{Vec3::Zero(), TriangleFeature::Face};
   bool found = false;
 
-  double bestDistance = std::numeric_limits<double>::infinity();  // sqrt(bestD2)
-
-  void consider(std::uint32_t primID) {
-    // Most candidates are rejected by their bounding sphere, without the exact test:
-    // |p - centre| >= radius + best, compared squared.
-    const MeshDistance::Primitive& t = self->prims_[primID];
-    const Vec3 toCentre = p - t.centre;
-    const double reach = t.radius + bestDistance;
-    if (toCentre.squaredNorm() >= reach * reach) return;
-    const TriangleClosestPoint cp = closestPointOnTriangle(p, t.a, t.b, t.c);
+  void consider(std::uint32_t tri) {
+    // Most candidates are rejected by their bounding sphere, without the exact test.
+    const MeshDistance::BoundingSphere& bs = self->spheres_[tri];
+    const double toSphere = (p - bs.centre).norm() - bs.radius;
+    if (toSphere > 0.0 && toSphere * toSphere >= bestD2) return;
+    const auto& t = self->mesh_.triangles[tri];
+    const auto& v = self->mesh_.vertices;
+    const TriangleClosestPoint cp = closestPointOnTriangle(p, v[t[0]], v[t[1]], v[t[2]]);
     const double d2 = (p - cp.point).squaredNorm();
     if (d2 < bestD2) {
       bestD2 = d2;
-      bestDistance = std::sqrt(d2);
-      bestTri = t.triangle;
+      bestTri = tri;
       best = cp;
       found = true;
     }
   }
+  void considerPrimitive(unsigned primID) { consider(self->live_[primID]); }
   // Radius Embree may cull with (float, rounded up) so no closer triangle is missed.
   float cullRadius(double r) const {
     return std::nextafter(static_cast<float>(r * (1.0 + 1e-6) + slack), std::numeric_limits<float>::infinity());
-  }
-
-  // Embree's bounds callback: float bounds that contain the double-precision triangle.
-  static void primitiveBounds(const RTCBoundsFunctionArguments* args) {
-    const auto* prims = static_cast<const std::vector<MeshDistance::Primitive>*>(args->geometryUserPtr);
-    const MeshDistance::Primitive& t = (*prims)[args->primID];
-    Aabb b;
-    b.extend(t.a);
-    b.extend(t.b);
-    b.extend(t.c);
-    constexpr float inf = std::numeric_limits<float>::infinity();
-    RTCBounds* o = args->bounds_o;
-    o->lower_x = std::nextafter(static_cast<float>(b.lo.x()), -inf);
-    o->lower_y = std::nextafter(static_cast<float>(b.lo.y()), -inf);
-    o->lower_z = std::nextafter(static_cast<float>(b.lo.z()), -inf);
-    o->upper_x = std::nextafter(static_cast<float>(b.hi.x()), inf);
-    o->upper_y = std::nextafter(static_cast<float>(b.hi.y()), inf);
-    o->upper_z = std::nextafter(static_cast<float>(b.hi.z()), inf);
   }
 };
 
 namespace {
 
+// Float bounds that contain the double-precision triangle.
+struct BoundsData {
+  const TriangleMesh* mesh;
+  const std::vector<std::uint32_t>* live;
+};
+
+void triangleBounds(const RTCBoundsFunctionArguments* args) {
+  const auto* data = static_cast<const BoundsData*>(args->geometryUserPtr);
+  const auto& t = data->mesh->triangles[(*data->live)[args->primID]];
+  Aabb b;
+  for (int k = 0; k < 3; ++k) b.extend(data->mesh->vertices[t[k]]);
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  RTCBounds* o = args->bounds_o;
+  o->lower_x = std::nextafter(static_cast<float>(b.lo.x()), -inf);
+  o->lower_y = std::nextafter(static_cast<float>(b.lo.y()), -inf);
+  o->lower_z = std::nextafter(static_cast<float>(b.lo.z()), -inf);
+  o->upper_x = std::nextafter(static_cast<float>(b.hi.x()), inf);
+  o->upper_y = std::nextafter(static_cast<float>(b.hi.y()), inf);
+  o->upper_z = std::nextafter(static_cast<float>(b.hi.z()), inf);
+}
+
 bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
   auto* q = static_cast<MeshDistanceQuery*>(args->userPtr);
   const double before = q->bestD2;
-  q->consider(args->primID);
+  q->considerPrimitive(args->primID);
   if (q->bestD2 < before) {
-    args->query->radius = std::min(args->query->radius, q->cullRadius(q->bestDistance));
+    args->query->radius = std::min(args->query->radius, q->cullRadius(std::sqrt(q->bestD2)));
     return true;
   }
   return false;
@@ -92,9 +93,11 @@ bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
 MeshDistance::MeshDistance(TriangleMesh mesh) : mesh_(std::move(mesh)) {
   bounds_ = mesh_.bounds();
   lengthScale_ = std::max(bounds_.diagonal(), 1e-300);
-  buildPrimitives();
-  if (prims_.empty()) throw ArgumentError("MeshDistance", "the mesh has no non-degenerate triangle");
+  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
+    if (!isDegenerateTriangle(mesh_, t, lengthScale_)) live_.push_back(static_cast<std::uint32_t>(t));
+  if (live_.empty()) throw ArgumentError("MeshDistance", "the mesh has no non-degenerate triangle");
   normals_ = computePseudonormals(mesh_);
+  buildBoundingSpheres();
 
   embree_ = std::make_unique<Embree>();
   embree_->device = rtcNewDevice(nullptr);
@@ -102,13 +105,14 @@ MeshDistance::MeshDistance(TriangleMesh mesh) : mesh_(std::move(mesh)) {
   embree_->scene = rtcNewScene(embree_->device);
   rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geom = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(prims_.size()));
-  rtcSetGeometryUserData(geom, &prims_);
-  rtcSetGeometryBoundsFunction(geom, MeshDistanceQuery::primitiveBounds, nullptr);
+  rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(live_.size()));
+  BoundsData data{&mesh_, &live_};
+  rtcSetGeometryUserData(geom, &data);
+  rtcSetGeometryBoundsFunction(geom, triangleBounds, nullptr);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(embree_->scene, geom);
   rtcReleaseGeometry(geom);
-  rtcCommitScene(embree_->scene);
+  rtcCommitScene(embree_->scene);  // bounds are read here, while `data` lives
   buildBoundGrid();
 }
 
@@ -151,16 +155,14 @@ MeshDistanceResult MeshDistance::query(const Vec3& p, std::uint32_t guessTriangl
   return search(p, seed);
 }
 
-void MeshDistance::buildPrimitives() {
-  prims_.clear();
-  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
-    if (isDegenerateTriangle(mesh_, t, lengthScale_)) continue;
-    Primitive prim{mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2), Vec3::Zero(), 0.0,
-                   static_cast<std::uint32_t>(t)};
-    prim.centre = (prim.a + prim.b + prim.c) / 3.0;
-    prim.radius = std::max({(prim.a - prim.centre).norm(), (prim.b - prim.centre).norm(), (prim.c - prim.centre).norm()}) *
-                  (1.0 + 1e-12);
-    prims_.push_back(prim);
+void MeshDistance::buildBoundingSpheres() {
+  const std::size_t nt = mesh_.triangles.size();
+  spheres_.resize(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Vec3 c = (mesh_.corner(t, 0) + mesh_.corner(t, 1) + mesh_.corner(t, 2)) / 3.0;
+    double r = 0.0;
+    for (int k = 0; k < 3; ++k) r = std::max(r, (mesh_.corner(t, k) - c).norm());
+    spheres_[t] = {c, r * (1.0 + 1e-12)};
   }
 }
 
@@ -189,7 +191,7 @@ MeshDistanceResult MeshDistance::search(const Vec3& p, double seed) const {
 
 MeshDistanceResult MeshDistance::queryBruteForce(const Vec3& p) const {
   MeshDistanceQuery q{this, p, 0.0};
-  for (std::uint32_t prim = 0; prim < prims_.size(); ++prim) q.consider(prim);
+  for (const std::uint32_t tri : live_) q.consider(tri);
   return finish(p, q.bestTri, q.best);
 }
 
@@ -197,7 +199,7 @@ void MeshDistance::buildBoundGrid() {
   // Cover 1.5x the bounding box; about 2 nodes per cube-root of the triangle count along
   // the longest axis, 8..32, so building costs a small fraction of the BVH build.
   gridBox_ = bounds_.scaled(1.5).expanded(1e-6 * lengthScale_);
-  const double cbrtTris = std::cbrt(static_cast<double>(prims_.size()));
+  const double cbrtTris = std::cbrt(static_cast<double>(live_.size()));
   const int longest = std::clamp(static_cast<int>(2.0 * cbrtTris), 8, 32);
   const Vec3 ext = gridBox_.extent();
   const double h = ext.maxCoeff() / (longest - 1);

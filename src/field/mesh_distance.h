@@ -65,6 +65,7 @@ class MeshDistance {
   void buildBoundGrid();
 
   TriangleMesh mesh_;
+  std::vector<std::uint32_t> live_;  // non-degenerate triangles; Embree primID indexes this
   Pseudonormals normals_;
   Aabb bounds_;
   double lengthScale_ = 1.0;  // bbox diagonal, world units
@@ -72,18 +73,13 @@ class MeshDistance {
 
   // Unsigned distance from p to triangle `tri`, world units.
   double triangleDistance(const Vec3& p, std::uint32_t tri) const;
-  void buildPrimitives();
+  void buildBoundingSpheres();
 
-  // One non-degenerate triangle as the search reads it: corners and bounding sphere side by
-  // side, in Embree primID order, so a candidate costs one contiguous read, not five
-  // scattered ones (measured: the per-candidate test was 42% of an exact query).
-  struct Primitive {
-    Vec3 a, b, c;     // corners, world units
-    Vec3 centre;      // bounding sphere: cheap rejection
+  struct BoundingSphere {
+    Vec3 centre;
     double radius;
-    std::uint32_t triangle;  // index into the mesh
   };
-  std::vector<Primitive> prims_;
+  std::vector<BoundingSphere> spheres_;  // per triangle: cheap rejection
 
   // Coarse grid holding the closest triangle of each node.
   Aabb gridBox_;
