@@ -3,7 +3,8 @@
 add_library(overcoat_geometry STATIC geometry/triangle_closest_point.cpp)
 target_link_libraries(overcoat_geometry PUBLIC Eigen3::Eigen)
 
-add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/off_reader.cpp mesh/obj_reader.cpp mesh/mesh_validation.cpp)
+add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/off_reader.cpp mesh/obj_reader.cpp mesh/mesh_validation.cpp
+  mesh/child_process_import.cpp)
 target_link_libraries(overcoat_mesh PUBLIC overcoat_geometry PRIVATE assimp::assimp)
 
 add_library(overcoat_field STATIC

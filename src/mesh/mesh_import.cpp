@@ -16,6 +16,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "mesh/child_process_import.h"
 #include "mesh/obj_reader.h"
 #include "mesh/off_reader.h"
 #include "util/error.h"
@@ -258,7 +259,8 @@ TriangleMesh importMesh(const std::string& path, const MeshImportOptions& option
     if (!ec && size > maxBytes)
       throw FormatError(path, "", "a file of " + std::to_string(size) + " bytes exceeds the limit of " +
                                       std::to_string(maxBytes) + " bytes (256 per triangle of " + limit.why + ")");
-    mesh = importWithAssimp(path, limited);
+    const ChildImportLimits childLimits{options.importerSeconds, memoryForOneMesh()};
+    mesh = importInChildProcess(path, [&] { return importWithAssimp(path, limited); }, childLimits);
   }
   if (mesh.triangles.empty()) throw FormatError(path, "", "contains no triangles");
   weldVertices(mesh);

@@ -1,6 +1,7 @@
 #pragma once
 // Proxy mesh import: OBJ and OFF through our own readers (fast, line-numbered errors), FBX,
-// PLY, STL, glTF/GLB and whatever else assimp reads through assimp. All meshes of the file
+// PLY, STL, glTF/GLB and whatever else assimp reads through assimp, in a child process with
+// time and memory limits (assimp can hang or crash on malformed files). All meshes of the file
 // are merged with their node transforms applied, coincident vertices welded, then the
 // proxy's own transform applied.
 
@@ -17,6 +18,10 @@ struct MeshImportOptions {
   // what half this process's memory holds (physical, ulimit -v, ulimit -d) at ~512 bytes
   // per triangle. Vertices are limited to 3 x this + 3.
   std::size_t maxTriangles = 20'000'000;
+  // Formats read through assimp are imported in a child process (child_process_import.h):
+  // past this wall-clock time it is killed and the file refused. Its memory is capped at
+  // the same half of this process's memory.
+  double importerSeconds = 120.0;
 };
 
 // Reads a mesh file. Throws IoError (missing, a directory, unreadable) or FormatError

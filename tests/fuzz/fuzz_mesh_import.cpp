@@ -25,6 +25,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     overcoat::MeshImportOptions options;
     options.maxTriangles = 200000;  // the fuzzer's memory cap, not the product's
+    // assimp runs in a child process; one that hangs is killed and the file refused. Short
+    // here so that a hang costs the fuzzer 3 s, inside libFuzzer's -timeout.
+    options.importerSeconds = 3.0;
     overcoat::TriangleMesh mesh = overcoat::importMesh(path, options);
     const overcoat::MeshReport report = overcoat::prepareProxyMesh(mesh);
     if (report.degenerate < report.triangles && mesh.triangles.size() < 5000) {

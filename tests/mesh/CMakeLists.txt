@@ -1,2 +1,2 @@
-overcoat_add_test(test_mesh SOURCES mesh_import_test.cpp mesh_validation_test.cpp
+overcoat_add_test(test_mesh SOURCES mesh_import_test.cpp mesh_validation_test.cpp child_process_import_test.cpp
   LIBS overcoat_mesh assimp::assimp LABEL mesh)

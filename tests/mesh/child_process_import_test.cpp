@@ -1,0 +1,95 @@
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "mesh/child_process_import.h"
+#include "mesh/mesh_import.h"
+#include "util/error.h"
+
+using namespace overcoat;
+
+namespace {
+
+TriangleMesh tetrahedron() {
+  TriangleMesh m;
+  m.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0.1, 0.2, 1.0 / 3.0)};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("a child's mesh comes back bit for bit", "[mesh][child]") {
+  const TriangleMesh m = importInChildProcess("tet", [] { return tetrahedron(); });
+  const TriangleMesh expected = tetrahedron();
+  REQUIRE(m.vertices == expected.vertices);
+  REQUIRE(m.triangles == expected.triangles);
+  // An empty mesh too (the caller decides that it is an error).
+  REQUIRE(importInChildProcess("empty", [] { return TriangleMesh(); }).triangles.empty());
+}
+
+TEST_CASE("a child's typed error is rethrown with its file, place and problem", "[mesh][child]") {
+  try {
+    importInChildProcess("x.fbx", []() -> TriangleMesh { throw FormatError("x.fbx", "line 2", "unexpected token"); });
+    FAIL("no error");
+  } catch (const FormatError& e) {
+    REQUIRE(e.file() == "x.fbx");
+    REQUIRE(e.where() == "line 2");
+    REQUIRE(e.problem() == "unexpected token");
+  }
+  REQUIRE_THROWS_AS(importInChildProcess("y.ply", []() -> TriangleMesh { throw IoError("y.ply", "", "gone"); }), IoError);
+  REQUIRE_THROWS_WITH(importInChildProcess("z.glb", []() -> TriangleMesh { throw std::runtime_error("boom"); }),
+                      Catch::Contains("z.glb") && Catch::Contains("boom"));
+}
+
+TEST_CASE("a child that never returns is killed at the time limit", "[mesh][child]") {
+  const auto start = std::chrono::steady_clock::now();
+  ChildImportLimits limits;
+  limits.seconds = 0.5;
+  REQUIRE_THROWS_WITH(importInChildProcess("loop.glb",
+                                           []() -> TriangleMesh {
+                                             for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+                                           },
+                                           limits),
+                      Catch::Contains("loop.glb") && Catch::Contains("did not finish within 0.5 s"));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  REQUIRE(seconds < 5.0);
+}
+
+TEST_CASE("a child that crashes is a FormatError, and the caller goes on", "[mesh][child]") {
+  REQUIRE_THROWS_WITH(importInChildProcess("crash.fbx",
+                                           []() -> TriangleMesh {
+                                             ::raise(SIGSEGV);
+                                             return {};
+                                           }),
+                      Catch::Contains("crash.fbx") && Catch::Contains("crashed") && Catch::Contains("signal 11"));
+  REQUIRE(importInChildProcess("after", [] { return tetrahedron(); }).triangles.size() == 4);
+}
+
+#if !(defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer)))
+TEST_CASE("a child past its memory budget is refused, not an out-of-memory kill", "[mesh][child]") {
+  ChildImportLimits limits;
+  limits.extraBytes = 64u << 20;
+  REQUIRE_THROWS_WITH(importInChildProcess("huge.fbx",
+                                           []() -> TriangleMesh {
+                                             std::vector<char> big(1u << 30, 1);  // 1 GiB
+                                             TriangleMesh m;
+                                             m.vertices.resize(big[12345]);
+                                             return m;
+                                           },
+                                           limits),
+                      Catch::Contains("huge.fbx") && Catch::Contains("memory"));
+}
+#endif
+
+TEST_CASE("a bad time limit is an argument error", "[mesh][child]") {
+  ChildImportLimits limits;
+  limits.seconds = 0.0;
+  REQUIRE_THROWS_AS(importInChildProcess("t", [] { return tetrahedron(); }, limits), ArgumentError);
+}
