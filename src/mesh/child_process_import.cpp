@@ -107,7 +107,9 @@ std::size_t mappedBytes() {
 }
 
 [[noreturn]] void runChild(int fd, const std::function<TriangleMesh()>& import, const ChildImportLimits& limits) {
-  ::signal(SIGPIPE, SIG_DFL);
+  // A crash in the importer kills the child with its signal, for the parent to report;
+  // without this a sanitizer's or libFuzzer's handler would report it as our own.
+  for (const int sig : {SIGPIPE, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
   if (limits.extraBytes > 0 && !kAddressSanitizer) {
     const rlim_t cap = static_cast<rlim_t>(mappedBytes() + limits.extraBytes);
     const rlimit limit{cap, cap};
@@ -204,6 +206,9 @@ TriangleMesh importInChildProcess(const std::string& path, const std::function<T
   if (WIFSIGNALED(status))
     throw FormatError(path, "", "the importer (assimp) crashed reading it (signal " + std::to_string(WTERMSIG(status)) +
                                     "); the file is probably malformed");
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
+    throw FormatError(path, "", "the importer (assimp) exited with status " + std::to_string(WEXITSTATUS(status)) +
+                                    " reading it; the file is probably malformed");
   if (bytes.empty()) throw FormatError(path, "", "the importer (assimp) stopped without a result");
 
   Reader r(bytes, path);
