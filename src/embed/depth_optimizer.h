@@ -11,7 +11,7 @@
 namespace overcoat {
 
 struct DepthOptimizerOptions {
-  int maxIterations = 200;       // L-BFGS iterations (each one line search)
+  int maxIterations = 200;       // L-BFGS iterations (each one line search); coarse to fine: per level
   int maxLineSearch = 20;        // energy evaluations per line search
   int history = 8;               // L-BFGS corrections kept (coarse to fine, 20 cost a hair 1.9x the time
                                  // for a 0.7% lower E; plain, 6 converged slowly: docs/embedding.md)
