@@ -23,6 +23,15 @@ double segmentDistance(const Vec3& p, const SculptStroke& s, std::uint32_t segme
   return (p - closest).norm();
 }
 
+// Squared distance from p to the polyline segment `segment` of `s`, and the closest point:
+// evaluate() compares it with R^2 first, so segments out of reach cost no square root.
+double segmentDistanceSquared(const Vec3& p, const SculptStroke& s, std::uint32_t segment, Vec3& closest) {
+  const Vec3& a = s.pointsWorld[segment];
+  const Vec3& b = s.pointsWorld.size() > 1 ? s.pointsWorld[segment + 1] : a;
+  closest = a + closestParameterOnSegment(p, a, b) * (b - a);
+  return (p - closest).squaredNorm();
+}
+
 // Adds stroke s's contribution, given its closest centerline point q at distance r.
 void accumulate(SculptEvaluation& e, const Vec3& p, const SculptStroke& s, double r, const Vec3& q) {
   if (r >= s.radius) return;
@@ -117,17 +126,19 @@ SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptSt
   for (std::size_t i = 0; i < entries.size();) {
     const std::uint32_t id = entries[i].stroke;
     const SculptStroke& s = strokes[id];
-    double best = std::numeric_limits<double>::infinity();
+    double best2 = s.radius * s.radius;  // only segments within the support matter
     Vec3 bestQ = Vec3::Zero();
+    bool inside = false;
     for (; i < entries.size() && entries[i].stroke == id; ++i) {
       Vec3 q;
-      const double r = segmentDistance(p, s, entries[i].segment, q);
-      if (r < best) {
-        best = r;
+      const double r2 = segmentDistanceSquared(p, s, entries[i].segment, q);
+      if (r2 < best2) {
+        best2 = r2;
         bestQ = q;
+        inside = true;
       }
     }
-    accumulate(e, p, s, best, bestQ);
+    if (inside) accumulate(e, p, s, std::sqrt(best2), bestQ);
   }
   return e;
 }
