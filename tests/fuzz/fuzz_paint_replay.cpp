@@ -28,9 +28,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Only the tiny proxies in the scratch folder: any other file on this machine could be large.
   for (const overcoat::ScriptProxy& p : script.proxies)
     if (std::filesystem::path(p.path).parent_path() != scratch.folder() || p.path == path) return 0;
+  // Refinement may grow a stroke to 4,096 points (the product's cap: a point 3 million
+  // pixels off screen takes 0.5 s in the release build, but 111 s under ASan and
+  // coverage; 9 s at 256). 64 keeps the cap's code path and an input within the timeout.
+  overcoat::ReplayOptions options;
+  options.embedder.refinement.maxPoints = 64;
   overcoat::ReplayResult result;
   try {
-    result = overcoat::replayInputScript(script);
+    result = overcoat::replayInputScript(script, options);
   } catch (const overcoat::Error&) {
     return 0;  // refused with a message naming the script and the action
   }
