@@ -184,3 +184,15 @@ TEST_CASE("the OBJ reader takes polygons, relative indices and slashes, and name
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("a PLY that makes assimp abort is refused, and the caller goes on", "[mesh][child]") {
+  // Fuzz finding (docs/hardening.md): assimp's ai_assert in TriangulateProcess aborts the
+  // process on this file. The fuzz corpus entry's first byte picks the format; the rest is
+  // the file.
+  const std::string entry = readFile(dataPath("../tests/fuzz/corpus/mesh/regression_ply_assimp_abort"));
+  REQUIRE(entry.size() > 1);
+  const auto path = scratchDir() / "assimp_abort.ply";
+  writeFile(path, entry.substr(1));
+  REQUIRE_THROWS_WITH(importMesh(path.string()), Catch::Contains("assimp_abort.ply") && Catch::Contains("crashed"));
+  REQUIRE(importMesh(dataPath("meshes/sphere.obj")).triangles.size() == 1280);
+}
