@@ -15,14 +15,6 @@ namespace {
 constexpr int kCoordBits = 21;
 constexpr int kCoordOffset = 1 << (kCoordBits - 1);
 
-// Distance from p to the polyline segment `segment` of `s`, and the closest point.
-double segmentDistance(const Vec3& p, const SculptStroke& s, std::uint32_t segment, Vec3& closest) {
-  const Vec3& a = s.pointsWorld[segment];
-  const Vec3& b = s.pointsWorld.size() > 1 ? s.pointsWorld[segment + 1] : a;
-  closest = a + closestParameterOnSegment(p, a, b) * (b - a);
-  return (p - closest).norm();
-}
-
 // Squared distance from p to the polyline segment `segment` of `s`, and the closest point:
 // evaluate() compares it with R^2 first, so segments out of reach cost no square root.
 double segmentDistanceSquared(const Vec3& p, const SculptStroke& s, std::uint32_t segment, Vec3& closest) {
@@ -30,6 +22,11 @@ double segmentDistanceSquared(const Vec3& p, const SculptStroke& s, std::uint32_
   const Vec3& b = s.pointsWorld.size() > 1 ? s.pointsWorld[segment + 1] : a;
   closest = a + closestParameterOnSegment(p, a, b) * (b - a);
   return (p - closest).squaredNorm();
+}
+
+// Distance from p to the polyline segment `segment` of `s`, and the closest point.
+double segmentDistance(const Vec3& p, const SculptStroke& s, std::uint32_t segment, Vec3& closest) {
+  return std::sqrt(segmentDistanceSquared(p, s, segment, closest));
 }
 
 // Adds stroke s's contribution, given its closest centerline point q at distance r.
