@@ -23,7 +23,8 @@ if(OVERCOAT_FUZZ)
   # Fuzzing build: libraries instrumented for coverage and checked by ASan and UBSan.
   set(OVERCOAT_BUILD_TESTS OFF)
   set(OVERCOAT_BUILD_BENCH OFF)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g
+                      -fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(OVERCOAT_SANITIZE)

@@ -3,6 +3,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -88,14 +89,36 @@ class Reader {
   std::size_t at_ = 0;
 };
 
-void writeAll(int fd, const std::string& bytes) {
+// Sends all of `bytes`; false if the other end is gone. MSG_NOSIGNAL: a closed end is an
+// answer (EPIPE), not a SIGPIPE.
+bool sendAll(int fd, const std::string& bytes) {
   std::size_t done = 0;
   while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    const ssize_t n = ::send(fd, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return;  // the parent stopped listening (timed out): nothing left to do
+    if (n <= 0) return false;
     done += static_cast<std::size_t>(n);
   }
+  return true;
+}
+
+// The child's blocking read of exactly n bytes; false when the parent closed its end.
+bool receiveAll(int fd, void* out, std::size_t n) {
+  char* p = static_cast<char*>(out);
+  while (n > 0) {
+    const ssize_t got = ::recv(fd, p, n, 0);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    p += got;
+    n -= static_cast<std::size_t>(got);
+  }
+  return true;
+}
+
+std::string framed(const std::string& bytes) {
+  Message m;
+  m.text(bytes);
+  return m.bytes();
 }
 
 // Bytes of address space this process has mapped now (/proc/self/statm, first field).
@@ -106,18 +129,11 @@ std::size_t mappedBytes() {
   return pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
 
-[[noreturn]] void runChild(int fd, const std::function<TriangleMesh()>& import, const ChildImportLimits& limits) {
-  // A crash in the importer kills the child with its signal, for the parent to report;
-  // without this a sanitizer's or libFuzzer's handler would report it as our own.
-  for (const int sig : {SIGPIPE, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
-  if (limits.extraBytes > 0 && !kAddressSanitizer) {
-    const rlim_t cap = static_cast<rlim_t>(mappedBytes() + limits.extraBytes);
-    const rlimit limit{cap, cap};
-    ::setrlimit(RLIMIT_AS, &limit);
-  }
+// One request in the child: the mesh, or the error, as a report for the parent.
+std::string importReport(const ChildImport& import, const std::string& path, std::size_t maxTriangles) {
   Message m;
   try {
-    const TriangleMesh mesh = import();
+    const TriangleMesh mesh = import(path, maxTriangles);
     m.byte(static_cast<std::uint8_t>(Outcome::Mesh));
     m.u64(mesh.vertices.size());
     m.u64(mesh.triangles.size());
@@ -144,7 +160,29 @@ std::size_t mappedBytes() {
     m.byte(static_cast<std::uint8_t>(Outcome::Other));
     m.text("an unknown exception");
   }
-  writeAll(fd, m.bytes());
+  return m.bytes();
+}
+
+// The child: answers requests (path, triangle limit) until the parent closes its end.
+[[noreturn]] void serve(int fd, const ChildImport& import, std::size_t extraBytes) {
+  // A crash in the importer kills the child with its signal, for the parent to report;
+  // without this a sanitizer's or libFuzzer's handler would report it as our own.
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  ::sigemptyset(&dfl.sa_mask);
+  for (const int sig : {SIGPIPE, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::sigaction(sig, &dfl, nullptr);
+  if (extraBytes > 0 && !kAddressSanitizer) {
+    const rlim_t cap = static_cast<rlim_t>(mappedBytes() + extraBytes);
+    const rlimit limit{cap, cap};
+    ::setrlimit(RLIMIT_AS, &limit);
+  }
+  for (;;) {
+    std::uint64_t pathBytes = 0, maxTriangles = 0;
+    if (!receiveAll(fd, &pathBytes, sizeof pathBytes)) break;
+    std::string path(pathBytes, '\0');
+    if (!receiveAll(fd, path.data(), path.size()) || !receiveAll(fd, &maxTriangles, sizeof maxTriangles)) break;
+    if (!sendAll(fd, framed(importReport(import, path, static_cast<std::size_t>(maxTriangles))))) break;
+  }
   ::close(fd);
   ::_exit(0);  // no atexit handlers, no flushing of the parent's buffered output
 }
@@ -155,62 +193,37 @@ std::string secondsText(double s) {
   return o.str();
 }
 
-}  // namespace
+enum class Received { Done, Closed, TimedOut };
 
-TriangleMesh importInChildProcess(const std::string& path, const std::function<TriangleMesh()>& import,
-                                  const ChildImportLimits& limits) {
-  if (!(limits.seconds > 0.0) || !std::isfinite(limits.seconds))
-    throw ArgumentError("importInChildProcess", "the time limit must be a positive number of seconds");
-  int fds[2];
-  if (::pipe(fds) != 0) throw IoError(path, "", std::string("cannot create a pipe for the importer: ") + std::strerror(errno));
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw IoError(path, "", std::string("cannot start the importer's child process: ") + std::strerror(errno));
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    runChild(fds[1], import, limits);
-  }
-  ::close(fds[1]);
-
-  // Read until the child closes the pipe or the time is up.
+// The parent's read of the child's framed report, until `deadline`.
+Received receiveReport(int fd, std::chrono::steady_clock::time_point deadline, std::string& report) {
   std::string bytes;
-  bool timedOut = false;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.seconds);
+  std::uint64_t expected = 0;
+  bool haveLength = false;
   char buffer[1 << 16];
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      timedOut = true;
-      break;
+    if (!haveLength && bytes.size() >= sizeof expected) {
+      std::memcpy(&expected, bytes.data(), sizeof expected);
+      haveLength = true;
     }
-    pollfd p{fds[0], POLLIN, 0};
+    // Grown as it arrives, never reserved from the length: a broken child cannot make us allocate.
+    if (haveLength && bytes.size() - sizeof expected >= expected) {
+      report = bytes.substr(sizeof expected);
+      return bytes.size() - sizeof expected == expected ? Received::Done : Received::Closed;
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return Received::TimedOut;
+    pollfd p{fd, POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) continue;
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (ready <= 0) continue;  // EINTR or no data yet: look at the clock again
+    const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;  // closed: the child is done (or died)
+    if (n <= 0) return Received::Closed;  // the child died (or closed) before its report was whole
     bytes.append(buffer, static_cast<std::size_t>(n));
   }
-  ::close(fds[0]);
-  if (timedOut) ::kill(pid, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (timedOut)
-    throw FormatError(path, "", "the importer (assimp) did not finish within " + secondsText(limits.seconds) +
-                                    " s; the file is probably malformed");
-  if (WIFSIGNALED(status))
-    throw FormatError(path, "", "the importer (assimp) crashed reading it (signal " + std::to_string(WTERMSIG(status)) +
-                                    "); the file is probably malformed");
-  if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
-    throw FormatError(path, "", "the importer (assimp) exited with status " + std::to_string(WEXITSTATUS(status)) +
-                                    " reading it; the file is probably malformed");
-  if (bytes.empty()) throw FormatError(path, "", "the importer (assimp) stopped without a result");
+}
 
+TriangleMesh decodeReport(const std::string& bytes, const std::string& path) {
   Reader r(bytes, path);
   switch (static_cast<Outcome>(r.byte())) {
     case Outcome::Mesh: {
@@ -243,6 +256,90 @@ TriangleMesh importInChildProcess(const std::string& path, const std::function<T
       throw FormatError(path, "", "the importer (assimp) failed: " + r.text());
   }
   throw FormatError(path, "", "the importer's child process sent a broken report");
+}
+
+}  // namespace
+
+ImportChild::ImportChild(ChildImport import, std::size_t extraBytes) : import_(std::move(import)), extraBytes_(extraBytes) {}
+
+ImportChild::~ImportChild() {
+  if (pid_ >= 0) reap(false);  // it reads the closed socket as "no more requests" and exits
+}
+
+void ImportChild::start(const std::string& path) {
+  int fds[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
+    throw IoError(path, "", std::string("cannot create a socket for the importer: ") + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw IoError(path, "", std::string("cannot start the importer's child process: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    serve(fds[1], import_, extraBytes_);
+  }
+  ::close(fds[1]);
+  pid_ = pid;
+  socket_ = fds[0];
+}
+
+void ImportChild::reap(bool kill) {
+  if (kill) ::kill(pid_, SIGKILL);
+  ::close(socket_);
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  status_ = status;
+  pid_ = -1;
+  socket_ = -1;
+}
+
+TriangleMesh ImportChild::import(const std::string& path, std::size_t maxTriangles, double seconds) {
+  if (!(seconds > 0.0) || !std::isfinite(seconds))
+    throw ArgumentError("ImportChild::import", "the time limit must be a positive number of seconds");
+  const std::lock_guard<std::mutex> lock(mutex_);
+  // A child that died between requests (killed from outside) is replaced, not blamed for this file.
+  int status = 0;
+  if (pid_ >= 0 && ::waitpid(pid_, &status, WNOHANG) == pid_) {
+    ::close(socket_);
+    pid_ = -1;
+    socket_ = -1;
+  }
+  if (pid_ < 0) start(path);
+
+  Message request;
+  request.text(path);
+  request.u64(maxTriangles);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+  std::string report;
+  const Received received = sendAll(socket_, request.bytes()) ? receiveReport(socket_, deadline, report) : Received::Closed;
+  if (received == Received::TimedOut) {
+    reap(true);
+    throw FormatError(path, "", "the importer (assimp) did not finish within " + secondsText(seconds) +
+                                    " s; the file is probably malformed");
+  }
+  if (received == Received::Closed) {
+    reap(false);
+    if (WIFSIGNALED(status_))
+      throw FormatError(path, "", "the importer (assimp) crashed reading it (signal " + std::to_string(WTERMSIG(status_)) +
+                                      "); the file is probably malformed");
+    if (WIFEXITED(status_) && WEXITSTATUS(status_) != 0)
+      throw FormatError(path, "", "the importer (assimp) exited with status " + std::to_string(WEXITSTATUS(status_)) +
+                                      " reading it; the file is probably malformed");
+    throw FormatError(path, "", "the importer (assimp) stopped without a result");
+  }
+  return decodeReport(report, path);
+}
+
+TriangleMesh importInChildProcess(const std::string& path, const std::function<TriangleMesh()>& import,
+                                  const ChildImportLimits& limits) {
+  if (!(limits.seconds > 0.0) || !std::isfinite(limits.seconds))
+    throw ArgumentError("importInChildProcess", "the time limit must be a positive number of seconds");
+  ImportChild child([&](const std::string&, std::size_t) { return import(); }, limits.extraBytes);
+  return child.import(path, 0, limits.seconds);
 }
 
 }  // namespace overcoat

@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <algorithm>
 #include <cmath>
@@ -56,7 +57,7 @@ bool hasExtension(const std::string& path, const std::string& ext) {
   return e == ext;
 }
 
-TriangleMesh importWithAssimp(const std::string& path, const MeshImportOptions& options);
+TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles);
 
 // Bytes one triangle costs from import to a queryable proxy: the mesh, welding tables,
 // pseudonormals, the Embree BVH and the importer's own copy (measured order of magnitude).
@@ -203,6 +204,8 @@ void checkDeclaredCounts(const std::string& path, const TriangleLimit& limit) {
 
 }  // namespace
 
+std::shared_ptr<ImportChild> makeAssimpChild() { return std::make_shared<ImportChild>(importWithAssimp, memoryForOneMesh()); }
+
 std::size_t weldVertices(TriangleMesh& mesh) {
   std::unordered_map<Vec3, std::uint32_t, Vec3Hash> index;
   index.reserve(mesh.vertices.size());
@@ -239,8 +242,6 @@ std::size_t weldVertices(TriangleMesh& mesh) {
 TriangleMesh importMesh(const std::string& path, const MeshImportOptions& options) {
   checkReadableFile(path);
   const TriangleLimit limit = triangleLimit(options);
-  MeshImportOptions limited = options;
-  limited.maxTriangles = limit.triangles;
   TriangleMesh mesh;
   if (hasExtension(path, ".off") || hasExtension(path, ".obj")) {
     try {
@@ -259,8 +260,8 @@ TriangleMesh importMesh(const std::string& path, const MeshImportOptions& option
     if (!ec && size > maxBytes)
       throw FormatError(path, "", "a file of " + std::to_string(size) + " bytes exceeds the limit of " +
                                       std::to_string(maxBytes) + " bytes (256 per triangle of " + limit.why + ")");
-    const ChildImportLimits childLimits{options.importerSeconds, memoryForOneMesh()};
-    mesh = importInChildProcess(path, [&] { return importWithAssimp(path, limited); }, childLimits);
+    mesh = options.assimpChild ? options.assimpChild->import(path, limit.triangles, options.importerSeconds)
+                               : ImportChild(importWithAssimp, memoryForOneMesh()).import(path, limit.triangles, options.importerSeconds);
   }
   if (mesh.triangles.empty()) throw FormatError(path, "", "contains no triangles");
   weldVertices(mesh);
@@ -272,8 +273,27 @@ TriangleMesh importMesh(const std::string& path, const MeshImportOptions& option
 
 namespace {
 
-TriangleMesh importWithAssimp(const std::string& path, const MeshImportOptions& options) {
+// Only the importers that claim the file's extension may read it. Otherwise assimp sniffs the
+// content of a file its extension's importer refused and hands it to any other: a PLY
+// named .glb reached the PLY reader past the header checks above and hung it (fuzz
+// finding 6, docs/hardening.md).
+void keepImportersFor(Assimp::Importer& importer, const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  if (!extension.empty()) extension.erase(0, 1);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
+    Assimp::BaseImporter* reader = importer.GetImporter(i);
+    std::set<std::string> extensions;
+    reader->GetExtensionList(extensions);
+    if (extensions.count(extension)) continue;
+    importer.UnregisterLoader(reader);  // hands it back without deleting it
+    delete reader;
+  }
+}
+
+TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles) {
   Assimp::Importer importer;
+  keepImportersFor(importer, path);
   // Lines and points carry no surface: drop them instead of failing the whole import.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_LINE | aiPrimitiveType_POINT);
   const unsigned flags = aiProcess_Triangulate | aiProcess_PreTransformVertices |
@@ -287,12 +307,12 @@ TriangleMesh importWithAssimp(const std::string& path, const MeshImportOptions& 
     triangleCount += scene->mMeshes[m]->mNumFaces;
     vertexCount += scene->mMeshes[m]->mNumVertices;
   }
-  if (triangleCount > options.maxTriangles)
+  if (triangleCount > maxTriangles)
     throw FormatError(path, "", std::to_string(triangleCount) + " triangles exceed the limit of " +
-                                    std::to_string(options.maxTriangles));
-  if (vertexCount > 3 * options.maxTriangles + 3)
+                                    std::to_string(maxTriangles));
+  if (vertexCount > 3 * maxTriangles + 3)
     throw FormatError(path, "", std::to_string(vertexCount) + " vertices exceed the limit of " +
-                                    std::to_string(3 * options.maxTriangles + 3));
+                                    std::to_string(3 * maxTriangles + 3));
 
   TriangleMesh mesh;
   mesh.vertices.reserve(vertexCount);

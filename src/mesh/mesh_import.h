@@ -5,11 +5,14 @@
 // are merged with their node transforms applied, coincident vertices welded, then the
 // proxy's own transform applied.
 
+#include <memory>
 #include <string>
 
 #include "mesh/triangle_mesh.h"
 
 namespace overcoat {
+
+class ImportChild;
 
 struct MeshImportOptions {
   Mat4 worldFromMesh = Mat4::Identity();  // the proxy's transform, column-major
@@ -22,7 +25,14 @@ struct MeshImportOptions {
   // past this wall-clock time it is killed and the file refused. Its memory is capped at
   // the same half of this process's memory.
   double importerSeconds = 120.0;
+  // The child process assimp runs in: null, a fresh one per file; else this long-lived one
+  // (makeAssimpChild), for callers that import many files.
+  std::shared_ptr<ImportChild> assimpChild;
 };
+
+// A long-lived child process for the assimp formats (child_process_import.h), started on
+// the first import, its memory capped at half of this process's memory as a fresh child's is.
+std::shared_ptr<ImportChild> makeAssimpChild();
 
 // Reads a mesh file. Throws IoError (missing, a directory, unreadable) or FormatError
 // (malformed, no triangles, NaN/Inf coordinates, too large), naming the file.

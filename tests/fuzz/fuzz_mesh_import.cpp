@@ -5,9 +5,11 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "field/mesh_distance.h"
+#include "mesh/child_process_import.h"
 #include "mesh/mesh_import.h"
 #include "mesh/mesh_validation.h"
 #include "util/error.h"
@@ -22,12 +24,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     return 0;
   }
+  // One long-lived importer child for all inputs (a fork per input cost 35 ms of the 40 under
+  // ASan); a crash or hang in it still costs only that input, and the next starts a fresh one.
+  static const std::shared_ptr<overcoat::ImportChild> assimpChild = overcoat::makeAssimpChild();
   try {
     overcoat::MeshImportOptions options;
     options.maxTriangles = 200000;  // the fuzzer's memory cap, not the product's
-    // assimp runs in a child process; one that hangs is killed and the file refused. Short
-    // here so that a hang costs the fuzzer 3 s, inside libFuzzer's -timeout.
-    options.importerSeconds = 3.0;
+    options.assimpChild = assimpChild;
+    // A child that hangs is killed and the file refused. Short here: inputs are at most
+    // 16 KiB, which assimp reads in milliseconds, and a hang costs the fuzzer only this.
+    options.importerSeconds = 1.0;
     overcoat::TriangleMesh mesh = overcoat::importMesh(path, options);
     const overcoat::MeshReport report = overcoat::prepareProxyMesh(mesh);
     if (report.degenerate < report.triangles && mesh.triangles.size() < 5000) {

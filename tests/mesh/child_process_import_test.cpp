@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <thread>
@@ -10,6 +11,7 @@
 
 #include "mesh/child_process_import.h"
 #include "mesh/mesh_import.h"
+#include "test_meshes.h"
 #include "util/error.h"
 
 using namespace overcoat;
@@ -92,4 +94,64 @@ TEST_CASE("a bad time limit is an argument error", "[mesh][child]") {
   ChildImportLimits limits;
   limits.seconds = 0.0;
   REQUIRE_THROWS_AS(importInChildProcess("t", [] { return tetrahedron(); }, limits), ArgumentError);
+}
+
+namespace {
+
+// A mesh whose first vertex says which process made it.
+TriangleMesh fromProcess() {
+  TriangleMesh m = tetrahedron();
+  m.vertices[0].x() = static_cast<double>(::getpid());
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("a long-lived child serves import after import in one process", "[mesh][child]") {
+  ImportChild child([](const std::string& path, std::size_t maxTriangles) {
+    if (path == "bad.ply") throw FormatError(path, "line 3", "no faces");
+    TriangleMesh m = fromProcess();
+    m.triangles.resize(std::min<std::size_t>(maxTriangles, m.triangles.size()));
+    return m;
+  }, 0);
+  const TriangleMesh first = child.import("a.ply", 4, 10.0);
+  REQUIRE(first.vertices[0].x() != static_cast<double>(::getpid()));  // not made here
+  REQUIRE(first.triangles.size() == 4);
+  REQUIRE(child.import("b.ply", 2, 10.0).triangles.size() == 2);      // the request's own limit
+  REQUIRE_THROWS_WITH(child.import("bad.ply", 4, 10.0), Catch::Contains("bad.ply") && Catch::Contains("no faces"));
+  REQUIRE(child.import("c.ply", 4, 10.0).vertices[0].x() == first.vertices[0].x());  // the same child
+}
+
+TEST_CASE("after a crash or a hang a long-lived child is replaced, and the next file imports", "[mesh][child]") {
+  ImportChild child([](const std::string& path, std::size_t) {
+    if (path == "crash.fbx") ::raise(SIGSEGV);
+    if (path == "loop.glb")
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    return fromProcess();
+  }, 0);
+  const double firstPid = child.import("a.fbx", 4, 10.0).vertices[0].x();
+  REQUIRE_THROWS_WITH(child.import("crash.fbx", 4, 10.0), Catch::Contains("crash.fbx") && Catch::Contains("signal 11"));
+  const double secondPid = child.import("b.fbx", 4, 10.0).vertices[0].x();
+  REQUIRE(secondPid != firstPid);
+  REQUIRE_THROWS_WITH(child.import("loop.glb", 4, 0.3), Catch::Contains("loop.glb") && Catch::Contains("within 0.3 s"));
+  const double thirdPid = child.import("c.fbx", 4, 10.0).vertices[0].x();
+  REQUIRE(thirdPid != secondPid);
+  // One killed from outside between imports is replaced without blaming the next file.
+  ::kill(static_cast<pid_t>(thirdPid), SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  REQUIRE(child.import("d.fbx", 4, 10.0).triangles.size() == 4);
+  REQUIRE_THROWS_AS(child.import("e.fbx", 4, 0.0), ArgumentError);
+}
+
+TEST_CASE("a mesh file reads the same through a long-lived assimp child as through a fresh one", "[mesh][child]") {
+  MeshImportOptions shared;
+  shared.assimpChild = makeAssimpChild();
+  for (const char* name : {"sphere.ply", "sphere.stl", "sphere.gltf", "sphere.ply"}) {
+    const std::string path = test::dataPath(std::string("meshes/") + name);
+    INFO(path);
+    const TriangleMesh fresh = importMesh(path);
+    const TriangleMesh kept = importMesh(path, shared);
+    REQUIRE(kept.vertices == fresh.vertices);
+    REQUIRE(kept.triangles == fresh.triangles);
+  }
 }

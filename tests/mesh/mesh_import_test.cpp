@@ -196,3 +196,28 @@ TEST_CASE("a PLY that makes assimp abort is refused, and the caller goes on", "[
   REQUIRE_THROWS_WITH(importMesh(path.string()), Catch::Contains("assimp_abort.ply") && Catch::Contains("crashed"));
   REQUIRE(importMesh(dataPath("meshes/sphere.obj")).triangles.size() == 1280);
 }
+
+TEST_CASE("a file is read only by the importers of its extension", "[mesh][child]") {
+  // Fuzz finding 6 (docs/hardening.md): assimp sniffs the content of a file its extension's
+  // importer refuses and hands it to any other. A malformed PLY named .glb so reached the
+  // PLY reader past the PLY header checks, and hung it.
+  const std::string entry = readFile(dataPath("../tests/fuzz/corpus/mesh/regression_glb_holding_malformed_ply"));
+  REQUIRE(entry.size() > 1);
+  const auto dir = scratchDir();
+  const auto disguised = dir / "malformed_ply.glb";
+  writeFile(disguised, entry.substr(1));
+  MeshImportOptions quick;
+  quick.importerSeconds = 20.0;  // the hang it was would pass this
+  REQUIRE_THROWS_WITH(importMesh(disguised.string(), quick),
+                      Catch::Contains("malformed_ply.glb") && !Catch::Contains("did not finish"));
+  // A well-formed PLY under another format's extension is refused too, and reads as .ply.
+  const std::string ply = readFile(dataPath("meshes/sphere.ply"));
+  for (const char* name : {"sphere_ply.stl", "sphere_ply.fbx", "sphere_ply.glb"}) {
+    INFO(name);
+    writeFile(dir / name, ply);
+    REQUIRE_THROWS_WITH(importMesh((dir / name).string()), Catch::Contains(name));
+  }
+  writeFile(dir / "renamed.ply", ply);
+  REQUIRE(importMesh((dir / "renamed.ply").string()).triangles.size() == 1280);
+  std::filesystem::remove_all(dir);
+}
