@@ -115,12 +115,6 @@ bool receiveAll(int fd, void* out, std::size_t n) {
   return true;
 }
 
-std::string framed(const std::string& bytes) {
-  Message m;
-  m.text(bytes);
-  return m.bytes();
-}
-
 // Bytes of address space this process has mapped now (/proc/self/statm, first field).
 std::size_t mappedBytes() {
   std::ifstream statm("/proc/self/statm");
@@ -181,7 +175,10 @@ std::string importReport(const ChildImport& import, const std::string& path, std
     if (!receiveAll(fd, &pathBytes, sizeof pathBytes)) break;
     std::string path(pathBytes, '\0');
     if (!receiveAll(fd, path.data(), path.size()) || !receiveAll(fd, &maxTriangles, sizeof maxTriangles)) break;
-    if (!sendAll(fd, framed(importReport(import, path, static_cast<std::size_t>(maxTriangles))))) break;
+    const std::string report = importReport(import, path, static_cast<std::size_t>(maxTriangles));
+    Message length;  // sent apart: the report can be most of the child's memory budget
+    length.u64(report.size());
+    if (!sendAll(fd, length.bytes()) || !sendAll(fd, report)) break;
   }
   ::close(fd);
   ::_exit(0);  // no atexit handlers, no flushing of the parent's buffered output
@@ -195,31 +192,35 @@ std::string secondsText(double s) {
 
 enum class Received { Done, Closed, TimedOut };
 
-// The parent's read of the child's framed report, until `deadline`.
+// The parent's read of the child's report (its length, then its bytes), until `deadline`.
 Received receiveReport(int fd, std::chrono::steady_clock::time_point deadline, std::string& report) {
-  std::string bytes;
+  char length[sizeof(std::uint64_t)];
+  std::size_t lengthBytes = 0;
   std::uint64_t expected = 0;
-  bool haveLength = false;
+  report.clear();
   char buffer[1 << 16];
   for (;;) {
-    if (!haveLength && bytes.size() >= sizeof expected) {
-      std::memcpy(&expected, bytes.data(), sizeof expected);
-      haveLength = true;
-    }
-    // Grown as it arrives, never reserved from the length: a broken child cannot make us allocate.
-    if (haveLength && bytes.size() - sizeof expected >= expected) {
-      report = bytes.substr(sizeof expected);
-      return bytes.size() - sizeof expected == expected ? Received::Done : Received::Closed;
-    }
+    if (lengthBytes == sizeof length && report.size() == expected) return Received::Done;
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return Received::TimedOut;
     pollfd p{fd, POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
     if (ready <= 0) continue;  // EINTR or no data yet: look at the clock again
-    const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
+    // Never past the report: grown as it arrives, never reserved from the length, so a
+    // broken child cannot make us allocate.
+    const std::size_t want = lengthBytes < sizeof length
+                                 ? sizeof length - lengthBytes
+                                 : static_cast<std::size_t>(std::min<std::uint64_t>(sizeof buffer, expected - report.size()));
+    const ssize_t n = ::recv(fd, buffer, want, 0);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return Received::Closed;  // the child died (or closed) before its report was whole
-    bytes.append(buffer, static_cast<std::size_t>(n));
+    if (lengthBytes < sizeof length) {
+      std::memcpy(length + lengthBytes, buffer, static_cast<std::size_t>(n));
+      lengthBytes += static_cast<std::size_t>(n);
+      if (lengthBytes == sizeof length) std::memcpy(&expected, length, sizeof expected);
+    } else {
+      report.append(buffer, static_cast<std::size_t>(n));
+    }
   }
 }
 
@@ -235,6 +236,11 @@ TriangleMesh decodeReport(const std::string& bytes, const std::string& path) {
       mesh.triangles.resize(nt);
       for (Vec3& v : mesh.vertices) r.raw(v.data(), 3 * sizeof(double));
       for (auto& t : mesh.triangles) r.raw(t.data(), 3 * sizeof(std::uint32_t));
+      // The child checked them; a child whose heap the importer corrupted (an ASan finding
+      // in assimp, docs/hardening.md) could still send anything, and the caller indexes with them.
+      for (const auto& t : mesh.triangles)
+        for (const std::uint32_t v : t)
+          if (v >= nv) throw FormatError(path, "", "the importer's child process sent a vertex index out of range");
       return mesh;
     }
     case Outcome::IoError: {

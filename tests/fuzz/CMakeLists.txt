@@ -29,13 +29,12 @@ function(overcoat_add_fuzzer name)
   set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
 endfunction()
 
-# RUNS: about 20 s each under load on the 2-core development VM. The mesh target's assimp
-# formats are imported in a child process per input (mesh/child_process_import.h), which
-# turns assimp's own hangs on junk GLB/FBX (docs/hardening.md) into refusals after
-# importerSeconds; it runs fewer mutations, at about 120 per second here. The mutation
+# RUNS: about 20 s each under load on the 2-core development VM. The mesh target imports
+# its assimp formats in one long-lived child process (mesh/child_process_import.h), which
+# turns assimp's own hangs and aborts into refusals after importerSeconds. The mutation
 # sequence is fixed by the seed for a given build (the comparison dictionary libFuzzer
 # collects includes the build's paths).
-overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh RUNS 2000)
+overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh RUNS 12000)
 overcoat_add_fuzzer(fuzz_input_script SOURCES fuzz_input_script.cpp LIBS overcoat_paint DICT json.dict
                     CORPUS input_script RUNS 4000)
 overcoat_add_fuzzer(fuzz_painting_load SOURCES fuzz_painting_load.cpp LIBS overcoat_paint DICT json.dict

@@ -36,6 +36,28 @@ TEST_CASE("a child's mesh comes back bit for bit", "[mesh][child]") {
   REQUIRE(importInChildProcess("empty", [] { return TriangleMesh(); }).triangles.empty());
 }
 
+TEST_CASE("a mesh of many megabytes comes back whole through the socket", "[mesh][child]") {
+  // Larger than one read of the parent (64 KiB) and than a socket buffer: the report arrives in pieces.
+  TriangleMesh big;
+  for (std::uint32_t i = 0; i < 150000; ++i) {
+    big.vertices.emplace_back(i * 0.5, -1.0 * i, 1.0 / (i + 1));
+    big.triangles.push_back({i, (i + 1) % 150000, (i + 7) % 150000});
+  }
+  const TriangleMesh back = importInChildProcess("big.ply", [&] { return big; });
+  REQUIRE(back.vertices == big.vertices);
+  REQUIRE(back.triangles == big.triangles);
+}
+
+TEST_CASE("a child's vertex index out of range is refused, not used", "[mesh][child]") {
+  REQUIRE_THROWS_WITH(importInChildProcess("corrupt.stl",
+                                           [] {
+                                             TriangleMesh m = tetrahedron();
+                                             m.triangles[2][1] = 4;  // one past the last vertex
+                                             return m;
+                                           }),
+                      Catch::Contains("corrupt.stl") && Catch::Contains("out of range"));
+}
+
 TEST_CASE("a child's typed error is rethrown with its file, place and problem", "[mesh][child]") {
   try {
     importInChildProcess("x.fbx", []() -> TriangleMesh { throw FormatError("x.fbx", "line 2", "unexpected token"); });
