@@ -277,10 +277,8 @@ namespace {
 // content of a file its extension's importer refused and hands it to any other: a PLY
 // named .glb reached the PLY reader past the header checks above and hung it (fuzz
 // finding 6, docs/hardening.md).
-void keepImportersFor(Assimp::Importer& importer, const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  if (!extension.empty()) extension.erase(0, 1);
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+// Returns how many are left.
+std::size_t keepImportersFor(Assimp::Importer& importer, const std::string& extension) {
   for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
     Assimp::BaseImporter* reader = importer.GetImporter(i);
     std::set<std::string> extensions;
@@ -289,17 +287,28 @@ void keepImportersFor(Assimp::Importer& importer, const std::string& path) {
     importer.UnregisterLoader(reader);  // hands it back without deleting it
     delete reader;
   }
+  return importer.GetImporterCount();
 }
 
 TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  if (!extension.empty()) extension.erase(0, 1);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   Assimp::Importer importer;
-  keepImportersFor(importer, path);
+  if (keepImportersFor(importer, extension) == 0)
+    throw FormatError(path, "", extension.empty() ? "has no extension to name its format (.obj, .off, .ply, .stl, .gltf, .glb, .fbx, ...)"
+                                                  : "no importer reads '." + extension + "' files");
   // Lines and points carry no surface: drop them instead of failing the whole import.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_LINE | aiPrimitiveType_POINT);
   const unsigned flags = aiProcess_Triangulate | aiProcess_PreTransformVertices |
                          aiProcess_SortByPType | aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(path, flags);
-  if (!scene) throw FormatError(path, "", std::string("cannot be read as a mesh: ") + importer.GetErrorString());
+  if (!scene) {
+    const std::string why = importer.GetErrorString();
+    if (why.rfind("No suitable reader found", 0) == 0)  // every reader of the extension said no at a glance
+      throw FormatError(path, "", "its content is not a '." + extension + "' file (the extension chooses the reader)");
+    throw FormatError(path, "", "cannot be read as a mesh: " + why);
+  }
   if (scene->mNumMeshes == 0) throw FormatError(path, "", "contains no meshes");
 
   std::size_t triangleCount = 0, vertexCount = 0;

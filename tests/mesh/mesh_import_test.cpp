@@ -217,6 +217,11 @@ TEST_CASE("a file is read only by the importers of its extension", "[mesh][child
     writeFile(dir / name, ply);
     REQUIRE_THROWS_WITH(importMesh((dir / name).string()), Catch::Contains(name));
   }
+  REQUIRE_THROWS_WITH(importMesh((dir / "sphere_ply.glb").string()), Catch::Contains("its content is not a '.glb' file"));
+  writeFile(dir / "sphere", ply);
+  REQUIRE_THROWS_WITH(importMesh((dir / "sphere").string()), Catch::Contains("has no extension to name its format"));
+  writeFile(dir / "sphere.xyz", ply);
+  REQUIRE_THROWS_WITH(importMesh((dir / "sphere.xyz").string()), Catch::Contains("no importer reads '.xyz' files"));
   writeFile(dir / "renamed.ply", ply);
   REQUIRE(importMesh((dir / "renamed.ply").string()).triangles.size() == 1280);
   std::filesystem::remove_all(dir);
