@@ -227,8 +227,12 @@ double MeshDistance::coarseUpperBound(const Vec3& p) const {
   // corners of p's (clamped) cell are usually at or next to p's own.
   const Vec3 local = (p - gridBox_.lo).cwiseQuotient(gridSpacing_);
   int i0[3];
-  for (int k = 0; k < 3; ++k)
-    i0[k] = std::clamp(static_cast<int>(std::floor(local[k])), 0, gridNodes_[k] - 2);
+  for (int k = 0; k < 3; ++k) {
+    // Clamped as a double: far from a tiny mesh the cell index passes int's range (fuzz
+    // finding 8); NaN goes to 0 too.
+    const double cell = std::floor(local[k]);
+    i0[k] = cell > 0.0 ? static_cast<int>(std::min(cell, static_cast<double>(gridNodes_[k] - 2))) : 0;
+  }
   double best = std::numeric_limits<double>::infinity();
   std::uint32_t tried[8];
   int triedCount = 0;

@@ -88,7 +88,9 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
   // Unsculpted, the level-l set is about l along the normal (the start of the Newton steps),
   // so steps of |l| / 2 suffice there; a sculpt moves the surface by up to its amplitude.
   const double maxStep = sculpts.empty() ? std::max(0.5 * std::abs(level), 1e-9) : std::max(0.5 * minRadius, 1e-9);
-  const int steps = options.newtonSteps + static_cast<int>(std::ceil(maxHeight / maxStep));
+  // Capped: a painting's amplitudes are any finite numbers and its radii go down to 1e-12,
+  // so the ratio can pass int's range; vertices that need more keep their residual.
+  const int steps = options.newtonSteps + static_cast<int>(std::min(std::ceil(maxHeight / maxStep), 4096.0));
 
   std::vector<Vec3> moved, offset;  // onto the level set; and offset by `level` along the normal
   std::vector<char> inRegion;       // inside a sculpt's support: refined where stretched

@@ -53,6 +53,25 @@ TEST_CASE("Embree-backed distance equals brute force over all triangles", "[fiel
   }
 }
 
+TEST_CASE("far from a tiny mesh the distance is still brute force's", "[field]") {
+  // Fuzz finding 8 (docs/hardening.md): a mesh 1e-19 across queried 0.4 away put the
+  // coarse grid's cell index past int's range (undefined behaviour; UBSan in the asan stage).
+  for (const double size : {1e-19, 1e-9, 1.0}) {
+    INFO(size);
+    TriangleMesh tiny = test::loadTestMesh("box.obj");
+    for (Vec3& v : tiny.vertices) v *= size;
+    const MeshDistance distance(tiny);
+    // Magnitudes: 1e31 times the mesh's size away, which face is closest (and so the sign)
+    // is decided by rounding.
+    for (const Vec3& p : {Vec3(0.1, 0.2, 0.3), Vec3(-1e6, 3.0, 1e12), Vec3(1e300, 0.0, 0.0)}) {
+      INFO(p.transpose());
+      const double fast = distance.query(p).signedDistance, slow = distance.queryBruteForce(p).signedDistance;
+      REQUIRE(std::abs(fast) == Approx(std::abs(slow)).epsilon(1e-12));
+    }
+    if (size < 1e-3) REQUIRE(distance.query(Vec3(0.1, 0.2, 0.3)).signedDistance > 0.0);  // outside the tiny box
+  }
+}
+
 TEST_CASE("any guessed triangle and the unseeded search give the same answer", "[field]") {
   const MeshDistance distance(test::loadTestMesh("torus.obj"));
   std::mt19937_64 rng(3);
