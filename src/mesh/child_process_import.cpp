@@ -19,6 +19,9 @@
 
 #include "util/error.h"
 
+// Sanitizer builds define it; elsewhere the weak reference stays null.
+extern "C" void __sanitizer_set_death_callback(void (*callback)(void)) __attribute__((weak));
+
 namespace overcoat {
 namespace {
 
@@ -165,6 +168,9 @@ std::string importReport(const ChildImport& import, const std::string& path, std
   dfl.sa_handler = SIG_DFL;
   ::sigemptyset(&dfl.sa_mask);
   for (const int sig : {SIGPIPE, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::sigaction(sig, &dfl, nullptr);
+  // Likewise a sanitizer's report on the importer ends the child without libFuzzer's death
+  // callback, which would save the input as a crash of the fuzz target.
+  if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
   if (extraBytes > 0 && !kAddressSanitizer) {
     const rlim_t cap = static_cast<rlim_t>(mappedBytes() + extraBytes);
     const rlimit limit{cap, cap};

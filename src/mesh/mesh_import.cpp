@@ -63,6 +63,12 @@ TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles)
 // pseudonormals, the Embree BVH and the importer's own copy (measured order of magnitude).
 constexpr std::size_t kBytesPerTriangle = 512;
 
+// The most memory assimp may take for a file, beyond what the child inherits: a base, and
+// bytes per byte of the file (compressed FBX arrays inflate about 10x, and each value then
+// costs the importer's scene, our copy and the report: measured order of magnitude).
+constexpr unsigned long long kImporterBytesBase = 256ull << 20;
+constexpr unsigned long long kImporterBytesPerFileByte = 512;
+
 // The memory this process may use: physical memory, lowered by an address-space or data
 // limit (ulimit -v / -d). Half of it goes to one mesh.
 std::size_t memoryForOneMesh() {
@@ -260,8 +266,12 @@ TriangleMesh importMesh(const std::string& path, const MeshImportOptions& option
     if (!ec && size > maxBytes)
       throw FormatError(path, "", "a file of " + std::to_string(size) + " bytes exceeds the limit of " +
                                       std::to_string(maxBytes) + " bytes (256 per triangle of " + limit.why + ")");
+    // A fresh child's budget also grows with the file: a 200-byte PLY whose face list claims
+    // 7.7 billion indices made assimp ask for 31 GB (fuzz finding 9), which half of a large
+    // machine's memory would grant.
+    const std::size_t budget = std::min<unsigned long long>(memoryForOneMesh(), kImporterBytesBase + kImporterBytesPerFileByte * size);
     mesh = options.assimpChild ? options.assimpChild->import(path, limit.triangles, options.importerSeconds)
-                               : ImportChild(importWithAssimp, memoryForOneMesh()).import(path, limit.triangles, options.importerSeconds);
+                               : ImportChild(importWithAssimp, budget).import(path, limit.triangles, options.importerSeconds);
   }
   if (mesh.triangles.empty()) throw FormatError(path, "", "contains no triangles");
   weldVertices(mesh);
@@ -276,8 +286,7 @@ namespace {
 // Only the importers that claim the file's extension may read it. Otherwise assimp sniffs the
 // content of a file its extension's importer refused and hands it to any other: a PLY
 // named .glb reached the PLY reader past the header checks above and hung it (fuzz
-// finding 6, docs/hardening.md).
-// Returns how many are left.
+// finding 6, docs/hardening.md). Returns how many are left.
 std::size_t keepImportersFor(Assimp::Importer& importer, const std::string& extension) {
   for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
     Assimp::BaseImporter* reader = importer.GetImporter(i);
@@ -305,6 +314,7 @@ TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles)
   const aiScene* scene = importer.ReadFile(path, flags);
   if (!scene) {
     const std::string why = importer.GetErrorString();
+    if (why == "std::bad_alloc") throw std::bad_alloc();  // assimp caught it: the child reports the budget
     if (why.rfind("No suitable reader found", 0) == 0)  // every reader of the extension said no at a glance
       throw FormatError(path, "", "its content is not a '." + extension + "' file (the extension chooses the reader)");
     throw FormatError(path, "", "cannot be read as a mesh: " + why);

@@ -226,3 +226,19 @@ TEST_CASE("a file is read only by the importers of its extension", "[mesh][child
   REQUIRE(importMesh((dir / "renamed.ply").string()).triangles.size() == 1280);
   std::filesystem::remove_all(dir);
 }
+
+#if !(defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer)))
+TEST_CASE("a small file cannot make the importer take much memory", "[mesh][child]") {
+  // Fuzz finding 9 (docs/hardening.md): a 211-byte PLY whose face list claims 7.7 billion
+  // indices makes assimp ask for 31 GB, which half of a large machine's memory would grant.
+  // The child's budget also grows with the file (256 MiB + 512 bytes per byte), so this is
+  // refused on any machine. (Under ASan no budget can be set: shadow memory.)
+  const std::string entry = readFile(dataPath("../tests/fuzz/corpus/mesh/regression_ply_face_list_31gb"));
+  REQUIRE(entry.size() > 1);
+  const auto path = scratchDir() / "face_list.ply";
+  writeFile(path, entry.substr(1));
+  REQUIRE_THROWS_WITH(importMesh(path.string()), Catch::Contains("face_list.ply") && Catch::Contains("memory budget"));
+  // A real mesh in the same format still fits its budget.
+  REQUIRE(importMesh(dataPath("meshes/sphere.ply")).triangles.size() == 1280);
+}
+#endif
