@@ -55,7 +55,9 @@ TEST_CASE("Embree-backed distance equals brute force over all triangles", "[fiel
 
 TEST_CASE("far from a tiny mesh the distance is still brute force's", "[field]") {
   // Fuzz finding 8 (docs/hardening.md): a mesh 1e-19 across queried 0.4 away put the
-  // coarse grid's cell index past int's range (undefined behaviour; UBSan in the asan stage).
+  // coarse grid's cell index past int's range: undefined behaviour, which clang's UBSan
+  // reports (the CI fuzz stage replays the input); GCC's -fsanitize=undefined leaves
+  // float-cast-overflow out, so here the answers are checked.
   for (const double size : {1e-19, 1e-9, 1.0}) {
     INFO(size);
     TriangleMesh tiny = test::loadTestMesh("box.obj");

@@ -29,15 +29,15 @@ function(overcoat_add_fuzzer name)
   set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
 endfunction()
 
-# RUNS: about 20 s each under load on the 2-core development VM. The mesh target imports
+# RUNS: 20 to 30 s each on the quiet 2-core development VM (67 s of mutations in all, fourth session). The mesh target imports
 # its assimp formats in one long-lived child process (mesh/child_process_import.h), which
 # turns assimp's own hangs and aborts into refusals after importerSeconds. The mutation
 # sequence is fixed by the seed for a given build (the comparison dictionary libFuzzer
 # collects includes the build's paths).
-overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh RUNS 12000)
+overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh RUNS 36000)
 overcoat_add_fuzzer(fuzz_input_script SOURCES fuzz_input_script.cpp LIBS overcoat_paint DICT json.dict
-                    CORPUS input_script RUNS 4000)
+                    CORPUS input_script RUNS 40000)
 overcoat_add_fuzzer(fuzz_painting_load SOURCES fuzz_painting_load.cpp LIBS overcoat_paint DICT json.dict
-                    CORPUS painting RUNS 4000)
+                    CORPUS painting RUNS 40000)
 overcoat_add_fuzzer(fuzz_paint_replay SOURCES fuzz_paint_replay.cpp LIBS overcoat_paint DICT json.dict
-                    CORPUS paint_replay RUNS 2500)
+                    CORPUS paint_replay RUNS 25000)
