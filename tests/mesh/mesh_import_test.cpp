@@ -29,6 +29,16 @@ std::string readFile(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// A mesh fuzz corpus entry as the file it stands for, `name` in the scratch folder: the
+// entry's first byte picks the format, the rest is the file.
+std::filesystem::path corpusEntryAsFile(const std::string& entry, const std::string& name) {
+  const std::string bytes = readFile(dataPath("../tests/fuzz/corpus/mesh/" + entry));
+  REQUIRE(bytes.size() > 1);
+  const auto path = scratchDir() / name;
+  writeFile(path, bytes.substr(1));
+  return path;
+}
+
 }  // namespace
 
 TEST_CASE("every bundled format of the sphere imports to the same welded closed mesh", "[mesh]") {
@@ -186,13 +196,9 @@ TEST_CASE("the OBJ reader takes polygons, relative indices and slashes, and name
 }
 
 TEST_CASE("a PLY that makes assimp abort is refused, and the caller goes on", "[mesh][child]") {
-  // Fuzz finding (docs/hardening.md): assimp's ai_assert in TriangulateProcess aborts the
-  // process on this file. The fuzz corpus entry's first byte picks the format; the rest is
-  // the file.
-  const std::string entry = readFile(dataPath("../tests/fuzz/corpus/mesh/regression_ply_assimp_abort"));
-  REQUIRE(entry.size() > 1);
-  const auto path = scratchDir() / "assimp_abort.ply";
-  writeFile(path, entry.substr(1));
+  // Fuzz finding 5 (docs/hardening.md): assimp's ai_assert in TriangulateProcess aborts the
+  // process on this file.
+  const auto path = corpusEntryAsFile("regression_ply_assimp_abort", "assimp_abort.ply");
   REQUIRE_THROWS_WITH(importMesh(path.string()), Catch::Contains("assimp_abort.ply") && Catch::Contains("crashed"));
   REQUIRE(importMesh(dataPath("meshes/sphere.obj")).triangles.size() == 1280);
 }
@@ -201,11 +207,8 @@ TEST_CASE("a file is read only by the importers of its extension", "[mesh][child
   // Fuzz finding 6 (docs/hardening.md): assimp sniffs the content of a file its extension's
   // importer refuses and hands it to any other. A malformed PLY named .glb so reached the
   // PLY reader past the PLY header checks, and hung it.
-  const std::string entry = readFile(dataPath("../tests/fuzz/corpus/mesh/regression_glb_holding_malformed_ply"));
-  REQUIRE(entry.size() > 1);
   const auto dir = scratchDir();
-  const auto disguised = dir / "malformed_ply.glb";
-  writeFile(disguised, entry.substr(1));
+  const auto disguised = corpusEntryAsFile("regression_glb_holding_malformed_ply", "malformed_ply.glb");
   MeshImportOptions quick;
   quick.importerSeconds = 20.0;  // the hang it was would pass this
   REQUIRE_THROWS_WITH(importMesh(disguised.string(), quick),
@@ -233,10 +236,7 @@ TEST_CASE("a small file cannot make the importer take much memory", "[mesh][chil
   // indices makes assimp ask for 31 GB, which half of a large machine's memory would grant.
   // The child's budget also grows with the file (256 MiB + 512 bytes per byte), so this is
   // refused on any machine. (Under ASan no budget can be set: shadow memory.)
-  const std::string entry = readFile(dataPath("../tests/fuzz/corpus/mesh/regression_ply_face_list_31gb"));
-  REQUIRE(entry.size() > 1);
-  const auto path = scratchDir() / "face_list.ply";
-  writeFile(path, entry.substr(1));
+  const auto path = corpusEntryAsFile("regression_ply_face_list_31gb", "face_list.ply");
   REQUIRE_THROWS_WITH(importMesh(path.string()), Catch::Contains("face_list.ply") && Catch::Contains("memory budget"));
   // A real mesh in the same format still fits its budget.
   REQUIRE(importMesh(dataPath("meshes/sphere.ply")).triangles.size() == 1280);
