@@ -22,8 +22,9 @@ struct MeshImportOptions {
   // per triangle. Vertices are limited to 3 x this + 3.
   std::size_t maxTriangles = 20'000'000;
   // Formats read through assimp are imported in a child process (child_process_import.h):
-  // past this wall-clock time it is killed and the file refused. Its memory is capped at
-  // the same half of this process's memory.
+  // past this wall-clock time it is killed and the file refused. What it may add to its
+  // memory is the same half of this process's memory, or 256 MiB + 512 bytes per byte of
+  // the file if that is less.
   double importerSeconds = 120.0;
   // The child process assimp runs in: null, a fresh one per file; else this long-lived one
   // (makeAssimpChild), for callers that import many files.
@@ -31,7 +32,8 @@ struct MeshImportOptions {
 };
 
 // A long-lived child process for the assimp formats (child_process_import.h), started on
-// the first import, its memory capped at half of this process's memory as a fresh child's is.
+// the first import, its memory capped once, at half of this process's memory (it cannot
+// follow each file's size as a fresh child's budget does).
 std::shared_ptr<ImportChild> makeAssimpChild();
 
 // Reads a mesh file. Throws IoError (missing, a directory, unreadable) or FormatError
