@@ -29,12 +29,14 @@ function(overcoat_add_fuzzer name)
   set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
 endfunction()
 
-# RUNS: 20 to 30 s each on the quiet 2-core development VM (67 s of mutations in all, fourth session). The mesh target imports
+# RUNS: 20 to 30 s each on the quiet 2-core development VM (fourth session). The mesh
+# target's time varies with how many inputs hit the 1 s importer limit: 36,000 runs took
+# 31 s in the working tree and 77 s in a fresh clone (other paths, other mutations). The mesh target imports
 # its assimp formats in one long-lived child process (mesh/child_process_import.h), which
 # turns assimp's own hangs and aborts into refusals after importerSeconds. The mutation
 # sequence is fixed by the seed for a given build (the comparison dictionary libFuzzer
 # collects includes the build's paths).
-overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh RUNS 36000)
+overcoat_add_fuzzer(fuzz_mesh_import SOURCES fuzz_mesh_import.cpp LIBS overcoat_field CORPUS mesh RUNS 24000)
 overcoat_add_fuzzer(fuzz_input_script SOURCES fuzz_input_script.cpp LIBS overcoat_paint DICT json.dict
                     CORPUS input_script RUNS 40000)
 overcoat_add_fuzzer(fuzz_painting_load SOURCES fuzz_painting_load.cpp LIBS overcoat_paint DICT json.dict
