@@ -348,8 +348,6 @@ TriangleMesh ImportChild::import(const std::string& path, std::size_t maxTriangl
 
 TriangleMesh importInChildProcess(const std::string& path, const std::function<TriangleMesh()>& import,
                                   const ChildImportLimits& limits) {
-  if (!(limits.seconds > 0.0) || !std::isfinite(limits.seconds))
-    throw ArgumentError("importInChildProcess", "the time limit must be a positive number of seconds");
   ImportChild child([&](const std::string&, std::size_t) { return import(); }, limits.extraBytes);
   return child.import(path, 0, limits.seconds);
 }

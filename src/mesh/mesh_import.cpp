@@ -51,11 +51,14 @@ void checkReadableFile(const std::string& path) {
   if (fs::file_size(path, ec) == 0) throw FormatError(path, "", "file is empty");
 }
 
-bool hasExtension(const std::string& path, const std::string& ext) {
+// The file's extension, lower case, with its dot (".ply"; "" for none).
+std::string lowerExtension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
   for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e == ext;
+  return e;
 }
+
+bool hasExtension(const std::string& path, const std::string& ext) { return lowerExtension(path) == ext; }
 
 TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles);
 
@@ -300,9 +303,8 @@ std::size_t keepImportersFor(Assimp::Importer& importer, const std::string& exte
 }
 
 TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  if (!extension.empty()) extension.erase(0, 1);
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::string extension = lowerExtension(path);
+  if (!extension.empty()) extension.erase(0, 1);  // assimp lists extensions without the dot
   Assimp::Importer importer;
   if (keepImportersFor(importer, extension) == 0)
     throw FormatError(path, "", extension.empty() ? "has no extension to name its format (.obj, .off, .ply, .stl, .gltf, .glb, .fbx, ...)"
