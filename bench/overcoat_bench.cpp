@@ -2,6 +2,7 @@
 // run. Prints a table; --json writes {"machine": {...}, "results": [...]}. Asserts nothing.
 //
 //   overcoat-bench [--quick] [--json OUT.json] [--only NAME] [--backend auto|osmesa|egl] [--diameter PX]
+//   overcoat-bench --write-session DIR [--sculpts N] [--strokes M]
 //
 // --only runs the cases whose name is NAME or starts with it ("field", "render.table1").
 
@@ -21,6 +22,7 @@
 #include "cache_cases.h"
 #include "embed_cases.h"
 #include "field_cases.h"
+#include "heavy_sculpt_session.h"
 #include "machine_info.h"
 #include "quality_cases.h"
 #include "render_cases.h"
@@ -105,7 +107,35 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
   app.add_option("--diameter", options.brushDiameterPixels, "render cases: mean brush diameter at paint time, pixels")
       ->check(CLI::Range(0.5, 256.0));
+  std::string sessionFolder;
+  SessionShape session;
+  app.add_option("--write-session", sessionFolder,
+                 "write the session.heavy_sculpt script (session.json, session_proxy.obj) into this folder and exit");
+  app.add_option("--sculpts", session.sculpts, "--write-session: sculpt strokes")->check(CLI::Range(0, 100000));
+  app.add_option("--strokes", session.strokes, "--write-session: paint strokes")->check(CLI::Range(0, 100000));
   CLI11_PARSE(app, argc, argv);
+
+  if (!sessionFolder.empty()) {
+    if (!std::filesystem::is_directory(sessionFolder)) {
+      std::fprintf(stderr, "overcoat-bench: --write-session %s: not a folder\n", sessionFolder.c_str());
+      return 2;
+    }
+    try {
+      const overcoat::InputScript script = makeHeavySculptSession(session, sessionFolder);
+      const std::string path = (std::filesystem::path(sessionFolder) / "session.json").string();
+      const std::string text =
+          overcoat::inputScriptToJson(script, [](const overcoat::ScriptProxy& p) { return p.file; }).dump() + "\n";
+      if (!writeAtomically(path, text)) {
+        std::fprintf(stderr, "overcoat-bench: cannot write %s\n", path.c_str());
+        return 1;
+      }
+      std::printf("%s: %zu sculpts, %zu strokes\n", path.c_str(), session.sculpts, session.strokes);
+      return 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "overcoat-bench: %s\n", e.what());
+      return 1;
+    }
+  }
 
   std::vector<CaseEntry> entries;
   for (CaseEntry& e : allCases())

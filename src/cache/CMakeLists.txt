@@ -1,6 +1,10 @@
 # The sparse OpenVDB cache of the canvas field (issue 3). Only these sources see OpenVDB.
 set(OVERCOAT_CACHE_SOURCES
   field_cache.cpp
+  grid_ray_tracer.cpp
+  leaf_store.cpp
+  band_classifier.cpp
+  sculpt_grid.cpp
   band_points.cpp
   eager_narrow_band.cpp
   level_set_export.cpp

@@ -29,7 +29,7 @@ bool levelDepthRange(const CanvasField& field, const Ray& ray, double level, dou
 InitialDepth initialDepth(const CanvasField& field, const Ray& ray, double level, double tMinRay,
                           const InitialDepthOptions& options) {
   InitialDepth out;
-  const SphereTraceResult traced = sphereTrace(field, ray.origin, ray.direction, level, tMinRay, options.trace);
+  const SphereTraceResult traced = field.traceLevel(ray.origin, ray.direction, level, tMinRay, options.trace);
   if (traced.hit()) {
     out.tRay = traced.t;
     out.residual = std::abs(traced.sample.value - level);

@@ -1,5 +1,7 @@
 #include "field/canvas_field.h"
 
+#include "field/sphere_trace.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -14,6 +16,11 @@ void CanvasField::sampleBatch(const std::vector<Vec3>& pointsWorld, std::vector<
                       for (std::size_t i = range.begin(); i != range.end(); ++i)
                         out[i] = sample(pointsWorld[i], &hint);
                     });
+}
+
+SphereTraceResult CanvasField::traceLevel(const Vec3& o, const Vec3& d, double level, double tMin,
+                                          const SphereTraceOptions& options) const {
+  return sphereTrace(*this, o, d, level, tMin, options);
 }
 
 }  // namespace overcoat

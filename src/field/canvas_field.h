@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "field/field_sample.h"
+#include "field/level_trace.h"
 #include "geometry/aabb.h"
 
 namespace overcoat {
@@ -37,6 +38,12 @@ class CanvasField {
 
   // Region holding the proxy and all sculpt supports (world units).
   virtual Aabb bounds() const = 0;
+
+  // The frontmost crossing of f = level along originWorld + t directionUnit for t >= tMin
+  // (world units; directionUnit unit length). The default sphere-traces with
+  // levelDistanceBound (paper eq. 9, sphereTrace); a field with a faster safe walk overrides it.
+  virtual SphereTraceResult traceLevel(const Vec3& originWorld, const Vec3& directionUnit, double level,
+                                       double tMin, const SphereTraceOptions& options) const;
 };
 
 }  // namespace overcoat

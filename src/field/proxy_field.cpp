@@ -63,6 +63,8 @@ std::size_t ProxyField::addSculpt(SculptStroke stroke) {
   index_.add(static_cast<std::uint32_t>(sculpts_.size()), stroke);
   sculptBounds_.extend(stroke.supportBounds());
   sculpts_.push_back(std::move(stroke));
+  serials_.push_back(nextSerial_++);
+  revision_.fetch_add(1, std::memory_order_acq_rel);
   // Re-fit the grid to the strokes' radii whenever their number doubles (amortised O(1)).
   if (sculpts_.size() >= 8 && sculpts_.size() >= 2 * indexedAtFit_) reindex();
   return sculpts_.size() - 1;
@@ -72,6 +74,8 @@ SculptStroke ProxyField::removeLastSculpt() {
   if (sculpts_.empty()) throw ArgumentError("ProxyField::removeLastSculpt", "there is no sculpt stroke");
   SculptStroke last = std::move(sculpts_.back());
   sculpts_.pop_back();
+  serials_.pop_back();
+  revision_.fetch_add(1, std::memory_order_acq_rel);
   reindex();
   return last;
 }

@@ -3,6 +3,8 @@
 // (paper eqs. 6-8), evaluated analytically on every query. This is the truth the cache is
 // checked against.
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -34,6 +36,13 @@ class ProxyField final : public CanvasField {
   // Removes the last sculpt stroke (undo); returns it.
   SculptStroke removeLastSculpt();
   const std::vector<SculptStroke>& sculpts() const { return sculpts_; }
+  // One serial per sculpt stroke, unique over this field's life: what a cache compares to
+  // tell which strokes it has applied.
+  const std::vector<std::uint64_t>& sculptSerials() const { return serials_; }
+  // Changes with every addSculpt and removeLastSculpt: a cache that saw another revision is stale.
+  std::uint64_t revision() const { return revision_.load(std::memory_order_acquire); }
+  // The index over sculpts(), keyed by position in it.
+  const SculptIndex& sculptIndex() const { return index_; }
 
   const MeshDistance& meshDistance() const { return *distance_; }
 
@@ -42,6 +51,9 @@ class ProxyField final : public CanvasField {
 
   std::unique_ptr<MeshDistance> distance_;
   std::vector<SculptStroke> sculpts_;
+  std::vector<std::uint64_t> serials_;
+  std::uint64_t nextSerial_ = 1;
+  std::atomic<std::uint64_t> revision_{0};
   SculptIndex index_;
   Aabb sculptBounds_;
   std::size_t indexedAtFit_ = 0;  // stroke count when the grid's cell size was last fitted

@@ -29,16 +29,62 @@ double segmentDistance(const Vec3& p, const SculptStroke& s, std::uint32_t segme
   return std::sqrt(segmentDistanceSquared(p, s, segment, closest));
 }
 
-// Adds stroke s's contribution, given its closest centerline point q at distance r.
-void accumulate(SculptEvaluation& e, const Vec3& p, const SculptStroke& s, double r, const Vec3& q) {
+// Adds stroke `id`'s contribution, given its closest centerline point q at distance r.
+void accumulate(SculptEvaluation& e, const Vec3& p, std::uint32_t id, const SculptStroke& s, double r, const Vec3& q,
+                const SculptIndex::ContributionSink* perStroke) {
   if (r >= s.radius) return;
-  e.value += s.amplitude * sculptKernel(r, s.radius);
-  if (r > 0.0) e.gradient += s.amplitude * sculptKernelDerivative(r, s.radius) * (p - q) / r;
+  const double value = s.amplitude * sculptKernel(r, s.radius);
+  const Vec3 gradient = r > 0.0 ? Vec3(s.amplitude * sculptKernelDerivative(r, s.radius) * (p - q) / r) : Vec3::Zero();
+  e.value += value;
+  e.gradient += gradient;
   e.lipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);
   ++e.contributing;
+  if (perStroke) (*perStroke)(id, value, gradient);
 }
 
 }  // namespace
+
+SculptContribution sculptStrokeContribution(const Vec3& p, const SculptStroke& s, const std::uint32_t* list,
+                                            std::size_t count) {
+  SculptContribution c;
+  const double r2Max = s.radius * s.radius;
+  double best2 = r2Max;
+  Vec3 bestQ = Vec3::Zero();
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t k = list ? list[i] : static_cast<std::uint32_t>(i);
+    // The segment's box grown by R rejects most segments without a closest-point search.
+    const Vec3& a = s.pointsWorld[k];
+    const Vec3& b = s.pointsWorld.size() > 1 ? s.pointsWorld[k + 1] : a;
+    const Vec3 outside = (p - a.cwiseMax(b)).cwiseMax(a.cwiseMin(b) - p).cwiseMax(0.0);
+    if (outside.squaredNorm() >= best2) continue;
+    Vec3 q;
+    const double r2 = segmentDistanceSquared(p, s, k, q);
+    if (r2 < best2) {
+      best2 = r2;
+      bestQ = q;
+      c.inside = true;
+    }
+  }
+  if (!c.inside) return c;
+  const double r = std::sqrt(best2);
+  c.value = s.amplitude * sculptKernel(r, s.radius);
+  if (r > 0.0) c.gradient = s.amplitude * sculptKernelDerivative(r, s.radius) * (p - bestQ) / r;
+  return c;
+}
+
+SculptContribution sculptStrokeContribution(const Vec3& p, const SculptStroke& s) {
+  return sculptStrokeContribution(p, s, nullptr, std::max<std::size_t>(1, s.pointsWorld.size() - 1));
+}
+
+double polylineDistance(const Vec3& p, const SculptStroke& s) {
+  double best2 = std::numeric_limits<double>::infinity();
+  const std::size_t segments = std::max<std::size_t>(1, s.pointsWorld.size() - 1);
+  for (std::uint32_t k = 0; k < segments; ++k) {
+    Vec3 q;
+    best2 = std::min(best2, segmentDistanceSquared(p, s, k, q));
+  }
+  return std::sqrt(best2);
+}
 
 SculptIndex::SculptIndex(double cellSize) : cellSize_(cellSize) {
   if (!(cellSize > 0.0) || !std::isfinite(cellSize))
@@ -101,7 +147,8 @@ void SculptIndex::add(std::uint32_t id, const SculptStroke& stroke) {
   }
 }
 
-SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptStroke>& strokes) const {
+SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptStroke>& strokes,
+                                       const ContributionSink* perStroke) const {
   SculptEvaluation e;
   for (const std::uint32_t id : large_) {
     const SculptStroke& s = strokes[id];
@@ -113,7 +160,7 @@ SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptSt
       const double r = segmentDistance(p, s, k, q);
       if (r < best) best = r, bestQ = q;
     }
-    accumulate(e, p, s, best, bestQ);
+    accumulate(e, p, id, s, best, bestQ, perStroke);
   }
   const Eigen::Vector3i c = cellOf(p);
   const auto it = cells_.find(key(c.x(), c.y(), c.z()));
@@ -135,14 +182,44 @@ SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptSt
         inside = true;
       }
     }
-    if (inside) accumulate(e, p, s, std::sqrt(best2), bestQ);
+    if (inside) accumulate(e, p, id, s, std::sqrt(best2), bestQ, perStroke);
   }
   return e;
 }
 
+void SculptIndex::forEachCandidate(const Vec3& p, const std::function<void(std::uint32_t)>& visit) const {
+  for (const std::uint32_t id : large_) visit(id);
+  const Eigen::Vector3i c = cellOf(p);
+  const auto it = cells_.find(key(c.x(), c.y(), c.z()));
+  if (it == cells_.end()) return;
+  // Entries of one stroke are contiguous (strokes are added whole, in id order).
+  std::uint32_t last = ~0u;
+  for (const Entry& e : it->second)
+    if (e.stroke != last) visit(last = e.stroke);
+}
+
+void SculptIndex::forEachCandidateIn(const Aabb& box, const std::function<void(std::uint32_t)>& visit) const {
+  for (const std::uint32_t id : large_) visit(id);
+  const Eigen::Vector3i lo = cellOf(box.lo), hi = cellOf(box.hi);
+  std::vector<std::uint32_t> seen;
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const auto it = cells_.find(key(x, y, z));
+        if (it == cells_.end()) continue;
+        std::uint32_t last = ~0u;
+        for (const Entry& e : it->second)
+          if (e.stroke != last) seen.push_back(last = e.stroke);
+      }
+  std::sort(seen.begin(), seen.end());
+  seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+  for (const std::uint32_t id : seen) visit(id);
+}
+
 SculptEvaluation SculptIndex::evaluateBruteForce(const Vec3& p, const std::vector<SculptStroke>& strokes) {
   SculptEvaluation e;
-  for (const SculptStroke& s : strokes) {
+  for (std::uint32_t id = 0; id < strokes.size(); ++id) {
+    const SculptStroke& s = strokes[id];
     double best = std::numeric_limits<double>::infinity();
     Vec3 bestQ = Vec3::Zero();
     const std::size_t segments = std::max<std::size_t>(1, s.pointsWorld.size() - 1);
@@ -154,7 +231,7 @@ SculptEvaluation SculptIndex::evaluateBruteForce(const Vec3& p, const std::vecto
         bestQ = q;
       }
     }
-    accumulate(e, p, s, best, bestQ);
+    accumulate(e, p, id, s, best, bestQ, nullptr);
   }
   return e;
 }

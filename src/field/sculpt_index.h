@@ -21,6 +21,24 @@ struct SculptEvaluation {
   int contributing = 0;              // strokes whose support holds x
 };
 
+// One stroke's K C(r, R) and K grad C at a point (paper eqs. 5, 8); inside: r < R.
+struct SculptContribution {
+  bool inside = false;
+  double value = 0.0;
+  Vec3 gradient = Vec3::Zero();
+};
+
+// Stroke s's contribution at pWorld, r the distance to its whole polyline. The one
+// definition the exact brute force and the cache's grid both evaluate.
+SculptContribution sculptStrokeContribution(const Vec3& pWorld, const SculptStroke& s);
+// The same over the segments listed (segment k joins points k and k+1): equal to the above
+// wherever the list holds every segment whose support reaches pWorld.
+SculptContribution sculptStrokeContribution(const Vec3& pWorld, const SculptStroke& s, const std::uint32_t* segments,
+                                            std::size_t segmentCount);
+
+// Distance (world units) from pWorld to the stroke's polyline.
+double polylineDistance(const Vec3& pWorld, const SculptStroke& s);
+
 // What a sphere-tracing step needs from the sculpts at one point (paper eq. 9).
 struct SculptStepBound {
   double lipschitz = 0.0;        // sum of |K_j| 3/(2 R_j) over strokes holding x or nearly
@@ -38,8 +56,16 @@ class SculptIndex {
   void add(std::uint32_t id, const SculptStroke& stroke);
   void clear();
 
-  // Evaluates the strokes of `strokes` (indexed by the ids given to add) at pWorld.
-  SculptEvaluation evaluate(const Vec3& pWorld, const std::vector<SculptStroke>& strokes) const;
+  // Evaluates the strokes of `strokes` (indexed by the ids given to add) at pWorld. When
+  // `perStroke` is given it also receives each contributing stroke's id, K C and K grad C.
+  using ContributionSink = std::function<void(std::uint32_t id, double value, const Vec3& gradient)>;
+  SculptEvaluation evaluate(const Vec3& pWorld, const std::vector<SculptStroke>& strokes,
+                            const ContributionSink* perStroke = nullptr) const;
+
+  // Calls visit(id) once for every stroke whose support may hold pWorld (a superset).
+  void forEachCandidate(const Vec3& pWorld, const std::function<void(std::uint32_t id)>& visit) const;
+  // Calls visit(id) once for every stroke whose support may meet boxWorld (a superset).
+  void forEachCandidateIn(const Aabb& boxWorld, const std::function<void(std::uint32_t id)>& visit) const;
 
   // Same, by looping over every stroke: the reference for tests.
   static SculptEvaluation evaluateBruteForce(const Vec3& pWorld, const std::vector<SculptStroke>& strokes);

@@ -88,15 +88,14 @@ void DocumentCanvas::sync(const DocumentState& state) {
     std::size_t common = 0;
     while (common < wanted.size() && common < entry.sculpts.size() && sameSculpt(wanted[common], entry.sculpts[common]))
       ++common;
+    // The cache sees the field's sculpt revision change and catches up on its next query.
     while (entry.sculpts.size() > common) {
-      const SculptStroke removed = proxy->field->removeLastSculpt();
+      proxy->field->removeLastSculpt();
       entry.sculpts.pop_back();
-      if (entry.cache) entry.cache->invalidate(removed.supportBounds());
     }
     for (std::size_t i = common; i < wanted.size(); ++i) {
       proxy->field->addSculpt(wanted[i]);
       entry.sculpts.push_back(wanted[i]);
-      if (entry.cache) entry.cache->invalidate(wanted[i].supportBounds());
     }
     if (entry.cache) addLevels(p.name, documentLevels(state, p.name));
   }

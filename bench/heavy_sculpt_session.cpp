@@ -1,0 +1,214 @@
+#include "heavy_sculpt_session.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+
+#include "util/error.h"
+
+namespace overcoat::bench {
+namespace {
+
+constexpr double kDiagonal = 4.0;
+
+// Area-weighted random points on the mesh, with the face normal there.
+class SurfaceSampler {
+ public:
+  explicit SurfaceSampler(const TriangleMesh& mesh) : mesh_(mesh) {
+    double total = 0.0;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      total += 0.5 * (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0)).norm();
+      cumulative_.push_back(total);
+    }
+  }
+  void sample(std::mt19937_64& rng, Vec3& point, Vec3& normal) const {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double pick = u(rng) * cumulative_.back();
+    const std::size_t t = static_cast<std::size_t>(std::lower_bound(cumulative_.begin(), cumulative_.end(), pick) -
+                                                   cumulative_.begin());
+    double a = u(rng), b = u(rng);
+    if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
+    const Vec3 p0 = mesh_.corner(t, 0), e1 = mesh_.corner(t, 1) - p0, e2 = mesh_.corner(t, 2) - p0;
+    point = p0 + a * e1 + b * e2;
+    normal = e1.cross(e2).normalized();
+  }
+
+ private:
+  const TriangleMesh& mesh_;
+  std::vector<double> cumulative_;
+};
+
+void writeObj(const TriangleMesh& mesh, const std::string& path) {
+  std::ofstream out(path, std::ios::trunc);
+  if (!out) throw IoError(path, "", "cannot create the session's proxy mesh");
+  char line[128];
+  for (const Vec3& v : mesh.vertices) {
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", v.x(), v.y(), v.z());
+    out << line;
+  }
+  for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  if (!out.flush()) throw IoError(path, "", "cannot write the session's proxy mesh");
+}
+
+// A gentle 2D arc of `count` points, `lengthPixels` long, starting at start in direction angle.
+std::vector<Vec2> arcPixels(const Vec2& start, double angle, double lengthPixels, double bend, int count) {
+  std::vector<Vec2> points;
+  Vec2 p = start;
+  const double step = lengthPixels / (count - 1);
+  for (int i = 0; i < count; ++i) {
+    points.push_back(p);
+    const double a = angle + bend * (static_cast<double>(i) / (count - 1) - 0.5);
+    p += step * Vec2(std::cos(a), std::sin(a));
+  }
+  return points;
+}
+
+}  // namespace
+
+TriangleMesh sessionProxyMesh() {
+  TriangleMesh mesh;
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  for (const Vec3& v : {Vec3(-1, g, 0), Vec3(1, g, 0), Vec3(-1, -g, 0), Vec3(1, -g, 0), Vec3(0, -1, g), Vec3(0, 1, g),
+                        Vec3(0, -1, -g), Vec3(0, 1, -g), Vec3(g, 0, -1), Vec3(g, 0, 1), Vec3(-g, 0, -1), Vec3(-g, 0, 1)})
+    mesh.vertices.push_back(v.normalized());
+  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                    {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int level = 0; level < 5; ++level) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
+    const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+      const auto key = std::minmax(a, b);
+      const auto found = midpoints.find(key);
+      if (found != midpoints.end()) return found->second;
+      mesh.vertices.push_back((mesh.vertices[a] + mesh.vertices[b]).normalized());
+      const auto id = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
+      midpoints.emplace(key, id);
+      return id;
+    };
+    std::vector<std::array<std::uint32_t, 3>> finer;
+    for (const auto& t : mesh.triangles) {
+      const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      finer.push_back({t[0], ab, ca});
+      finer.push_back({t[1], bc, ab});
+      finer.push_back({t[2], ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    mesh.triangles = std::move(finer);
+  }
+  // Low-frequency bumps, so the proxy is not a sphere the field could guess.
+  for (Vec3& v : mesh.vertices)
+    v *= 1.0 + 0.08 * std::sin(3.0 * v.x() + 1.0) * std::sin(2.0 * v.y()) + 0.05 * std::cos(4.0 * v.z());
+  const Aabb box = mesh.bounds();
+  const Vec3 centre = box.center();
+  const double scale = kDiagonal / box.diagonal();
+  for (Vec3& v : mesh.vertices) v = (v - centre) * scale;
+  return mesh;
+}
+
+InputScript makeHeavySculptSession(const SessionShape& shape, const std::string& folder) {
+  const TriangleMesh mesh = sessionProxyMesh();
+  const std::string meshPath = (std::filesystem::path(folder) / "session_proxy.obj").string();
+  writeObj(mesh, meshPath);
+
+  InputScript script;
+  ScriptProxy proxy;
+  proxy.name = "body";
+  proxy.file = "session_proxy.obj";
+  proxy.path = meshPath;
+  script.proxies.push_back(proxy);
+  for (int k = 0; k < 4; ++k) {
+    const double azimuth = M_PI / 2.0 * k + 0.3, elevation = 0.35;
+    ScriptCamera c;
+    c.name = "orbit" + std::to_string(k);
+    c.camera.eye = 4.2 * Vec3(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                              std::cos(elevation) * std::cos(azimuth));
+    c.camera.target = Vec3::Zero();
+    c.camera.fovYDeg = 40.0;
+    c.camera.widthPixels = 1280;
+    c.camera.heightPixels = 720;
+    script.cameras.push_back(c);
+  }
+
+  std::mt19937_64 rng(shape.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
+  const auto integer = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi - lo + 1)); };
+  const SurfaceSampler surface(mesh);
+
+  // A surface point facing one of the cameras (not grazing), its camera and its image position.
+  const auto visiblePoint = [&](std::size_t& cameraIndex, Vec3& pWorld, Vec2& sPixels) {
+    for (;;) {
+      Vec3 normal;
+      surface.sample(rng, pWorld, normal);
+      cameraIndex = rng() % script.cameras.size();
+      const Camera& cam = script.cameras[cameraIndex].camera;
+      if (normal.dot((cam.eye - pWorld).normalized()) < 0.35) continue;
+      sPixels = cam.project(pWorld);
+      if (sPixels.x() > 20 && sPixels.y() > 20 && sPixels.x() < cam.widthPixels - 20 && sPixels.y() < cam.heightPixels - 20)
+        return;
+    }
+  };
+  const auto base = [&](ActionType type, std::size_t cameraIndex, const std::vector<Vec2>& points) {
+    ScriptAction a;
+    a.type = type;
+    a.camera = script.cameras[cameraIndex].name;
+    a.proxy = proxy.name;
+    a.sPixels = points;
+    a.pressure.assign(points.size(), 1.0);
+    return a;
+  };
+
+  for (std::size_t i = 0; i < shape.sculpts; ++i) {
+    std::size_t cam;
+    Vec3 p;
+    Vec2 s;
+    visiblePoint(cam, p, s);
+    const double radius = uniform(0.02, 0.06) * kDiagonal;
+    const double lengthPixels = uniform(1.0, 3.0) * radius / script.cameras[cam].camera.worldPerPixel(p);
+    const double angle = uniform(0.0, 2.0 * M_PI);
+    const Vec2 start = s - 0.5 * lengthPixels * Vec2(std::cos(angle), std::sin(angle));
+    ScriptAction a = base(ActionType::Sculpt, cam, arcPixels(start, angle, lengthPixels, uniform(-0.8, 0.8), integer(8, 20)));
+    a.radiusWorld = radius;
+    a.heightWorld = uniform(-0.4, 0.4) * radius;
+    script.actions.push_back(std::move(a));
+  }
+
+  for (std::size_t i = 0; i < shape.strokes; ++i) {
+    std::size_t cam;
+    Vec3 p;
+    Vec2 s;
+    visiblePoint(cam, p, s);
+    const Camera& camera = script.cameras[cam].camera;
+    const double pick = u(rng);
+    const int count = integer(12, 30);
+    ScriptAction a;
+    if (pick < 0.6) {
+      const double lengthPixels = uniform(0.15, 0.6) / camera.worldPerPixel(p);
+      const double angle = uniform(0.0, 2.0 * M_PI);
+      const Vec2 start = s - 0.5 * lengthPixels * Vec2(std::cos(angle), std::sin(angle));
+      a = base(ActionType::Stroke, cam, arcPixels(start, angle, lengthPixels, uniform(-1.0, 1.0), count));
+      a.tool.tool = EmbedTool::LevelSet;
+      a.tool.level = uniform(0.0, 0.03) * kDiagonal;
+    } else {
+      // Hair grows away from the object's centre on the image; feathers lie along the form.
+      const double lengthPixels = uniform(0.05, 0.2) / camera.worldPerPixel(p);
+      const Vec2 outward = s - camera.project(Vec3::Zero());
+      const double away = std::atan2(outward.y(), outward.x());
+      const bool hair = pick < 0.85;
+      const double angle = hair ? away + uniform(-0.5, 0.5) : uniform(0.0, 2.0 * M_PI);
+      a = base(ActionType::Stroke, cam, arcPixels(s, angle, lengthPixels, uniform(-0.6, 0.6), count));
+      a.tool.tool = hair ? EmbedTool::Hair : EmbedTool::Feather;
+      a.tool.level = 0.0;
+      a.tool.endLevel = uniform(0.02, 0.05) * kDiagonal;
+    }
+    a.brush.color = {uniform(0.1, 0.9), uniform(0.1, 0.9), uniform(0.1, 0.9), 1.0};
+    a.brush.widthPixels = uniform(4.0, 10.0);
+    script.actions.push_back(std::move(a));
+  }
+  return script;
+}
+
+}  // namespace overcoat::bench

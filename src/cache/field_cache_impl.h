@@ -1,0 +1,81 @@
+#pragma once
+// FieldCache's state, shared by its .cpp files (field_cache.cpp, grid_ray_tracer.cpp). Not a
+// public header: nothing outside src/cache includes it.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "cache/band_classifier.h"
+#include "cache/cell_interpolant.h"
+#include "cache/field_cache.h"
+#include "cache/leaf_store.h"
+#include "cache/sculpt_grid.h"
+#include "cache/sharded_shared_mutex.h"
+#include "cache/voxel_lattice.h"
+
+namespace overcoat {
+
+// What a cell lookup found. Hit: the corners are filled and the cell interpolates. Feature: the
+// corners are filled but the proxy turns sharply in the cell (the exact field answers).
+// Outside: the cell's leaf lies outside every band. MissingLeaf: a leaf must be allocated first.
+enum class CellLookup { Hit, Feature, Outside, MissingLeaf };
+
+struct CellCorners {
+  const VoxelSample* corner[8] = {};
+  CacheLeaf* leaf = nullptr;  // the leaf of the cell's lower corner
+  bool filledAny = false;     // the lookup filled voxels
+};
+
+struct FieldCache::Impl {
+  Impl(const ProxyField& exact, const FieldCacheOptions& options, const VoxelLattice& lattice);
+
+  const ProxyField& exact;
+  FieldCacheOptions options;
+  VoxelLattice lattice;
+  FixedPoint fixed;
+  std::size_t capLeaves = 0;
+
+  // Readers hold their shard while they read or fill voxels; structure changes (leaves
+  // allocated or evicted, sculpts applied, band decisions) hold it exclusively.
+  mutable ShardedSharedMutex mutex;
+  mutable LeafStore leaves;
+  BandClassifier band;
+  SculptGrid sculpts;
+  std::vector<double> levels{0.0};
+  std::uint64_t levelsGeneration = 0;  // bumped with the levels: band decisions made before are dropped
+
+  std::atomic<std::uint32_t> tick{1};  // LRU clock: advances once per leaf allocation
+  std::atomic<bool> trackUse{false};   // stamp reads once the leaves fill half the cap
+
+  // Per-sample counters, one cache line per lock shard so that threads do not share them.
+  struct alignas(64) ShardCounters {
+    std::atomic<std::uint64_t> hits{0}, misses{0}, fallbacks{0}, features{0}, voxels{0}, fillNanos{0}, traces{0},
+        traceCells{0};
+  };
+  mutable std::array<ShardCounters, ShardedSharedMutex::kShards> counters;
+  std::atomic<std::uint64_t> allocated{0}, evicted{0}, rejected{0}, kernelsApplied{0}, voxelsUpdated{0},
+      crossChecked{0};
+  std::atomic<double> sculptSeconds{0.0}, maxErrorVoxels{0.0};
+
+  // Applies the exact field's sculpt changes if there are any. No lock held by the caller.
+  void ensureFresh();
+  // Looks the cell up, filling the voxels it needs; caller holds the shared lock. forQuery:
+  // the cell's own leaf must lie in a band (else Outside). On MissingLeaf, missingKey names
+  // the leaf to allocate and missingForQuery whether it must be classified first.
+  CellLookup lookupCell(const Cell& cell, bool forQuery, CellCorners& out, FieldQueryHint* hint,
+                        std::uint64_t& missingKey, bool& missingForQuery) const;
+  // True when the cell's eight corners are filled (fills nothing; shared lock held).
+  bool cellFilled(const Cell& cell) const;
+  // Makes sure the leaf exists: classified first when forQuery (it may be rejected instead).
+  // No lock held by the caller.
+  void ensureLeaf(std::uint64_t leafKey, bool forQuery);
+  // Fills one voxel from the exact field (shared lock held).
+  void fillVoxel(CacheLeaf& leaf, int offset, FieldQueryHint* hint) const;
+  // The interpolant at fractions t of the looked-up cell, with the narrow kernels (shared lock held).
+  FieldSample interpolate(const CellCorners& cell, const double t[3], const Vec3& pWorld) const;
+  std::size_t shardOf() const { return ShardedSharedMutex::threadShard(); }
+};
+
+}  // namespace overcoat

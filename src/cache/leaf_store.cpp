@@ -1,0 +1,131 @@
+#include "cache/leaf_store.h"
+
+#include <openvdb/openvdb.h>
+
+#include <algorithm>
+#include <bit>
+#include <unordered_map>
+
+namespace overcoat {
+namespace {
+
+using SampleTree = openvdb::tree::Tree4<openvdb::Vec4i, 5, 4, 3>::Type;
+using SampleLeaf = SampleTree::LeafNodeType;
+static_assert(sizeof(openvdb::Vec4i) == sizeof(VoxelSample));
+
+}  // namespace
+
+int CacheLeaf::filledCount() const {
+  int n = 0;
+  for (const auto& w : filled) n += std::popcount(w.load(std::memory_order_relaxed));
+  return n;
+}
+
+struct LeafStore::Tree {
+  SampleTree tree{openvdb::Vec4i(0)};
+  std::unordered_map<std::uint64_t, std::unique_ptr<CacheLeaf>> leaves;
+};
+
+LeafStore::LeafStore() : tree_(std::make_unique<Tree>()) { table_.resize(64); }
+LeafStore::~LeafStore() { clear(); }
+
+CacheLeaf* LeafStore::insert(std::uint64_t key) {
+  if (CacheLeaf* found = find(key)) return found;
+  const openvdb::Coord origin(unpackKeyAxis(key, 0) * kLeafDim, unpackKeyAxis(key, 1) * kLeafDim,
+                              unpackKeyAxis(key, 2) * kLeafDim);
+  auto* node = new SampleLeaf(origin, openvdb::Vec4i(0), false);
+  tree_->tree.addLeaf(node);
+  auto leaf = std::make_unique<CacheLeaf>();
+  for (int k = 0; k < 3; ++k) leaf->origin[k] = origin[k];
+  leaf->voxels = reinterpret_cast<VoxelSample*>(node->buffer().data());
+  leaf->serial = nextSerial_++;
+  CacheLeaf* raw = leaf.get();
+  tree_->leaves.emplace(key, std::move(leaf));
+  tableInsert(key, raw);
+  return raw;
+}
+
+void LeafStore::erase(std::uint64_t key) {
+  const auto it = tree_->leaves.find(key);
+  if (it == tree_->leaves.end()) return;
+  const CacheLeaf& leaf = *it->second;
+  delete tree_->tree.stealNode<SampleLeaf>(openvdb::Coord(leaf.origin[0], leaf.origin[1], leaf.origin[2]),
+                                           openvdb::Vec4i(0), false);
+  tableErase(key);
+  tree_->leaves.erase(it);
+}
+
+void LeafStore::clear() {
+  tree_->tree.clear();
+  tree_->leaves.clear();
+  table_.assign(64, Slot{});
+  size_ = 0;
+}
+
+void LeafStore::forEach(const std::function<void(std::uint64_t, CacheLeaf&)>& visit) const {
+  for (const auto& [key, leaf] : tree_->leaves) visit(key, *leaf);
+}
+
+std::size_t LeafStore::evictTo(std::size_t target, std::uint32_t protectedStamp) {
+  if (size_ <= target) return 0;
+  std::vector<std::pair<std::uint32_t, std::uint64_t>> order;  // (last use, key)
+  order.reserve(size_);
+  for (const auto& [key, leaf] : tree_->leaves) {
+    const std::uint32_t use = leaf->lastUse.load(std::memory_order_relaxed);
+    if (use != protectedStamp) order.emplace_back(use, key);
+  }
+  std::sort(order.begin(), order.end());
+  std::size_t evicted = 0;
+  for (const auto& entry : order) {
+    if (size_ <= target) break;
+    erase(entry.second);
+    ++evicted;
+  }
+  return evicted;
+}
+
+std::size_t LeafStore::memoryBytes() const {
+  return tree_->tree.memUsage() + tree_->leaves.size() * (sizeof(CacheLeaf) + 3 * sizeof(void*)) +
+         table_.capacity() * sizeof(Slot);
+}
+
+std::size_t LeafStore::bytesPerLeaf() {
+  return SampleLeaf(openvdb::Coord(0), openvdb::Vec4i(0), false).memUsage() + sizeof(CacheLeaf) + 5 * sizeof(void*);
+}
+
+void LeafStore::tableInsert(std::uint64_t key, CacheLeaf* leaf) {
+  if (2 * (size_ + 1) > table_.size()) {
+    std::vector<Slot> old(table_.size() * 2);
+    old.swap(table_);
+    size_ = 0;
+    for (const Slot& s : old)
+      if (s.key != kEmpty) tableInsert(s.key, s.leaf);
+  }
+  const std::size_t mask = table_.size() - 1;
+  std::size_t i = hash(key) & mask;
+  while (table_[i].key != kEmpty && table_[i].key != key) i = (i + 1) & mask;
+  if (table_[i].key == kEmpty) ++size_;
+  table_[i] = {key, leaf};
+}
+
+void LeafStore::tableErase(std::uint64_t key) {
+  const std::size_t mask = table_.size() - 1;
+  std::size_t i = hash(key) & mask;
+  while (table_[i].key != key) {
+    if (table_[i].key == kEmpty) return;
+    i = (i + 1) & mask;
+  }
+  // Backward-shift deletion keeps every probe chain intact.
+  for (std::size_t j = (i + 1) & mask;; j = (j + 1) & mask) {
+    if (table_[j].key == kEmpty) break;
+    const std::size_t home = hash(table_[j].key) & mask;
+    if (((j - home) & mask) >= ((j - i) & mask)) {
+      table_[i] = table_[j];
+      i = j;
+    }
+  }
+  table_[i] = Slot{};
+  --size_;
+}
+
+}  // namespace overcoat

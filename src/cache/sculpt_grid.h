@@ -1,0 +1,76 @@
+#pragma once
+// The sculpt kernels as the cache holds them (DESIGN.md §3). Kernels are additive: a kernel
+// wide enough for the grid is subtracted, in fixed point, from the filled voxels of the leaves
+// its support touches when it is added, and added back when it is removed (undo); a voxel
+// filled later gets every grid kernel at once. Nothing is refilled: the proxy distance under a
+// sculpt does not change. Kernels narrower than minGridRadiusVoxels are not representable by
+// the interpolant and are evaluated exactly at each query instead.
+//
+// sync() runs under the cache's exclusive lock; the const members under its shared lock.
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "cache/cell_interpolant.h"
+#include "cache/leaf_store.h"
+#include "field/proxy_field.h"
+
+namespace overcoat {
+
+struct SculptSyncReport {
+  std::vector<Aabb> changedSupportsWorld;  // supports of the kernels added or removed
+  std::uint64_t kernelsApplied = 0;         // grid kernels added or taken back
+  std::uint64_t voxelsUpdated = 0;          // filled voxels those changed
+};
+
+class SculptGrid {
+ public:
+  // exact must outlive the grid. minGridRadiusVoxels: the narrowest kernel the grid holds.
+  SculptGrid(const ProxyField& exact, const VoxelLattice& lattice, const FixedPoint& fixed, double minGridRadiusVoxels);
+
+  // True when the exact field's sculpts changed since the last sync.
+  bool stale() const { return exact_.revision() != revision_.load(std::memory_order_acquire); }
+  // Brings the leaves in line with the exact field's sculpts.
+  SculptSyncReport sync(LeafStore& leaves);
+
+  // Subtracts every grid kernel's fixed-point value and gradient at pWorld, a voxel of `leaf`,
+  // from s.
+  void subtractGridKernels(const Vec3& pWorld, const CacheLeaf& leaf, VoxelSample& s) const;
+
+  // An upper bound (world units) on |sum of all kernels|, grid and narrow, over a region of the
+  // lattice (VoxelLattice::region*): each kernel's |K| C at the region's nearest approach to
+  // its centerline. Valid once synced.
+  double regionBound(const Vec3& centreWorld, double halfDiagonalWorld, const Aabb& boxWorld) const;
+  // Sets what the leaf keeps of the kernels: sculptBound, narrowLipschitz, gridKernels.
+  void refreshLeaf(CacheLeaf& leaf) const;
+
+  // Kernels evaluated exactly at each query.
+  bool hasNarrow() const { return !narrow_.empty(); }
+  // Sum of |K| 3/(2R) over the narrow kernels whose support meets boxWorld: a bound on their
+  // slope there.
+  double narrowLipschitzIn(const Aabb& boxWorld) const;
+  SculptEvaluation evaluateNarrow(const Vec3& pWorld) const { return narrowIndex_.evaluate(pWorld, narrow_); }
+
+  std::size_t gridKernels() const;
+  std::size_t narrowKernels() const { return narrow_.size(); }
+
+ private:
+  bool holdsOnGrid(const SculptStroke& s) const;
+  // Adds (sign -1: subtracts) stroke s's kernel over the filled voxels in reach of it.
+  std::uint64_t applyKernel(LeafStore& leaves, const SculptStroke& s, int sign) const;
+  void rebuildNarrow();
+
+  const ProxyField& exact_;
+  VoxelLattice lattice_;
+  FixedPoint fixed_;
+  double minRadiusWorld_;
+  std::atomic<std::uint64_t> revision_{0};
+  std::vector<std::uint64_t> appliedSerials_;
+  std::vector<SculptStroke> applied_;  // copies: removal needs the stroke the field no longer has
+  std::vector<char> onGrid_;           // per applied stroke (same positions as the exact field's)
+  std::vector<SculptStroke> narrow_;
+  SculptIndex narrowIndex_{1.0};
+};
+
+}  // namespace overcoat
