@@ -15,6 +15,7 @@ add_executable(overcoat-bench
   render_cases.cpp
   quality_cases.cpp
   heavy_sculpt_session.cpp
+  session_cases.cpp
   naive_surface_placement.cpp)
 target_link_libraries(overcoat-bench PRIVATE
   overcoat_field overcoat_cache overcoat_embed overcoat_paint overcoat_render overcoat_cgal_peer

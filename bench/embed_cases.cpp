@@ -80,7 +80,7 @@ BenchResults embedCase(const std::string& caseName, const ToolSettings& tool, co
                                      {"misses", perStroke(before.misses, after.misses)},
                                      {"exact_fallbacks", perStroke(before.exactFallbacks, after.exactFallbacks)},
                                      {"feature_fallbacks", perStroke(before.featureFallbacks, after.featureFallbacks)},
-                                     {"leaves_filled", perStroke(before.leavesFilled, after.leavesFilled)}};
+                                     {"voxels_filled", perStroke(before.voxelsFilled, after.voxelsFilled)}};
     const std::string suffix = sculptCount == 0 ? "0_sculpts" : "1000_sculpts";
     for (int k = 0; k < 2; ++k) {
       std::size_t points = 0, fallbacks = 0;

@@ -26,6 +26,7 @@
 #include "machine_info.h"
 #include "quality_cases.h"
 #include "render_cases.h"
+#include "session_cases.h"
 
 using namespace overcoat::bench;
 
@@ -48,6 +49,7 @@ std::vector<CaseEntry> allCases() {
       {{"embed.feather"}, embedFeatherCase},
       {{"render.table1", "render.fill_baseline"}, renderCases},
       {{"quality.silhouette"}, qualitySilhouetteCase},
+      {{"session.heavy_sculpt"}, sessionHeavySculptCase},
   };
 }
 

@@ -1,0 +1,199 @@
+#include "session_cases.h"
+
+#include <tbb/info.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "cache/band_points.h"
+#include "cache/eager_narrow_band.h"
+#include "cache/field_cache.h"
+#include "field/canvas_scene.h"
+#include "heavy_sculpt_session.h"
+#include "paint/script_replay.h"
+
+namespace overcoat::bench {
+namespace {
+
+struct Percentiles {
+  double median = 0.0, p90 = 0.0, p99 = 0.0, max = 0.0;
+};
+Percentiles percentilesOf(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * double(v.size())))]; };
+  return {at(0.5), at(0.9), at(0.99), v.back()};
+}
+nlohmann::json toJson(const Percentiles& p) {
+  return {{"median", p.median}, {"p90", p.p90}, {"p99", p.p99}, {"max", p.max}};
+}
+
+struct Replayed {
+  ReplayResult result;
+  double seconds = 0.0;
+  Percentiles strokeMs, sculptMs;  // per action
+};
+
+Replayed replay(const InputScript& script, FieldMode mode) {
+  ReplayOptions options;
+  options.mode = mode;
+  Replayed r;
+  const double t0 = nowSeconds();
+  r.result = replayInputScript(script, options);
+  r.seconds = nowSeconds() - t0;
+  std::map<std::size_t, std::pair<bool, double>> actions;  // action -> (is stroke, ms)
+  for (const StrokeReport& s : r.result.report.strokes) actions[s.action] = {s.kind == "stroke", s.milliseconds};
+  std::vector<double> strokes, sculpts;
+  for (const auto& [action, a] : actions) (a.first ? strokes : sculpts).push_back(a.second);
+  r.strokeMs = percentilesOf(strokes);
+  r.sculptMs = percentilesOf(sculpts);
+  return r;
+}
+
+// Largest distance from a point of `a` to the polyline points of `b`, and back (world units).
+double symmetricHausdorff(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  const auto oneWay = [](const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+    double worst = 0.0;
+    for (const Vec3& p : from) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const Vec3& q : to) best = std::min(best, (p - q).squaredNorm());
+      worst = std::max(worst, best);
+    }
+    return std::sqrt(worst);
+  };
+  return std::max(oneWay(a, b), oneWay(b, a));
+}
+
+nlohmann::json cacheJson(const FieldCacheStats& s) {
+  return {{"voxels_filled", s.voxelsFilled},
+          {"leaves_allocated", s.leavesAllocated},
+          {"leaves_invalidated", s.leavesInvalidated},
+          {"leaves_evicted", s.leavesEvicted},
+          {"leaves_resident", s.leavesResident},
+          {"sculpt_kernels_applied", s.sculptKernelsApplied},
+          {"sculpt_voxels_updated", s.sculptVoxelsUpdated},
+          {"sculpt_update_s", s.sculptUpdateSeconds},
+          {"fill_s", s.fillSeconds},
+          {"hit_rate", s.hitRate()},
+          {"bytes", s.bytes},
+          {"exact_sculpts", s.exactSculpts}};
+}
+
+}  // namespace
+
+BenchResults sessionHeavySculptCase(const BenchOptions& options) {
+  struct Size {
+    std::size_t sculpts, strokes;
+  };
+  const std::vector<Size> sizes = options.quick ? std::vector<Size>{{0, 20}, {100, 30}}
+                                                : std::vector<Size>{{0, 300}, {100, 300}, {1000, 3000}, {10000, 3000}};
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("overcoat-bench-session-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  BenchResults out;
+  for (const Size& size : sizes) {
+    SessionShape shape;
+    shape.sculpts = size.sculpts;
+    shape.strokes = size.strokes;
+    const InputScript script = makeHeavySculptSession(shape, folder.string());
+    // The headline (the case's own name) is the largest session run.
+    const bool headline = &size == &sizes.back() || (!options.quick && size.sculpts == 1000);
+    const std::string name = headline ? std::string("session.heavy_sculpt")
+                                      : "session.heavy_sculpt." + std::to_string(size.sculpts) + "_sculpts";
+    std::printf("  %s: %zu sculpts, %zu strokes: exact ...\n", name.c_str(), size.sculpts, size.strokes);
+    std::fflush(stdout);
+    const Replayed exact = replay(script, FieldMode::Exact);
+    std::printf("    exact %.1f s; cached ...\n", exact.seconds);
+    std::fflush(stdout);
+    const Replayed cached = replay(script, FieldMode::Cached);
+    std::printf("    cached %.1f s\n", cached.seconds);
+    std::fflush(stdout);
+
+    // The same strokes and pieces, and how far the cached ones lie from the exact ones.
+    const Painting& pe = exact.result.painting;
+    const Painting& pc = cached.result.painting;
+    std::map<std::pair<std::size_t, std::size_t>, const PaintingStroke*> exactPieces;
+    for (const PaintingStroke& s : pe.strokes) exactPieces[{s.action, s.piece}] = &s;
+    const ProxyCacheReport& cacheReport = cached.result.report.caches.front();
+    const double h = cacheReport.voxelSize;
+    std::size_t matched = 0, within = 0;
+    for (const PaintingStroke& s : pc.strokes) {
+      const auto found = exactPieces.find({s.action, s.piece});
+      if (found == exactPieces.end() || found->second->pieces != s.pieces) continue;
+      ++matched;
+      if (symmetricHausdorff(s.pointsWorld, found->second->pointsWorld) <= h) ++within;
+    }
+    std::size_t polished = 0;
+    for (const StrokeReport& r : cached.result.report.strokes) polished += r.polished ? 1 : 0;
+
+    // The final sculpted field, cached against exact on band points around level 0.
+    CanvasScene scene;
+    const ScriptProxy& sp = script.proxies.front();
+    Proxy& proxy = scene.addProxy(sp.name, sp.path, sp.worldFromMesh);
+    for (const PaintingSculpt& s : pc.sculpts) proxy.field->addSculpt({s.pointsWorld, s.radius, s.amplitude});
+    FieldCache probeCache(*proxy.field);
+    const BandPoints band = sampleBandPoints(*proxy.field, 0.0, 3.0 * h, options.quick ? 2000 : 20000, 11);
+    std::vector<FieldSample> probe;
+    probeCache.sampleBatch(band.pointsWorld, probe);
+    std::vector<double> error(probe.size());
+    std::size_t flipsBeyond = 0;
+    for (std::size_t i = 0; i < probe.size(); ++i) {
+      error[i] = std::abs(probe[i].value - band.samples[i].value) / h;
+      if ((probe[i].value < 0.0) != (band.samples[i].value < 0.0) &&
+          std::abs(band.samples[i].value) > probeCache.toleranceVoxels() * h)
+        ++flipsBeyond;
+    }
+    const Percentiles err = percentilesOf(error);
+
+    // Memory: the session's cache against OpenVDB's eager band over the same levels.
+    double lo = 0.0, hi = 0.0;
+    for (const ScriptAction& a : script.actions) {
+      lo = std::min({lo, a.tool.level, a.tool.crossesLevels() ? a.tool.endLevel : 0.0});
+      hi = std::max({hi, a.tool.level, a.tool.crossesLevels() ? a.tool.endLevel : 0.0});
+    }
+    const double reach = 3.0 + std::sqrt(3.0);
+    const EagerNarrowBand eager = buildEagerNarrowBand(proxy.field->meshDistance().mesh(), h, probeCache.voxelOriginWorld(),
+                                                       hi / h + reach, -lo / h + reach);
+
+    BenchResult total = plainResult(name, cached.seconds, "s");
+    total.peer = "exact field, same session, same run";
+    total.peerValue = exact.seconds;
+    total.threads = tbb::info::default_concurrency();
+    total.extra = {
+        {"sculpts", size.sculpts},
+        {"strokes", size.strokes},
+        {"proxy_triangles", sessionProxyMesh().triangles.size()},
+        {"speedup", exact.seconds / cached.seconds},
+        {"exact", {{"seconds", exact.seconds}, {"stroke_ms", toJson(exact.strokeMs)}, {"sculpt_ms", toJson(exact.sculptMs)},
+                   {"pieces", pe.strokes.size()}}},
+        {"cached", {{"seconds", cached.seconds}, {"stroke_ms", toJson(cached.strokeMs)}, {"sculpt_ms", toJson(cached.sculptMs)},
+                    {"pieces", pc.strokes.size()}, {"polished", polished}, {"cache", cacheJson(cacheReport.stats)}}},
+        {"same_pieces", pe.strokes.size() == pc.strokes.size() && matched == pc.strokes.size()},
+        {"pieces_matched", matched},
+        {"pieces_within_1_voxel", matched ? double(within) / double(matched) : 0.0},
+        {"band_error_voxels", toJson(err)},
+        {"band_sign_flips_beyond_tolerance", flipsBeyond},
+        {"band_points", probe.size()},
+        {"cache_bytes", cacheReport.stats.bytes},
+        {"eager_bytes", eager.bytes},
+        {"eager_band_voxels", {{"exterior", hi / h + reach}, {"interior", -lo / h + reach}}},
+        {"memory_ratio", double(cacheReport.stats.bytes) / double(eager.bytes)}};
+    out.push_back(total);
+    BenchResult median = plainResult(
+        "session.heavy_sculpt." + std::to_string(size.sculpts) + "_sculpts.stroke_median", cached.strokeMs.median, "ms/stroke");
+    median.peer = "exact field, same strokes";
+    median.peerValue = exact.strokeMs.median;
+    median.extra = {{"cached_p99", cached.strokeMs.p99}, {"exact_p99", exact.strokeMs.p99}};
+    out.push_back(median);
+  }
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);
+  return out;
+}
+
+}  // namespace overcoat::bench
