@@ -1,8 +1,11 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <utility>
 #include <random>
 
 #include "field/mesh_distance.h"
 #include "test_meshes.h"
+#include "util/error.h"
 #include "winding_number.h"
 
 using namespace overcoat;
@@ -37,19 +40,89 @@ std::vector<Vec3> testPoints(const TriangleMesh& mesh, std::size_t count, std::u
   return points;
 }
 
+// Closest point of triangle (a, b, c) to p, written apart from geometry/ (which uses
+// Ericson's Voronoi regions): the projection onto the plane if it falls inside, else the
+// closest of the three edges, each a clamped segment projection.
+Vec3 referenceClosestPoint(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a).normalized();
+  const Vec3 q = p - n.dot(p - a) * n;
+  // Inside iff q is on the inner side of all three edges.
+  if (n.dot((b - a).cross(q - a)) >= 0.0 && n.dot((c - b).cross(q - b)) >= 0.0 && n.dot((a - c).cross(q - c)) >= 0.0)
+    return q;
+  Vec3 best = a;
+  for (const auto& [s, e] : {std::pair<Vec3, Vec3>{a, b}, {b, c}, {c, a}}) {
+    const double t = std::clamp((p - s).dot(e - s) / (e - s).squaredNorm(), 0.0, 1.0);
+    const Vec3 x = s + t * (e - s);
+    if ((p - x).squaredNorm() < (p - best).squaredNorm()) best = x;
+  }
+  return best;
+}
+
+struct ReferenceDistance {
+  double signedDistance = 0.0;  // sign from the winding number: negative inside
+  Vec3 closestPoint;
+  double spread = 0.0;  // how far apart the closest points of all near-closest triangles lie
+};
+
+// Every non-degenerate triangle's closest point; the nearest wins, and the winding number
+// (not the pseudonormals) decides the sign. `tol` is what counts as a tie.
+ReferenceDistance referenceDistance(const TriangleMesh& mesh, const Vec3& p, double tol) {
+  std::vector<std::pair<double, Vec3>> perTriangle;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
+    if ((b - a).cross(c - a).norm() == 0.0) continue;
+    const Vec3 x = referenceClosestPoint(p, a, b, c);
+    perTriangle.emplace_back((p - x).norm(), x);
+  }
+  ReferenceDistance r;
+  const auto best = std::min_element(perTriangle.begin(), perTriangle.end(),
+                                     [](const auto& l, const auto& m) { return l.first < m.first; });
+  r.closestPoint = best->second;
+  for (const auto& [d, x] : perTriangle)
+    if (d <= best->first + tol) r.spread = std::max(r.spread, (x - r.closestPoint).norm());
+  r.signedDistance = test::windingNumber(mesh, p) > 0.5 ? -best->first : best->first;
+  return r;
+}
+
 }  // namespace
 
-TEST_CASE("Embree-backed distance equals brute force over all triangles", "[field]") {
+TEST_CASE("Embree-backed distance equals an independent brute force: distance, closest point, sign", "[field]") {
   for (const std::string& name : test::closedTestMeshes()) {
     INFO(name);
     const MeshDistance distance(test::loadTestMesh(name));
+    const TriangleMesh& mesh = distance.mesh();
     const double diag = distance.bounds().diagonal();
-    for (const Vec3& p : testPoints(distance.mesh(), 4000, 11)) {
-      const MeshDistanceResult fast = distance.query(p);
-      const MeshDistanceResult slow = distance.queryBruteForce(p);
-      const double tol = 1e-9 * std::max(std::abs(slow.signedDistance), 1e-6 * diag);
-      REQUIRE(std::abs(std::abs(fast.signedDistance) - std::abs(slow.signedDistance)) <= tol);
+    double worstDistance = 0.0, worstPoint = 0.0, worstOnTriangle = 0.0;
+    std::size_t ties = 0;
+    for (const Vec3& p : testPoints(mesh, 4000, 11)) {
+      INFO("p = " << p.transpose());
+      const ReferenceDistance ref = referenceDistance(mesh, p, 1e-9 * diag);
+      // Rounding only: measured at worst 0.054 of 1e-9 |d| (torus), so 1e-10 |d|.
+      const double tol = 1e-10 * std::max(std::abs(ref.signedDistance), 1e-6 * diag);
+      for (const MeshDistanceResult& r : {distance.query(p), distance.queryBruteForce(p)}) {
+        // The signed distance: magnitude and sign.
+        worstDistance = std::max(worstDistance, std::abs(r.signedDistance - ref.signedDistance) / tol);
+        REQUIRE(std::abs(r.signedDistance - ref.signedDistance) <= tol);
+        // The closest point: on the triangle the result names, at the reported distance,
+        // and the reference's own closest point unless near-closest triangles disagree
+        // (a point near the medial axis).
+        const auto& t = mesh.triangles[r.triangle];
+        const Vec3 onTriangle =
+            referenceClosestPoint(r.closestPoint, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+        worstOnTriangle = std::max(worstOnTriangle, (onTriangle - r.closestPoint).norm() / diag);
+        REQUIRE((onTriangle - r.closestPoint).norm() <= 1e-15 * diag);  // measured: 8.5e-17 diag
+        REQUIRE(std::abs((p - r.closestPoint).norm() - std::abs(ref.signedDistance)) <= tol);
+        if (ref.spread > 1e-9 * diag) {
+          ++ties;
+          continue;
+        }
+        worstPoint = std::max(worstPoint, (r.closestPoint - ref.closestPoint).norm() / diag);
+        REQUIRE((r.closestPoint - ref.closestPoint).norm() <= 1e-15 * diag);  // measured: 1.6e-16 diag
+      }
     }
+    INFO("worst |d - ref| " << worstDistance << " of tol, closest point " << worstPoint << " diag, off its triangle "
+                            << worstOnTriangle << " diag, medial ties " << ties);
+    CHECK(ties < 20);  // measured: 6 to 8 of the 8,000 results per mesh
   }
 }
 
@@ -149,5 +222,6 @@ TEST_CASE("an open mesh still gives a distance, and a mesh without surface is re
   TriangleMesh flat;
   flat.vertices = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
   flat.triangles = {{0, 1, 2}};
-  CHECK_THROWS(MeshDistance(flat));
+  CHECK_THROWS_AS(MeshDistance(flat), ArgumentError);
+  CHECK_THROWS_WITH(MeshDistance(flat), Catch::Contains("no non-degenerate triangle"));
 }
