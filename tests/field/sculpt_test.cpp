@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <limits>
 #include <random>
 
 #include "field/proxy_field.h"
@@ -6,6 +7,7 @@
 #include "field/sculpt_kernel.h"
 #include "sculpt_fixtures.h"
 #include "test_meshes.h"
+#include "util/error.h"
 
 using namespace overcoat;
 
@@ -116,12 +118,19 @@ TEST_CASE("bad sculpt strokes are refused", "[field][sculpt]") {
   SculptStroke s;
   s.pointsWorld = {{0, 0, 1}};
   s.radius = 0.0;
-  CHECK_THROWS(field.addSculpt(s));
+  CHECK_THROWS_AS(field.addSculpt(s), ArgumentError);
+  CHECK_THROWS_WITH(field.addSculpt(s), Catch::Contains("radius must be positive and finite"));
   s.radius = 0.1;
   s.pointsWorld = {{0, 0, std::nan("")}};
-  CHECK_THROWS(field.addSculpt(s));
+  CHECK_THROWS_AS(field.addSculpt(s), ArgumentError);
+  CHECK_THROWS_WITH(field.addSculpt(s), Catch::Contains("non-finite point"));
   s.pointsWorld.clear();
-  CHECK_THROWS(field.addSculpt(s));
+  CHECK_THROWS_AS(field.addSculpt(s), ArgumentError);
+  CHECK_THROWS_WITH(field.addSculpt(s), Catch::Contains("has no points"));
+  s.pointsWorld = {{0, 0, 1}};
+  s.amplitude = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(field.addSculpt(s), ArgumentError);
+  CHECK_THROWS_WITH(field.addSculpt(s), Catch::Contains("amplitude must be finite"));
   CHECK(field.sculpts().empty());
 }
 
