@@ -1,6 +1,7 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <cmath>
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -100,10 +101,54 @@ TEST_CASE("sphere tracing finds thin shells and grazing hits on an unsculpted pr
   const SphereTraceResult fromInside = sphereTrace(field, {0, 0, 0}, {0, 0, 1}, 0.0);
   REQUIRE(fromInside.hit());
   CHECK(fromInside.t == Approx(0.99).epsilon(0.02));
-  // A thin level: the shell between two close spheres is found, not stepped over.
+  // A thin level: the shell between two close spheres is found, not stepped over, 1e-4
+  // in front of the surface along its normal there (the ray hits a vertex head-on, cos = 1;
+  // measured 3e-11 tol off 1e-4, bounded by the two hits' tolerances).
   const SphereTraceResult shell = sphereTrace(field, {0, 0, 3}, {0, 0, -1}, 1e-4);
   REQUIRE(shell.hit());
-  CHECK(shell.t < r.t);
+  const double tol = 1e-7 * field.bounds().diagonal();  // sphereTrace's default hit tolerance
+  const double cosine = std::abs(r.sample.gradient.z());
+  CHECK(std::abs((r.t - shell.t) * cosine - 1e-4) <= 2.0 * tol);
+}
+
+TEST_CASE("sphere tracing a thin slab: head-on and grazing rays stop at each shell, none steps through",
+          "[field][trace]") {
+  // The box squashed to a slab 0.002 thick: its top face at z = h.
+  const double h = 1e-3;
+  TriangleMesh slab = test::loadTestMesh("box.obj");
+  for (Vec3& v : slab.vertices) v.z() *= h;
+  const ProxyField field(slab);
+  const double tol = 1e-7 * field.bounds().diagonal();  // the default hit tolerance, in f
+
+  // Levels above, on, and inside the slab (-0.9 h: a sheet 0.2 h thin); each crossing of
+  // the top face's level l is at height h + l. Below -h there is nothing to hit.
+  const double levels[] = {1e-4, 0.0, -0.5 * h, -0.9 * h};
+  for (const double degrees : {90.0, 2.0, 1.0}) {
+    INFO(degrees << " degrees to the slab");
+    const double theta = degrees * M_PI / 180.0;
+    const Vec3 d(std::cos(theta), 0.0, -std::sin(theta));
+    // Aimed to cross z = h at (0.1, 0.2), 3 units along the ray.
+    const Vec3 o = Vec3(0.1, 0.2, h) - 3.0 * d;
+    std::vector<double> hits;
+    for (const double level : levels) {
+      INFO("level " << level);
+      const SphereTraceResult r = sphereTrace(field, o, d, level);
+      REQUIRE(r.hit());
+      // f changes by sin(theta) per unit along the ray, so a hit within tol of the level
+      // is within tol / sin(theta) of the crossing. (Measured: head-on 2e-9 of that; grazing
+      // 0.97 to 0.998 of it, since the trace stops as soon as it is within tol, and in 66 to
+      // 229 steps at 2 degrees, 132 to 460 at 1 degree, of the 1,024 allowed.)
+      const double expected = 3.0 - level / std::sin(theta);
+      CHECK(std::abs(r.t - expected) <= tol / std::sin(theta) + 1e-12);
+      hits.push_back(r.t);
+    }
+    // The shell 1e-4 above the slab is hit 1e-4 / sin(theta) before the surface (2.9 mm at
+    // 2 degrees, 5.7 mm at 1 degree), the levels inside after it, in order.
+    CHECK(std::abs((hits[1] - hits[0]) - 1e-4 / std::sin(theta)) <= 2.0 * tol / std::sin(theta) + 1e-12);
+    CHECK(std::abs((hits[2] - hits[1]) - 0.5 * h / std::sin(theta)) <= 2.0 * tol / std::sin(theta) + 1e-12);
+    CHECK(hits[3] > hits[2]);
+    CHECK(!sphereTrace(field, o, d, -1.1 * h).hit());  // a miss, or the step limit inside the sheet
+  }
 }
 
 TEST_CASE("sphere tracing respects its step limit", "[field][trace]") {
