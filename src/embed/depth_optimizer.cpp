@@ -148,12 +148,16 @@ bool innerPointsUnweighted(const StrokeProblem& problem) {
 
 }  // namespace
 
+namespace {
+
 // The angle term couples neighbours only, so on a chain of n points L-BFGS needs of the
 // order of n iterations to bend the whole stroke (measured on a 100-point hair: still moving
 // 5 voxels between 200 and 2,000 iterations). The coarse chain gets the overall bend right;
 // the fine solve then only smooths the short wavelengths, which converge quickly.
-DepthOptimizerResult optimizeDepthsCoarseToFine(const CanvasField& field, const StrokeProblem& problem,
-                                                std::vector<double>& tRay, const DepthOptimizerOptions& options) {
+// The recursion of optimizeDepthsCoarseToFine: its result's `initial` is the fine level's
+// start, the depths interpolated from the coarse solve.
+DepthOptimizerResult coarseToFine(const CanvasField& field, const StrokeProblem& problem, std::vector<double>& tRay,
+                                  const DepthOptimizerOptions& options) {
   const std::size_t n = problem.size();
   if (n < kCoarseMinPoints || options.maxIterations <= 0 || !innerPointsUnweighted(problem))
     return optimizeDepths(field, problem, tRay, options);
@@ -180,7 +184,7 @@ DepthOptimizerResult optimizeDepthsCoarseToFine(const CanvasField& field, const 
     coarse.levelWeights.push_back(problem.levelWeights[i]);
     coarseT.push_back(tRay[i]);
   }
-  const DepthOptimizerResult coarseResult = optimizeDepthsCoarseToFine(field, coarse, coarseT, options);
+  const DepthOptimizerResult coarseResult = coarseToFine(field, coarse, coarseT, options);
 
   // Depths between kept points linear in the index (neighbouring rays are nearly parallel).
   for (std::size_t c = 0; c + 1 < keep.size(); ++c)
@@ -192,6 +196,24 @@ DepthOptimizerResult optimizeDepthsCoarseToFine(const CanvasField& field, const 
   result.iterations += coarseResult.iterations;
   result.evaluations += coarseResult.evaluations;
   result.fieldSamples += coarseResult.fieldSamples;
+  return result;
+}
+
+}  // namespace
+
+DepthOptimizerResult optimizeDepthsCoarseToFine(const CanvasField& field, const StrokeProblem& problem,
+                                                std::vector<double>& tRay, const DepthOptimizerOptions& options) {
+  if (problem.size() < kCoarseMinPoints || options.maxIterations <= 0 || !innerPointsUnweighted(problem))
+    return optimizeDepths(field, problem, tRay, options);
+  // `initial` is the energy at the caller's depths, as for optimizeDepths (the fine level
+  // alone starts from the coarse solve's, which hid most of the improvement in reports).
+  std::vector<double> start = tRay;
+  DepthOptimizerOptions evaluateOnly = options;
+  evaluateOnly.maxIterations = 0;
+  const DepthOptimizerResult atStart = optimizeDepths(field, problem, start, evaluateOnly);
+  DepthOptimizerResult result = coarseToFine(field, problem, tRay, options);
+  result.initial = atStart.initial;
+  result.fieldSamples += atStart.fieldSamples;
   return result;
 }
 

@@ -42,7 +42,8 @@ DepthOptimizerResult optimizeDepths(const CanvasField& field, const StrokeProble
 // feather, where only the angle and length terms hold the inner points): every
 // kCoarseStride-th point is solved first (recursively), the depths are interpolated back,
 // and the full problem starts from there. Other strokes go to optimizeDepths directly.
-// iterations, evaluations and fieldSamples count every level.
+// iterations, evaluations and fieldSamples count every level; initial is the energy at the
+// depths passed in.
 DepthOptimizerResult optimizeDepthsCoarseToFine(const CanvasField& field, const StrokeProblem& problem,
                                                 std::vector<double>& tRay, const DepthOptimizerOptions& options = {});
 

@@ -37,10 +37,20 @@ TEST_CASE("coarse to fine reaches a lower energy than the plain solve at the sam
     INFO("tool " << static_cast<int>(tool) << ": plain E " << plain.final.total << " in " << plain.iterations
                  << " iterations, coarse to fine E " << c2f.final.total << " in " << c2f.iterations);
     CHECK(c2f.final.total <= plain.final.total);
-    // The coarse levels' iterations are counted too: more than the fine level's own.
-    CHECK(c2f.iterations > 0);
-    // Both start from the same depths, so the initial energy is the same.
-    CHECK(c2f.initial.total != Approx(0.0));
+    // Both start from the same depths, so the initial energy is the same (coarse to fine
+    // reports the energy at the depths it was given, not at its fine level's start).
+    CHECK(c2f.initial.total == plain.initial.total);
+    CHECK(c2f.initial.level == plain.initial.level);
+    // The coarse levels' iterations are counted too: more than the fine level's own. The
+    // fine level alone stops at the cap, so a small cap shows it: 100 points are solved at
+    // 14, 26 and 51 points first, each up to the cap.
+    DepthOptimizerOptions capped = options;
+    capped.maxIterations = 5;
+    std::vector<double> cappedT = hair.tRay;
+    const DepthOptimizerResult few = optimizeDepthsCoarseToFine(field, hair.problem, cappedT, capped);
+    INFO("cap 5: " << few.iterations << " iterations in all");
+    CHECK(few.iterations > capped.maxIterations);
+    CHECK(few.iterations <= 4 * capped.maxIterations);
   }
 }
 
