@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -200,6 +201,83 @@ TEST_CASE("level jitter is reproducible from its seed", "[embed][embedder][jitte
   // The offsets themselves: fixed by the standard's mt19937_64 sequence.
   const std::vector<double> o = levelOffsets({1.0, JitterPer::Point, 5489}, 2);
   CHECK(o[0] == Approx(2.0 * (static_cast<double>(14514284786278117030ull >> 11) * 0x1.0p-53) - 1.0));
+}
+
+TEST_CASE("jittered points sit on their jittered levels, points refinement inserts too", "[embed][embedder][jitter]") {
+  const ProxyField field(test::nearAndFarSpheres());
+  const StrokeEmbedder embedder(field);
+  const Camera camera = test::frontCamera(6.0);
+  const Vec2 centre = camera.project(Vec3(0.0, 0.0, 1.5));
+  // Across the near sphere's silhouette onto the far sphere (as the contour test above):
+  // refinement inserts points where the depth jumps, to cut the stroke at the contour.
+  const ScreenStroke stroke = test::lineStroke(centre, centre + Vec2(120.0, 0.0), 25);
+  for (const JitterPer per : {JitterPer::Stroke, JitterPer::Point}) {
+    INFO("per " << jitterPerName(per));
+    ToolSettings tool;
+    tool.level = 0.1;
+    tool.jitter = {0.05, per, 1234};
+    const std::vector<double> offsets = levelOffsets(tool.jitter, stroke.sPixels.size());
+    const StrokeEmbedding e = embedder.embed(camera, stroke, tool);
+    std::vector<Vec2> sPixels;
+    std::vector<double> targets, fields;
+    std::vector<long> inputs;
+    std::size_t inserted = 0;
+    for (const EmbeddedStroke& piece : e.pieces) {
+      CHECK(piece.fallbacks.empty());
+      inserted += piece.insertedPoints;
+      for (std::size_t i = 0; i < piece.size(); ++i) {
+        sPixels.push_back(piece.sPixels[i]);
+        targets.push_back(piece.problem.targetLevels[i]);
+        fields.push_back(field.sample(piece.pointsWorld[i]).value);
+        inputs.push_back(piece.inputIndex[i]);
+      }
+    }
+    REQUIRE(inserted >= 5);  // measured: 12 (stroke), 35 (point)
+    REQUIRE(inputs.front() == 0);
+    REQUIRE(inputs.back() == static_cast<long>(stroke.sPixels.size()) - 1);
+    double worstOnLevel = 0.0, furthestFromBase = 0.0;
+    long previousInput = -1;
+    std::size_t previousAt = 0;
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      INFO("point " << k << " (input " << inputs[k] << ") at " << sPixels[k].transpose() << ": level " << targets[k]
+                    << ", f " << fields[k]);
+      // Each point's level: an input point's is its own offset; an inserted point's
+      // (bisected in 2D along with its offset) is the offsets of the input points around it,
+      // interpolated by where it lies on the 2D segment between them.
+      double expected = 0.0;
+      if (inputs[k] >= 0) {
+        expected = tool.level + offsets[static_cast<std::size_t>(inputs[k])];
+        previousInput = inputs[k];
+        previousAt = k;
+      } else {
+        std::size_t next = k;
+        while (inputs[next] < 0) ++next;
+        REQUIRE(inputs[next] == previousInput + 1);
+        const Vec2 a = sPixels[previousAt], b = sPixels[next];
+        const double u = (sPixels[k] - a).norm() / (b - a).norm();
+        expected = tool.level + (1.0 - u) * offsets[static_cast<std::size_t>(previousInput)] +
+                   u * offsets[static_cast<std::size_t>(inputs[next])];
+      }
+      CHECK(targets[k] == Approx(expected).margin(1e-12));  // measured: 3e-17
+      worstOnLevel = std::max(worstOnLevel, std::abs(fields[k] - targets[k]));
+      furthestFromBase = std::max(furthestFromBase, std::abs(fields[k] - tool.level));
+      if (per == JitterPer::Stroke) {
+        // One level for the whole stroke: every point on it, as without jitter
+        // (measured: 1.6e-3 at worst, beside the contour).
+        CHECK(std::abs(fields[k] - targets[k]) < 3e-3);
+      } else {
+        // A level per point: the angle and length terms do not let neighbours 5 px apart
+        // sit 0.1 apart in depth, so the points follow the jittered levels' local mean
+        // (measured: up to 0.053 off their own level, all of the amount) and stay within
+        // the band the jitter spans.
+        CHECK(std::abs(fields[k] - tool.level) <= tool.jitter.amount + 3e-3);
+      }
+    }
+    INFO("worst |f - level| " << worstOnLevel << ", furthest from 0.1: " << furthestFromBase);
+    CHECK(furthestFromBase > 0.01);  // the jitter moved the points off level 0.1 (measured 0.045, 0.047)
+    // The stroke's last point is held by nothing but its level: it is on it.
+    CHECK(std::abs(fields.back() - targets.back()) < 2e-5);  // measured: 1.5e-7, 6.1e-6
+  }
 }
 
 TEST_CASE("strokes whose rays miss every level get a reported fallback", "[embed][embedder][fallback]") {
