@@ -29,13 +29,18 @@ TEST_CASE("exact and cached embedding agree; strokes over tolerance are polished
     REQUIRE(onCache.pieces.size() == 1);
     const CrossCheckResult check = crossCheckAndPolish(cache, cachedEmbedder, camera, onCache.pieces[0]);
     INFO("level " << level << ": cache error " << check.maxErrorVoxels << " voxels (voxel " << cache.voxelSize() << ")");
-    CHECK(check.maxErrorVoxels < 1.0);
+    // The cache meets its tolerance (0.05 voxel) on this stroke: measured 0.013 (level 0)
+    // and 0.020 voxel (level 0.1), so nothing is polished.
+    CHECK(check.maxErrorVoxels < cache.toleranceVoxels());
     CHECK(check.polished == (check.maxErrorVoxels > cache.toleranceVoxels()));
     CHECK(cache.stats().leavesFilled > 0);
     const auto& a = onExact.pieces[0].pointsWorld;
     const auto& b = onCache.pieces[0].pointsWorld;
     REQUIRE(a.size() == b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) CHECK((a[i] - b[i]).norm() < 0.5 * cache.voxelSize());
+    // The two embeddings' points: measured 0.0125 and 0.0153 voxel apart at most.
+    for (std::size_t i = 0; i < a.size(); ++i) CHECK((a[i] - b[i]).norm() < 0.04 * cache.voxelSize());
+    // On the exact field, as the exact embedding's own points are (the level-set test's
+    // 2e-3; measured here 9.6e-4 and 1.15e-3: under 2x already).
     for (const Vec3& p : b) CHECK(std::abs(exact.sample(p).value - level) < 2e-3);
   }
 
@@ -49,6 +54,6 @@ TEST_CASE("exact and cached embedding agree; strokes over tolerance are polished
   CHECK(check.polished);
   CHECK(check.polish.evaluations > 0);
   for (std::size_t i = 0; i < e.pieces[0].size(); ++i)
-    CHECK((camera.project(e.pieces[0].pointsWorld[i]) - e.pieces[0].sPixels[i]).norm() < 1e-6);
-  for (const Vec3& p : e.pieces[0].pointsWorld) CHECK(std::abs(exact.sample(p).value) < 2e-3);
+    CHECK((camera.project(e.pieces[0].pointsWorld[i]) - e.pieces[0].sPixels[i]).norm() < 1e-9);  // measured 5.7e-14 px
+  for (const Vec3& p : e.pieces[0].pointsWorld) CHECK(std::abs(exact.sample(p).value) < 2e-3);  // measured 1.05e-3
 }
