@@ -1,6 +1,9 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
 
 #include "embed/stroke_embedder.h"
 #include "embed_fixtures.h"
@@ -278,6 +281,143 @@ TEST_CASE("jittered points sit on their jittered levels, points refinement inser
     // The stroke's last point is held by nothing but its level: it is on it.
     CHECK(std::abs(fields.back() - targets.back()) < 2e-5);  // measured: 1.5e-7, 6.1e-6
   }
+}
+
+TEST_CASE("orthographic views embed all three tools: on the level, off the normal, tangent", "[embed][embedder][ortho]") {
+  const ProxyField field(test::loadTestMesh("sphere.obj"));
+  const StrokeEmbedder embedder(field);
+  const Camera camera = test::orthoCamera(3.0);  // 160 px per world unit: the sphere's image radius
+  const Vec2 centre(320.0, 240.0);
+  const double pxPerUnit = camera.heightPixels / camera.orthoHeight;
+
+  // Level set: on the level, on the front (the frontmost crossing along parallel rays).
+  for (const double level : {0.0, 0.2}) {
+    ToolSettings settings;
+    settings.level = level;
+    const StrokeEmbedding e = embedder.embed(camera, test::arcStroke(centre, 110.0, -0.5, 3.0, 40), settings);
+    REQUIRE(e.pieces.size() == 1);
+    CHECK(e.pieces[0].fallbacks.empty());
+    double worst = 0.0;
+    for (const Vec3& p : e.pieces[0].pointsWorld) {
+      worst = std::max(worst, std::abs(field.sample(p).value - level));
+      CHECK(p.z() > 0.0);
+    }
+    INFO("level " << level << ": worst |f - l| " << worst);
+    CHECK(worst < 2e-3);  // as in perspective (measured 7.8e-4, 6.0e-4)
+  }
+
+  // Hair and feather from inside the silhouette (0.8 of the radius) to past level 0.3's.
+  for (const EmbedTool tool : {EmbedTool::Hair, EmbedTool::Feather}) {
+    ToolSettings settings;
+    settings.tool = tool;
+    settings.level = 0.0;
+    settings.endLevel = 0.3;
+    for (const double angle : {0.0, 2.0}) {
+      INFO(toolName(tool) << " at angle " << angle);
+      const Vec2 dir(std::cos(angle), std::sin(angle));
+      const double from = tool == EmbedTool::Hair ? 0.8 : 0.45;
+      const ScreenStroke stroke =
+          test::lineStroke(centre + from * pxPerUnit * dir, centre + 1.22 * pxPerUnit * dir, 16);
+      const StrokeEmbedding e = embedder.embed(camera, stroke, settings);
+      REQUIRE(e.pieces.size() == 1);
+      const EmbeddedStroke& s = e.pieces[0];
+      const Vec3 n = field.sample(s.pointsWorld[0]).gradient.normalized();
+      const Vec3 leave = (s.pointsWorld[1] - s.pointsWorld[0]).normalized();
+      const double offNormal = degrees(std::acos(std::clamp(leave.dot(n), -1.0, 1.0)));
+      const double offTangent = degrees(std::asin(std::min(std::abs(leave.dot(n)), 1.0)));
+      const double endGap = std::abs(field.sample(s.pointsWorld.back()).value - 0.3);
+      INFO("leaves " << offNormal << " deg off the normal, end |f - 0.3| " << endGap);
+      // The perspective tests' 15 degrees (measured: hair 8.8 to 8.9 off the normal,
+      // feather 1.2 to 1.5 off the tangent plane).
+      if (tool == EmbedTool::Hair)
+        CHECK(offNormal < 15.0);
+      else
+        CHECK(offTangent < 15.0);
+      // Measured 0.0042 to 0.0065: the end point sits a little further off its level than
+      // in perspective (0.0019 to 0.0035 in the tests above), still within 1% of the radius.
+      CHECK(endGap < 1e-2);
+      checkProjectsBack(camera, stroke, e);
+    }
+  }
+}
+
+TEST_CASE("an open proxy: rays through its hole embed on the inside of the far wall", "[embed][embedder][open]") {
+  // sphere_open.obj: the icosphere without its first 10 triangles. Seen from outside the
+  // hole, a ray through it meets the back of the sphere from the inside: the stroke goes
+  // there, cut at the rim (an occluding contour), and never onto a surface spanning the
+  // hole, where the pseudonormal sign flips.
+  const TriangleMesh mesh = test::loadTestMesh("sphere_open.obj");
+  Vec3 rim = Vec3::Zero();  // the centre of the edges only one triangle uses
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+  int rimEdges = 0;
+  for (const auto& [edge, count] : uses)
+    if (count == 1) {
+      rim += 0.5 * (mesh.vertices[edge.first] + mesh.vertices[edge.second]);
+      ++rimEdges;
+    }
+  REQUIRE(rimEdges > 0);
+  const Vec3 holeDir = (rim / rimEdges).normalized();
+  const ProxyField field(mesh);
+
+  Camera camera = test::frontCamera();
+  camera.eye = 5.0 * holeDir;
+  camera.up = std::abs(holeDir.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
+  const Vec2 hole = camera.project(holeDir);
+  // Across the hole (about 60 px wide here) and out past the silhouette on both sides.
+  const ScreenStroke stroke = test::lineStroke(hole - Vec2(150.0, 0.0), hole + Vec2(150.0, 0.0), 30);
+  const StrokeEmbedding e = StrokeEmbedder(field).embed(camera, stroke, ToolSettings{});
+  checkProjectsBack(camera, stroke, e);
+
+  // The reference: each ray's first hit on the mesh, brute force (Moeller-Trumbore).
+  const auto firstHit = [&](const Ray& ray, Vec3& hit) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& t : mesh.triangles) {
+      const Vec3 a = mesh.vertices[t[0]], e1 = mesh.vertices[t[1]] - a, e2 = mesh.vertices[t[2]] - a;
+      const Vec3 q = ray.direction.cross(e2);
+      const double det = e1.dot(q);
+      if (std::abs(det) < 1e-14) continue;
+      const Vec3 s = ray.origin - a;
+      const double u = s.dot(q) / det, v = ray.direction.dot(s.cross(e1)) / det, tHit = e2.dot(s.cross(e1)) / det;
+      if (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && tHit > 0.0 && tHit < best) best = tHit;
+    }
+    if (!std::isfinite(best)) return false;
+    hit = ray.at(best);
+    return true;
+  };
+  std::size_t throughHole = 0, onFront = 0, misses = 0;
+  double worst = 0.0;
+  for (const EmbeddedStroke& piece : e.pieces) {
+    std::vector<bool> isFallback(piece.size(), false);
+    for (const DepthFallback& f : piece.fallbacks) isFallback[f.point] = true;
+    for (std::size_t i = 0; i < piece.size(); ++i) {
+      const Vec3& p = piece.pointsWorld[i];
+      REQUIRE(p.allFinite());
+      Vec3 hit;
+      const bool hits = firstHit(piece.problem.rays[i], hit);
+      INFO("piece " << piece.piece << " point " << i << " at " << p.transpose() << ", fallback " << isFallback[i]);
+      if (!hits) {
+        ++misses;
+        CHECK(isFallback[i]);  // past the silhouette: no level 0 on that ray
+        continue;
+      }
+      CHECK(!isFallback[i]);
+      // On the level (measured: 4.0e-3 at worst, at the rim)...
+      worst = std::max(worst, std::abs(field.sample(p).value));
+      CHECK(std::abs(field.sample(p).value) < 5e-3);
+      // ... on the wall the ray meets first: the far one through the hole. The nodes that
+      // end a piece at the rim sit on its edge, within 1e-4 px of rays on either side.
+      const bool far = hit.dot(holeDir) < 0.0;
+      (far ? throughHole : onFront) += 1;
+      if (i != 0 && i + 1 != piece.size()) CHECK((p.dot(holeDir) < 0.0) == far);
+    }
+  }
+  INFO("through the hole " << throughHole << ", on the front " << onFront << ", misses " << misses << ", worst "
+                           << worst << " |f| at worst, " << e.pieces.size() << " pieces");
+  CHECK(throughHole >= 3);
+  CHECK(onFront >= 10);
+  CHECK(e.pieces.size() >= 3);  // cut at the rim on both sides
 }
 
 TEST_CASE("strokes whose rays miss every level get a reported fallback", "[embed][embedder][fallback]") {
