@@ -114,13 +114,23 @@ TEST_CASE("undo restores the canvas: a sculpt undone leaves the field as before"
   Document doc(replayed(folder));
   DocumentCanvas canvas;
   canvas.sync(doc.state());
-  const Vec3 probe(0.0, 0.55, 0.75);
-  const double before = canvas.exactField("ball")->sample(probe).value;
   ScriptAction sculpt = doc.state().actions[1].input;
   sculpt.heightWorld = 0.1;
-  doc.execute(addActionCommand(embedAction(canvas, doc.state(), sculpt).action));
+  const DocumentAction second = embedAction(canvas, doc.state(), sculpt).action;
+  REQUIRE(second.sculpts.size() == 1);
+  // Probe on the second sculpt's centreline, where it acts most.
+  const Vec3 probe = second.sculpts[0].pointsWorld[1];
+  const double before = canvas.exactField("ball")->sample(probe).value;
+  doc.execute(addActionCommand(second));
   canvas.sync(doc.state());
   CHECK(canvas.exactField("ball")->sculpts().size() == 2);
+  // On its centreline the kernel is C(0) = 1, so f falls by the sculpt's whole amplitude
+  // there (measured: from -0.00056 to -0.281).
+  const double during = canvas.exactField("ball")->sample(probe).value;
+  INFO("f at the probe: " << before << " before, " << during << " with the second sculpt (K "
+                          << second.sculpts[0].amplitude << ")");
+  CHECK(second.sculpts[0].amplitude > 0.1);
+  CHECK(during == Approx(before - second.sculpts[0].amplitude).margin(1e-12));
   doc.undo();
   canvas.sync(doc.state());
   CHECK(canvas.exactField("ball")->sculpts().size() == 1);
@@ -251,8 +261,13 @@ TEST_CASE("re-embedding after moving a proxy moves its strokes with it", "[paint
   const DocumentAction& before = doc.state().actions[0];
   const DocumentAction& now = actions[0];
   REQUIRE(now.pieces.size() == 1);
+  // The stroke has per-point jitter of 0.01 (script_files.h), which the angle and length
+  // terms smooth (stroke_embedder_test): within the jitter plus the level-set tests' 2e-3
+  // (measured: 0.0069 at worst).
+  REQUIRE(now.input.tool.jitter.amount == 0.01);
   for (const Vec3& p : now.pieces[0].pointsWorld)
-    CHECK(std::abs(canvas.exactField("ball")->sample(p).value - now.input.tool.level) < 0.03);
+    CHECK(std::abs(canvas.exactField("ball")->sample(p).value - now.input.tool.level) <
+          now.input.tool.jitter.amount + 2e-3);
   // Points stay on their view rays: seen from the front they move back with the proxy.
   Vec3 meanBefore = Vec3::Zero(), meanNow = Vec3::Zero();
   for (const Vec3& p : before.pieces[0].pointsWorld) meanBefore += p / double(before.pieces[0].pointsWorld.size());
@@ -262,8 +277,9 @@ TEST_CASE("re-embedding after moving a proxy moves its strokes with it", "[paint
   // The sculpt was re-embedded on the moved proxy's surface and re-measured there.
   REQUIRE(now.input.type == ActionType::Stroke);
   REQUIRE(actions[1].sculpts.size() == 1);
+  // A three-point centreline on level 0 (measured: 0.0031 at worst).
   for (const Vec3& p : actions[1].sculpts[0].pointsWorld)
-    CHECK(std::abs(canvas.exactField("ball")->sampleProxy(p).value) < 0.03);
+    CHECK(std::abs(canvas.exactField("ball")->sampleProxy(p).value) < 6e-3);
   CHECK(actions[1].sculpts[0].pointsWorld[0].z() < doc.state().actions[1].sculpts[0].pointsWorld[0].z() - 0.1);
 }
 
