@@ -2,7 +2,7 @@
 # Sets up, builds and runs the whole test suite (the README's test command; .ci/run runs it):
 #   1. build/       the release build and every test;
 #   2. build-asan/  the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer
-#                   (tests labelled asan_slow are left out there: docs/hardening.md says why);
+#                   (the render and app tests in a second pass without leak checking: below);
 #   3. build-fuzz/  the libFuzzer targets (clang), each run briefly over its corpus (label fuzz).
 # Any failing stage fails the script (set -e). OVERCOAT_TEST_STAGES="release asan fuzz" picks
 # stages; each fuzz target replays a fixed seed and mutation count (tests/fuzz/CMakeLists.txt),
@@ -37,14 +37,14 @@ asan() {
   ASAN_OPTIONS="detect_leaks=1" \
   LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800 -LE "asan_slow|render|app"
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800 -LE "render|app"
   # The renderer and the app host Mesa (OSMesa, EGL, GLX under Xvfb), whose drivers are
   # loaded and unloaded at run time: their leaks come from modules LSan can no longer name,
   # so no suppression can match them. These tests run with leak checking off; ASan's memory
   # errors and UBSan stay fatal.
   ASAN_OPTIONS="detect_leaks=0" \
   UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800 -L "render|app" -LE asan_slow
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800 -L "render|app"
 }
 
 fuzz() {
