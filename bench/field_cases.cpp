@@ -94,8 +94,27 @@ BenchResults fieldExactQueryCase(const BenchOptions& options) {
     out.push_back(r);
   }
 
-  // Brute force on the 1,280-triangle sphere: the same-mesh ratio, and its per-triangle cost
-  // scaled to the torus's triangle count (what brute force would take on it).
+  // Brute force (every triangle per query) on the same torus and points: a subset of the
+  // uniform points, since each query tests all 102,400 triangles. Ours is timed on the same
+  // subset, so the two figures are of the same queries.
+  {
+    const std::size_t subset = options.quick ? 40 : 400;
+    const std::vector<Vec3> pts(uniform.begin(), uniform.begin() + static_cast<std::ptrdiff_t>(subset));
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const RepeatStats brute =
+        microsPerQuery(pts, reps, false, [&](const Vec3& p) { return distance.queryBruteForce(p).signedDistance; });
+    const RepeatStats fast = microsPerQuery(pts, reps, false, ours);
+    BenchResult r = timedResult("field.exact_query.brute_force", fast, "us/query", 1);
+    r.peer = "brute force over every triangle, same torus, same points";
+    r.peerValue = brute.median;
+    r.extra = meshInfo;
+    r.extra["points"] = subset;
+    r.extra["points_set"] = "the first points of the uniform set (1.5x bbox)";
+    r.extra["peer_min"] = brute.min;
+    r.extra["peer_max"] = brute.max;
+    out.push_back(r);
+  }
+  // Both on the 1,280-triangle sphere, where brute force is cheap enough for many points.
   {
     TriangleMesh small = importMesh(std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj");
     prepareProxyMesh(small);
@@ -109,15 +128,9 @@ BenchResults fieldExactQueryCase(const BenchOptions& options) {
     BenchResult same = timedResult("field.exact_query.brute_force_same_mesh", fast, "us/query", 1);
     same.peer = "brute force, same 1,280-triangle sphere";
     same.peerValue = brute.median;
+    same.extra = {{"mesh", "sphere.obj"}, {"triangles", small.triangles.size()}, {"points", pts.size()},
+                  {"peer_min", brute.min}, {"peer_max", brute.max}};
     out.push_back(same);
-    const double scale = static_cast<double>(mesh.triangles.size()) / static_cast<double>(small.triangles.size());
-    BenchResult scaled = out.front();  // ours on the torus, uniform points
-    scaled.name = "field.exact_query.brute_force";
-    scaled.peer = "brute force on the 1,280-triangle sphere, scaled to the torus's triangles";
-    scaled.peerValue = brute.median * scale;
-    scaled.extra = {{"brute_us_small_mesh", brute.median}, {"small_triangles", small.triangles.size()},
-                    {"scale", scale}};
-    out.push_back(scaled);
   }
   return out;
 }

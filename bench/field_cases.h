@@ -1,7 +1,7 @@
 #pragma once
 // Exact-field benchmark cases (issue 2, issue 8):
 //   field.exact_query     signed query on the ~100k-triangle bumpy torus against CGAL's AABB
-//                         tree and brute force, one thread;
+//                         tree and brute force (same torus, a subset of the points), one thread;
 //   field.sculpt_scaling  query time at 10,000 sculpt strokes over the time at none.
 
 #include "bench_result.h"
