@@ -89,14 +89,19 @@ BenchResults qualitySilhouetteCase(const BenchOptions& /*options: the case is no
 
   // On its level: |f - offset| within a quarter of the offset, on the exact field (both methods alike).
   const auto isOnLevel = [&](const Vec3& p) { return std::abs(field.sample(p).value - offsetWorld) <= 0.25 * offsetWorld; };
-  std::size_t inputPoints = 0, oursEmbedded = 0, naiveEmbedded = 0, oursFallbacks = 0, pieces = 0;
+  // Embedded: an input point that was placed (not dropped) and lies on its level. The same
+  // rule for both: ours places every point (a fallback too), the naive method drops the
+  // points whose ray misses; a placed point off its level (our fallbacks, the naive offset
+  // on a steep facet) does not count.
+  std::size_t inputPoints = 0, oursEmbedded = 0, naiveEmbedded = 0, oursPlaced = 0, naivePlaced = 0,
+              oursFallbacks = 0, pieces = 0;
   double oursMaxLevelError = 0.0;
   PolylineMeasures ours, naive;
   nlohmann::json perStroke = nlohmann::json::array();
   for (const ScreenStroke& stroke : strokes) {
     inputPoints += stroke.sPixels.size();
     const StrokeEmbedding e = embedder.embed(camera, stroke, tool);
-    std::set<long> embedded;
+    std::set<long> placedInputs, embedded;
     PolylineMeasures oursStroke;
     nlohmann::json jumpAt;
     for (const EmbeddedStroke& piece : e.pieces) {
@@ -104,7 +109,8 @@ BenchResults qualitySilhouetteCase(const BenchOptions& /*options: the case is no
       oursFallbacks += piece.fallbacks.size();
       for (std::size_t i = 0; i < piece.size(); ++i)
         if (piece.inputIndex[i] >= 0 && piece.pointsWorld[i].allFinite()) {
-          embedded.insert(piece.inputIndex[i]);
+          placedInputs.insert(piece.inputIndex[i]);
+          if (isOnLevel(piece.pointsWorld[i])) embedded.insert(piece.inputIndex[i]);
           oursMaxLevelError =
               std::max(oursMaxLevelError, std::abs(field.sample(piece.pointsWorld[i]).value - offsetWorld));
         }
@@ -126,15 +132,18 @@ BenchResults qualitySilhouetteCase(const BenchOptions& /*options: the case is no
       }
     }
     oursEmbedded += embedded.size();
+    oursPlaced += placedInputs.size();
 
     // The naive method: missed points dropped, the rest joined in stroke order.
     std::vector<Vec3> placed;
     for (const std::optional<Vec3>& p : placeOnSurface(mesh, camera, stroke.sPixels, offsetWorld))
       if (p) placed.push_back(*p);
-    naiveEmbedded += placed.size();
+    naivePlaced += placed.size();
     PolylineMeasures naiveStroke;
     std::vector<bool> naiveOnLevel;
     for (const Vec3& p : placed) naiveOnLevel.push_back(isOnLevel(p));
+    const std::size_t naiveOnLevelCount = static_cast<std::size_t>(std::count(naiveOnLevel.begin(), naiveOnLevel.end(), true));
+    naiveEmbedded += naiveOnLevelCount;
     measurePolyline(placed, naiveOnLevel, camera, naiveStroke);
 
     ours.maxTurnDeg = std::max(ours.maxTurnDeg, oursStroke.maxTurnDeg);
@@ -144,7 +153,9 @@ BenchResults qualitySilhouetteCase(const BenchOptions& /*options: the case is no
     naive.maxTurnDeg = std::max(naive.maxTurnDeg, naiveStroke.maxTurnDeg);
     naive.maxDepthJumpWorld = std::max(naive.maxDepthJumpWorld, naiveStroke.maxDepthJumpWorld);
     perStroke.push_back({{"ours_embedded", embedded.size()},
-                         {"naive_embedded", placed.size()},
+                         {"naive_embedded", naiveOnLevelCount},
+                         {"ours_placed", placedInputs.size()},
+                         {"naive_placed", placed.size()},
                          {"ours_pieces", e.pieces.size()},
                          {"ours_turn_deg", oursStroke.maxTurnDeg},
                          {"naive_turn_deg", naiveStroke.maxTurnDeg},
@@ -172,6 +183,14 @@ BenchResults qualitySilhouetteCase(const BenchOptions& /*options: the case is no
       plainResult("quality.silhouette.embedded_fraction", double(oursEmbedded) / double(inputPoints), "fraction");
   fraction.peer = peer;
   fraction.peerValue = double(naiveEmbedded) / double(inputPoints);
+  fraction.extra = {{"embedded", "input points placed and on their level: |f - offset| <= 0.25 offset on the exact "
+                                 "field; a dropped point or a fallback off its level does not count"},
+                    {"input_points", inputPoints},
+                    {"ours_on_level", oursEmbedded},
+                    {"ours_placed", oursPlaced},
+                    {"ours_fallbacks", oursFallbacks},
+                    {"naive_on_level", naiveEmbedded},
+                    {"naive_placed", naivePlaced}};
   out.push_back(fraction);
   BenchResult jump = plainResult("quality.silhouette.depth_jump", ours.maxDepthJumpWorld, "world");
   jump.peer = peer;
