@@ -11,7 +11,10 @@
 #include <vector>
 
 #include "embed/camera.h"
+#include "paint/input_script.h"
+#include "paint/script_replay.h"
 #include "render/gl_context.h"
+#include "render/render_scene.h"
 #include "render/render_target.h"
 #include "render/splat_generator.h"
 #include "render/splat_renderer.h"
@@ -123,7 +126,17 @@ struct SceneResult {
   std::vector<RepeatStats> draw;      // ms, per configuration
   std::vector<RepeatStats> baseline;  // fill baseline ms per configuration, for the same fragment count
   std::size_t autoConfig = 0;         // the configuration SplatPrimitive/BrushMaskSource Auto picks
+  std::string kind = "synthetic";     // "synthetic" (Table 1's counts) or "demo" (a bundled painting, replayed)
+  double meanDiameterPx = 0.0;        // splat diameter on this image, mean over the splats
+  double meanSpacing = 0.0;           // splat spacing as a fraction of the diameter, mean over the strokes
+  std::uint64_t fillFragments = 0;    // fragments the fill baseline's tiles rasterise
+  std::size_t fillDrawCalls = 0;      // draw calls of the fill baseline (auto configuration; 1: one primitive)
+  std::size_t drawCalls = 0;          // the same for the splats
 };
+
+// The bundled demo paintings (scripts/demo.sh): each input script replayed as `overcoat
+// paint` does, drawn from its first camera.
+const char* const kDemos[] = {"tree", "creature", "head"};
 
 double ms(double seconds) { return 1e3 * seconds; }
 
@@ -163,31 +176,19 @@ BenchResults renderCases(const BenchOptions& opts) {
   std::vector<Table1Row> rows(std::begin(kTable1), std::end(kTable1));
   if (opts.quick) rows = {kTable1[0], kTable1[2]};
 
-  for (const Table1Row& row : rows) {
-    // Fit the stroke length so the scene has the row's splat count (within ~1%).
-    double lengthPx = 0.15 * diameter * (static_cast<double>(row.splats) / row.strokes - 1.0);
-    std::vector<RenderStroke> strokes;
-    SplatGeneratorOptions options;
-    for (int iteration = 0; iteration < 4; ++iteration) {
-      strokes = syntheticPainting(camera, row.strokes, lengthPx, diameter, row.paintBrushesOnly, 1234);
-      options.depthOffset = defaultDepthOffset(strokes);
-      const double count = static_cast<double>(generateSplats(strokes, camera, options).size());
-      if (std::abs(count / row.splats - 1.0) < 0.01) break;
-      const double perStroke = count / row.strokes, want = static_cast<double>(row.splats) / row.strokes;
-      lengthPx *= std::max(want - 1.0, 0.1) / std::max(perStroke - 1.0, 0.1);
-    }
-    SceneResult r;
-    r.name = row.name;
-    r.paperMs = row.paperMs;
-    r.paperScene = !row.paintBrushesOnly;
+  // Measures one scene: generate, sort, draw in every configuration, and the fill baseline.
+  const auto measure = [&](SceneResult r, const std::vector<RenderStroke>& strokes, const Camera& view,
+                           const SplatGeneratorOptions& options) {
     r.strokes = strokes.size();
     r.autoConfig = autoConfig;
+    for (const RenderStroke& st : strokes) r.meanSpacing += st.brush.spacing / static_cast<double>(strokes.size());
     // Steady state: the generator and the list keep their storage from frame to frame, as in
     // the app and in turntables (the first frame also pays for fresh memory).
     SplatGenerator generator;
     SplatList splats;
-    r.generate = repeatSeconds(1, reps, [&] { generator.generate(strokes, camera, options, splats); }).scaled(1e3);
+    r.generate = repeatSeconds(1, reps, [&] { generator.generate(strokes, view, options, splats); }).scaled(1e3);
     r.splats = splats.size();
+    for (const SplatInstance& sp : splats.splats) r.meanDiameterPx += 2.0 * sp.radiusPixels / double(splats.size());
     std::vector<std::uint32_t> order;
     r.sortStdMs =
         ms(repeatSeconds(1, reps, [&] { order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::StdSort); }).median);
@@ -198,22 +199,41 @@ BenchResults renderCases(const BenchOptions& opts) {
         repeatSeconds(1, reps, [&] { order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::ParallelRadix); })
             .scaled(1e3);
 
-    // Fill baseline: full-screen quads through the same programs and blending, as many as
-    // the splats' fragments fill, timed and scaled to exactly that fragment count.
     renderers[autoConfig]->setCountFragments(true);
     target.bind();
     renderers[autoConfig]->draw(splats, order, width, height);
     r.fragments = renderers[autoConfig]->lastFragmentCount();
-    renderers[autoConfig]->setCountFragments(false);
+    r.drawCalls = renderers[autoConfig]->lastDrawCalls();
+
+    // Fill baseline: the image tiled with big splats, layer over layer, through the same
+    // program, primitive and blending, timed and scaled to the splats' fragment count. A
+    // tile is 2 x kTileRadius pixels a side, within llvmpipe's 255-pixel point size, so
+    // point sprites draw it as a point (one draw call), not as the quad that stands in for a
+    // point too big (a full-screen splat would be).
+    constexpr float kTileRadius = 100.0f;
+    const int across = (width + 2 * int(kTileRadius) - 1) / (2 * int(kTileRadius));
+    const int down = (height + 2 * int(kTileRadius) - 1) / (2 * int(kTileRadius));
     const std::uint64_t screen = static_cast<std::uint64_t>(width) * height;
-    const int quads = static_cast<int>(std::max<std::uint64_t>(1, (r.fragments + screen / 2) / screen));
-    SplatInstance full;
-    full.xPixels = 0.5f * width;
-    full.yPixels = 0.5f * height;
-    full.radiusPixels = 0.5f * std::max(width, height);
-    full.brushLayer = static_cast<std::uint32_t>(BrushShape::RoundSoft);  // same program, so same cost per fragment
-    for (int k = 0; k < 4; ++k) full.rgbaPremultiplied[k] = 600;  // faint, so the picture does not saturate
-    const std::vector<SplatInstance> fills(static_cast<std::size_t>(quads), full);
+    const int layers = static_cast<int>(std::max<std::uint64_t>(1, (r.fragments + screen / 2) / screen));
+    std::vector<SplatInstance> fills;
+    for (int layer = 0; layer < layers; ++layer)
+      for (int j = 0; j < down; ++j)
+        for (int i = 0; i < across; ++i) {
+          SplatInstance tile;
+          tile.xPixels = kTileRadius * float(2 * i + 1);
+          tile.yPixels = kTileRadius * float(2 * j + 1);
+          tile.radiusPixels = kTileRadius;
+          tile.brushLayer = static_cast<std::uint32_t>(BrushShape::RoundSoft);  // as before: a common brush
+          for (int k = 0; k < 4; ++k) tile.rgbaPremultiplied[k] = 600;  // faint, so the picture does not saturate
+          fills.push_back(tile);
+        }
+    target.bind();
+    renderers[autoConfig]->drawInstances(fills, width, height);
+    r.fillFragments = renderers[autoConfig]->lastFragmentCount();
+    r.fillDrawCalls = renderers[autoConfig]->lastDrawCalls();
+    renderers[autoConfig]->setCountFragments(false);
+    const double fillScale =
+        r.fillFragments > 0 ? static_cast<double>(r.fragments) / static_cast<double>(r.fillFragments) : 0.0;
 
     // Every configuration in turn within each repetition, so that load from elsewhere on the
     // machine hits them alike.
@@ -237,13 +257,56 @@ BenchResults renderCases(const BenchOptions& opts) {
         const double fillSeconds = nowSeconds() - t0;
         if (rep < 0) continue;
         drawTimes[k].push_back(ms(drawSeconds));
-        fillTimes[k].push_back(ms(fillSeconds) * static_cast<double>(r.fragments) / static_cast<double>(quads * screen));
+        fillTimes[k].push_back(ms(fillSeconds) * fillScale);
       }
     for (std::size_t k = 0; k < n; ++k) {
       r.draw.push_back(statsOf(drawTimes[k]));
       r.baseline.push_back(statsOf(fillTimes[k]));
     }
     results.push_back(r);
+  };
+
+  for (const Table1Row& row : rows) {
+    // Fit the stroke length so the scene has the row's splat count (within ~1%).
+    double lengthPx = 0.15 * diameter * (static_cast<double>(row.splats) / row.strokes - 1.0);
+    std::vector<RenderStroke> strokes;
+    SplatGeneratorOptions options;
+    for (int iteration = 0; iteration < 4; ++iteration) {
+      strokes = syntheticPainting(camera, row.strokes, lengthPx, diameter, row.paintBrushesOnly, 1234);
+      options.depthOffset = defaultDepthOffset(strokes);
+      const double count = static_cast<double>(generateSplats(strokes, camera, options).size());
+      if (std::abs(count / row.splats - 1.0) < 0.01) break;
+      const double perStroke = count / row.strokes, want = static_cast<double>(row.splats) / row.strokes;
+      lengthPx *= std::max(want - 1.0, 0.1) / std::max(perStroke - 1.0, 0.1);
+    }
+    SceneResult r;
+    r.name = row.name;
+    r.paperMs = row.paperMs;
+    r.paperScene = !row.paintBrushesOnly;
+    measure(r, strokes, camera, options);
+  }
+
+  // The bundled demo paintings, replayed from their input scripts (as scripts/demo.sh does)
+  // and drawn from their first camera at this image size, with the brushes they were
+  // painted with. Not one of the paper's scenes: not in the sums.
+  for (const char* demo : kDemos) {
+    const std::string input = std::string(OVERCOAT_DATA_DIR) + "/demos/" + demo + "/input.json";
+    const double replayStart = nowSeconds();
+    const Painting painting = replayInputScript(loadInputScript(input)).painting;
+    const double replaySeconds = nowSeconds() - replayStart;
+    const RenderScene scene = renderSceneFromPainting(painting, input);
+    if (scene.cameras.empty() || scene.strokes.empty()) continue;
+    Camera view = scene.cameras.front().camera;
+    view.widthPixels = width;
+    view.heightPixels = height;
+    SplatGeneratorOptions options;
+    options.depthOffset = defaultDepthOffset(scene.strokes);
+    SceneResult r;
+    r.name = std::string("demo_") + demo;
+    r.paperScene = false;
+    r.kind = "demo";
+    std::printf("  demo %s: %zu strokes replayed in %.1f s\n", demo, scene.strokes.size(), replaySeconds);
+    measure(r, scene.strokes, view, options);
   }
 
   std::printf("  draw ms by splat renderer configuration, median / fastest (interleaved); in brackets: median draw "
@@ -273,8 +336,10 @@ BenchResults renderCases(const BenchOptions& opts) {
     const RepeatStats frame{total, r.generate.median + r.sortRadix.median + draw.min,
                             r.generate.median + r.sortRadix.median + draw.max, draw.repetitions};
     BenchResult t = timedResult("render.table1." + r.name, frame, "ms", threads);
-    t.peer = "paper's Table 1 time (GPU, 2011; quoted)";
-    t.peerValue = r.paperMs;
+    if (r.kind == "synthetic") {
+      t.peer = "paper's Table 1 time (GPU, 2011; quoted)";
+      t.peerValue = r.paperMs;
+    }
     nlohmann::json perConfig = nlohmann::json::object();
     for (std::size_t k = 0; k < configs().size(); ++k)
       perConfig[configs()[k].name] = {{"draw_ms", r.draw[k].median}, {"fill_ms", r.baseline[k].median}};
@@ -284,12 +349,18 @@ BenchResults renderCases(const BenchOptions& opts) {
                {"draw_ms", draw.median},       {"gen_sort_share", share},
                {"renderer", configs()[r.autoConfig].name}, {"image", std::to_string(width) + "x" + std::to_string(height)},
                {"paper_scene", r.paperScene},  {"configurations", perConfig},
-               {"sort_std_ms", r.sortStdMs},   {"sort_tbb_ms", r.sortTbbMs}};
+               {"sort_std_ms", r.sortStdMs},   {"sort_tbb_ms", r.sortTbbMs},
+               {"scene", r.kind},              {"splat_diameter_px", r.meanDiameterPx},
+               {"splat_spacing", r.meanSpacing}, {"splats_per_centre_point", r.meanSpacing > 0 ? 1.0 / r.meanSpacing : 0.0},
+               {"draw_calls", r.drawCalls}};
     out.push_back(t);
     BenchResult f = timedResult("render.fill_baseline." + r.name, fill, "ms", threads);
     f.peer = "splat draw, same fragment count and run";
     f.peerValue = draw.median;
-    f.extra = {{"draw_over_fill", draw.median / fill.median}, {"fragments", r.fragments}};
+    f.extra = {{"draw_over_fill", draw.median / fill.median}, {"fragments", r.fragments},
+               {"fill_fragments", r.fillFragments}, {"fill_draw_calls", r.fillDrawCalls},
+               {"fill", "the image tiled with 200-pixel soft round splats, layer over layer, same program and primitive"},
+               {"renderer", configs()[r.autoConfig].name}};
     out.push_back(f);
     if (r.paperScene) {
       totalSum += total;

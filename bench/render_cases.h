@@ -3,9 +3,12 @@
 // where a GPU exists):
 //   render.table1         synthetic paintings with the splat counts of the paper's Table 1 at
 //                         1280x720: ms split into generate, sort and draw, against the
-//                         paper's times (quoted constants: GPU, 2011);
-//   render.fill_baseline  full-screen blended quads through the same program and blending,
-//                         scaled to the splats' fragment count, measured in the same run.
+//                         paper's times (quoted constants: GPU, 2011); and one line per
+//                         bundled demo painting (render.table1.demo_*, no peer, not summed),
+//                         each with its splat diameter, spacing and layers;
+//   render.fill_baseline  the image tiled with 200-pixel splats, layer over layer, through
+//                         the same program, primitive (within llvmpipe's point size) and
+//                         blending, scaled to the splats' fragment count, same run.
 // Both come from one measurement (draw and fill interleaved per repetition).
 
 #include "bench_result.h"
