@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace overcoat {
@@ -93,14 +94,81 @@ MeshReport validateMesh(const TriangleMesh& mesh) {
   return r;
 }
 
+namespace {
+
+// Connected component (by shared vertices) of each triangle, numbered 0, 1, ...
+std::vector<std::uint32_t> triangleComponents(const TriangleMesh& mesh, std::uint32_t& count) {
+  std::vector<std::uint32_t> parent(mesh.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (const auto& tri : mesh.triangles) {
+    const std::uint32_t r0 = findRoot(parent, tri[0]);
+    parent[findRoot(parent, tri[1])] = r0;
+    parent[findRoot(parent, tri[2])] = r0;
+  }
+  std::vector<std::uint32_t> id(mesh.vertices.size(), ~0u), out(mesh.triangles.size());
+  count = 0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    std::uint32_t& c = id[findRoot(parent, mesh.triangles[t][0])];
+    if (c == ~0u) c = count++;
+    out[t] = c;
+  }
+  return out;
+}
+
+}  // namespace
+
+// Each closed component faces out of the solid: a component inside an even number of others
+// (a separate body) gets positive volume, one inside an odd number (a cavity's wall) negative.
+// Flipping the whole mesh by its total volume left an inward component among outward ones
+// inside out (two equal balls, one wound inward, sum to zero volume).
 MeshReport prepareProxyMesh(TriangleMesh& mesh) {
   MeshReport r = validateMesh(mesh);
-  if (r.closed && r.oriented && r.signedVolume < 0.0) {
-    flipOrientation(mesh);
-    r = validateMesh(mesh);
-    r.flipped = true;
-    r.warnings.push_back("mesh was oriented inward; its winding was flipped to face outward");
+  if (!r.closed || !r.oriented) return r;
+  std::uint32_t count = 0;
+  const std::vector<std::uint32_t> component = triangleComponents(mesh, count);
+  std::vector<double> volume(count, 0.0);
+  std::vector<Aabb> box(count);
+  std::vector<Vec3> sample(count, Vec3::Zero());
+  std::vector<bool> sampled(count, false);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const std::uint32_t c = component[t];
+    const Vec3 a = mesh.corner(t, 0), b = mesh.corner(t, 1), d = mesh.corner(t, 2);
+    volume[c] += a.dot(b.cross(d)) / 6.0;
+    for (const Vec3& v : {a, b, d}) box[c].extend(v);
+    if (!sampled[c]) sample[c] = a, sampled[c] = true;
   }
+  // How many other components enclose each one: |generalised winding number| of their
+  // triangles at one of its vertices (Jacobson et al. 2013; either winding counts).
+  std::vector<int> depth(count, 0);
+  if (count > 1) {
+    std::vector<std::vector<std::size_t>> trianglesOf(count);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) trianglesOf[component[t]].push_back(t);
+    for (std::uint32_t c = 0; c < count; ++c)
+      for (std::uint32_t d = 0; d < count; ++d) {
+        if (c == d || !box[d].contains(sample[c])) continue;
+        double w = 0.0;
+        for (const std::size_t t : trianglesOf[d]) {
+          const Vec3 a = mesh.corner(t, 0) - sample[c], b = mesh.corner(t, 1) - sample[c], e = mesh.corner(t, 2) - sample[c];
+          const double la = a.norm(), lb = b.norm(), le = e.norm();
+          w += 2.0 * std::atan2(a.dot(b.cross(e)), la * lb * le + a.dot(b) * le + b.dot(e) * la + e.dot(a) * lb);
+        }
+        if (std::abs(w) / (4.0 * M_PI) > 0.5) ++depth[c];
+      }
+  }
+  std::vector<bool> flip(count, false);
+  std::size_t flips = 0;
+  for (std::uint32_t c = 0; c < count; ++c) {
+    flip[c] = (volume[c] < 0.0) != (depth[c] % 2 == 1);
+    flips += flip[c] ? 1 : 0;
+  }
+  if (flips == 0) return r;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    if (flip[component[t]]) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+  r = validateMesh(mesh);
+  r.flipped = true;
+  r.warnings.push_back(count == 1 ? "mesh was oriented inward; its winding was flipped to face outward"
+                                  : std::to_string(flips) + " of " + std::to_string(count) +
+                                        " components were oriented inward; their winding was flipped to face out of the solid");
   return r;
 }
 

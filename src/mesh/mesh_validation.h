@@ -30,9 +30,11 @@ struct MeshReport {
 // Measures the mesh; changes nothing.
 MeshReport validateMesh(const TriangleMesh& mesh);
 
-// Validates, and flips a closed, consistently oriented mesh whose volume is negative so
-// that it faces outward. The report says whether it flipped and warns about open or
-// non-manifold meshes (their sign may be wrong near holes).
+// Validates, and flips the components of a closed, consistently oriented mesh that face into
+// the solid: each component inside an even number of others (a separate body) is made to
+// enclose positive volume, one inside an odd number (a cavity's wall) negative. The report
+// says whether it flipped and warns about open or non-manifold meshes (their sign may be
+// wrong near holes).
 MeshReport prepareProxyMesh(TriangleMesh& mesh);
 
 // True when triangle t has zero area (relative to `lengthScale`, world units) or a

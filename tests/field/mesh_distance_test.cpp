@@ -1,9 +1,14 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <utility>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <unistd.h>
+#include <utility>
 
 #include "field/mesh_distance.h"
+#include "mesh/mesh_import.h"
+#include "mesh/mesh_validation.h"
 #include "test_meshes.h"
 #include "util/error.h"
 #include "winding_number.h"
@@ -224,4 +229,58 @@ TEST_CASE("an open mesh still gives a distance, and a mesh without surface is re
   flat.triangles = {{0, 1, 2}};
   CHECK_THROWS_AS(MeshDistance(flat), ArgumentError);
   CHECK_THROWS_WITH(MeshDistance(flat), Catch::Contains("no non-degenerate triangle"));
+}
+
+TEST_CASE("mixed-orientation components in one file: each solid's inside is inside, a cavity stays a cavity",
+          "[field][mesh]") {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("overcoat-mixed-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // Writes the components as one OBJ, each winding reversed where `inward` says so.
+  const auto writeObj = [&](const std::string& name, const std::vector<TriangleMesh>& parts,
+                            const std::vector<bool>& inward) {
+    std::ofstream out(dir / name);
+    std::size_t base = 1;
+    for (std::size_t c = 0; c < parts.size(); ++c) {
+      for (const Vec3& v : parts[c].vertices) out << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
+      for (const auto& t : parts[c].triangles)
+        out << "f " << base + t[0] << " " << base + (inward[c] ? t[2] : t[1]) << " " << base + (inward[c] ? t[1] : t[2])
+            << "\n";
+      base += parts[c].vertices.size();
+    }
+    return (dir / name).string();
+  };
+  const TriangleMesh unit = test::loadTestMesh("sphere.obj");
+  const auto sphere = [&](double radius, const Vec3& centre) {
+    TriangleMesh m = unit;
+    for (Vec3& v : m.vertices) v = centre + radius * v;
+    return m;
+  };
+
+  // Two separate balls of the same size, the second wound inward: the signed volumes
+  // cancel, and each ball must still be solid.
+  {
+    TriangleMesh mesh = importMesh(writeObj("two.obj", {sphere(0.5, {-1.5, 0, 0}), sphere(0.5, {1.5, 0, 0})}, {false, true}));
+    const MeshReport report = prepareProxyMesh(mesh);
+    INFO("components " << report.components << ", flipped " << report.flipped << ", volume " << report.signedVolume);
+    CHECK(report.components == 2);
+    CHECK(report.signedVolume > 0.0);  // both outward now: twice one ball's volume
+    const MeshDistance distance(mesh);
+    CHECK(distance.query({-1.5, 0, 0}).signedDistance == Approx(-0.5).epsilon(0.02));
+    CHECK(distance.query({1.5, 0, 0}).signedDistance == Approx(-0.5).epsilon(0.02));
+    CHECK(distance.query({0, 0, 0}).signedDistance > 0.0);
+  }
+  // A hollow ball: the outer shell outward, the cavity's shell wound into the cavity. Its
+  // negative volume is right, not a fault to flip.
+  {
+    TriangleMesh mesh = importMesh(writeObj("hollow.obj", {sphere(1.0, Vec3::Zero()), sphere(0.5, Vec3::Zero())}, {false, true}));
+    const MeshReport report = prepareProxyMesh(mesh);
+    CHECK(report.components == 2);
+    CHECK(!report.flipped);
+    const MeshDistance distance(mesh);
+    CHECK(distance.query(Vec3::Zero()).signedDistance == Approx(0.5).epsilon(0.02));  // in the cavity: outside
+    CHECK(distance.query({0.75, 0, 0}).signedDistance == Approx(-0.25).epsilon(0.05));  // in the wall: inside
+    CHECK(distance.query({2, 0, 0}).signedDistance > 0.0);
+  }
+  std::filesystem::remove_all(dir);
 }
