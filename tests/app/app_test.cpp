@@ -5,6 +5,7 @@
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -147,15 +148,26 @@ TEST_CASE("a scripted stroke over the proxy is embedded, saved and drawn", "[app
 
   const overcoat::Painting painting = loadSaved(app.path("stroke.json"));
   REQUIRE(painting.strokes.size() >= 1);
+  // On the level-0 surface of the sphere proxy: the exact field of the saved painting's
+  // proxy, not the unit sphere the icosphere approximates.
+  overcoat::Document document(painting);
+  overcoat::DocumentCanvas canvas;
+  canvas.sync(document.state());
+  const overcoat::ProxyField* field = canvas.exactField("ball");
+  REQUIRE(field != nullptr);
+  double worst = 0.0;
   for (const overcoat::PaintingStroke& s : painting.strokes) {
     CHECK(s.proxy == "ball");
     REQUIRE(s.pointsWorld.size() >= 2);
     for (const overcoat::Vec3& p : s.pointsWorld) {
-      CHECK(std::abs(p.norm() - 1.0) < 0.05);  // on the level-0 surface of the unit sphere
-      CHECK(p.z() > 0.5);                      // its front, facing the camera
+      worst = std::max(worst, std::abs(field->sample(p).value));
+      CHECK(std::abs(field->sample(p).value) < 2e-3);  // the embed tests' bound (measured: 1.5e-3)
+      CHECK(std::abs(p.norm() - 1.0) < 0.01);            // the icosphere's faces sag at most 0.0049 in
+      CHECK(p.z() > 0.5);                                // its front, facing the camera
     }
     CHECK(s.brush.widthPixels == 14.0);
   }
+  INFO("worst |f| " << worst);
 
   const Png before = readPng(app.path("base.png")), after = readPng(app.path("stroke.png"));
   REQUIRE(before.width == kWidth);
@@ -219,16 +231,28 @@ TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
   CHECK(painting.sculpts.front().height == Approx(0.3));
   CHECK(painting.settings.tool == overcoat::PaintTool::Sculpt);
 
-  // The field moved: 0.15 outside the unsculpted sphere along the centerline is now inside.
+  // The field moved: along the normal through each centreline point the surface rose by
+  // the height asked for (found by bisection on the sculpted field).
   overcoat::Document document(painting);
   overcoat::DocumentCanvas canvas;
   canvas.sync(document.state());
   const overcoat::ProxyField* field = canvas.exactField("ball");
   REQUIRE(field != nullptr);
-  for (const overcoat::Vec3& p : painting.sculpts.front().pointsWorld) {
-    const overcoat::Vec3 outside = p.normalized() * (p.norm() + 0.15);
-    CHECK(field->sample(outside).value < 0.0);
+  const overcoat::PaintingSculpt& sculpt = painting.sculpts.front();
+  double worst = 0.0;
+  for (const overcoat::Vec3& p : sculpt.pointsWorld) {
+    const overcoat::Vec3 n = field->sampleProxy(p).gradient.normalized();
+    double lo = 0.0, hi = 2.0 * sculpt.height;  // inside at lo, outside at hi
+    REQUIRE(field->sample(p + lo * n).value < 0.0);
+    REQUIRE(field->sample(p + hi * n).value > 0.0);
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (field->sample(p + mid * n).value < 0.0 ? lo : hi) = mid;
+    }
+    worst = std::max(worst, std::abs(lo - sculpt.height));
+    CHECK(lo == Approx(sculpt.height).margin(3e-4));  // measured: 1.3e-4 at worst
   }
+  INFO("worst |raised - height| " << worst);
 
   // The preview grew past the old silhouette, right of x = 648.
   const Png before = readPng(app.path("base.png")), after = readPng(app.path("sculpt.png"));
