@@ -213,6 +213,85 @@ TEST_CASE("Ctrl+Z removes the stroke and Ctrl+Shift+Z restores it", "[app]") {
   CHECK(differingPixels(base, redoPng, 425, 294, 535, 306) > 600);  // and back
 }
 
+// In the side panel (960x600 window, the Proxies section open with the one proxy selected):
+// drags the first "move" field 30 px right (x + 0.3 at 0.01 per pixel), then clicks
+// "Apply + re-embed" and waits for the job.
+void moveAndReembed(json& e) {
+  drag(e, "left", 37, 404, 67, 404, 10);
+  e.push_back(wait(2));
+  e.push_back({{"type", "move"}, {"x", 117}, {"y", 473}});
+  e.push_back(wait(1));
+  e.push_back({{"type", "down"}, {"button", "left"}, {"x", 117}, {"y", 473}});
+  e.push_back(wait(1));
+  e.push_back({{"type", "up"}, {"button", "left"}, {"x", 117}, {"y", 473}});
+  e.push_back(wait(60));
+}
+
+// The exact field of a saved painting's proxy "ball", at its saved transform.
+double ballField(const overcoat::Painting& painting, const overcoat::Vec3& p) {
+  overcoat::Document document(painting);
+  overcoat::DocumentCanvas canvas;
+  canvas.sync(document.state());
+  const overcoat::ProxyField* field = canvas.exactField("ball");
+  REQUIRE(field != nullptr);
+  return field->sample(p).value;
+}
+
+TEST_CASE("Apply + re-embed moves the proxy and its strokes; Ctrl+Z takes both back", "[app]") {
+  AppRun app("reembed");
+  REQUIRE(app.run(strokeEvents(), "--screenshot '" + app.path("stroke.png").string() + "' --save '" +
+                                       app.path("stroke.json").string() + "'")
+              .exitCode == 0);
+  json moved = strokeEvents();
+  moveAndReembed(moved);
+  const CommandResult r = app.run(moved, "--screenshot '" + app.path("moved.png").string() + "' --save '" +
+                                             app.path("moved.json").string() + "'");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.err.find("re-embed: done") != std::string::npos);
+  json undo = moved;
+  undo.push_back({{"type", "key"}, {"key", "Z"}, {"mods", {"ctrl"}}});
+  undo.push_back(wait(2));
+  REQUIRE(app.run(undo, "--screenshot '" + app.path("undo.png").string() + "' --save '" +
+                            app.path("undo.json").string() + "'")
+              .exitCode == 0);
+
+  const overcoat::Painting painted = loadSaved(app.path("stroke.json"));
+  const overcoat::Painting reembedded = loadSaved(app.path("moved.json"));
+  const overcoat::Painting undone = loadSaved(app.path("undo.json"));
+  REQUIRE(painted.strokes.size() >= 1);
+  REQUIRE(reembedded.strokes.size() == painted.strokes.size());
+  REQUIRE(undone.strokes.size() == painted.strokes.size());
+  // The proxy moved by 0.3 in x (ImGui's float), and back.
+  REQUIRE(reembedded.input.proxies.size() == 1);
+  const overcoat::Vec3 shift = reembedded.input.proxies[0].worldFromMesh.topRightCorner<3, 1>();
+  CHECK((shift - overcoat::Vec3(0.3, 0, 0)).norm() < 1e-6);
+  CHECK(undone.input.proxies[0].worldFromMesh == painted.input.proxies[0].worldFromMesh);
+  CHECK(painted.input.proxies[0].worldFromMesh == overcoat::Mat4::Identity());
+
+  for (std::size_t i = 0; i < painted.strokes.size(); ++i) {
+    const auto& before = painted.strokes[i].pointsWorld;
+    const auto& after = reembedded.strokes[i].pointsWorld;
+    REQUIRE(after.size() >= 2);
+    double offOld = 0.0;
+    for (const overcoat::Vec3& p : after) {
+      CHECK(std::abs(ballField(reembedded, p)) < 2e-3);  // on the moved proxy's surface
+      offOld = std::max(offOld, std::abs(ballField(painted, p)));
+    }
+    CHECK(offOld > 0.05);  // and no longer on the old one
+    // Undo gives back the strokes as they were painted.
+    REQUIRE(undone.strokes[i].pointsWorld.size() == before.size());
+    for (std::size_t k = 0; k < before.size(); ++k) CHECK((undone.strokes[i].pointsWorld[k] - before[k]).norm() < 1e-12);
+  }
+
+  // On screen: the sphere moved right (its old right edge is background now, x 652-700 at
+  // mid-height is sphere), and after the undo the picture is the painted one again.
+  const Png stroke = readPng(app.path("stroke.png")), movedPng = readPng(app.path("moved.png")),
+            undoPng = readPng(app.path("undo.png"));
+  CHECK(differingPixels(stroke, movedPng, 652, 280, 700, 320) > 48 * 40 / 2);
+  CHECK(differingPixels(stroke, undoPng, 300, 100, 700, 500) < 20);
+}
+
 TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
   AppRun app("sculpt");
   REQUIRE(app.run(json::array({wait(2)}), "--screenshot '" + app.path("base.png").string() + "' --quit-after-play").exitCode == 0);
