@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace overcoat {
 namespace {
@@ -138,23 +139,39 @@ MeshReport prepareProxyMesh(TriangleMesh& mesh) {
     if (!sampled[c]) sample[c] = a, sampled[c] = true;
   }
   // How many other components enclose each one: |generalised winding number| of their
-  // triangles at one of its vertices (Jacobson et al. 2013; either winding counts).
+  // triangles at one of its vertices (Jacobson et al. 2013; either winding counts). The test
+  // costs one atan2 per triangle of each candidate enclosure (a component whose box holds
+  // the vertex); past kMaxComponents components or kMaxWindingTerms terms in all, the whole
+  // mesh is oriented by its total volume, as a single component is.
+  constexpr std::uint32_t kMaxComponents = 64;
+  constexpr std::size_t kMaxWindingTerms = 20'000'000;  // well under a second
+  std::vector<std::size_t> size(count, 0);
+  for (const std::uint32_t c : component) ++size[c];
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;  // (inner c, enclosing d)
+  std::size_t terms = 0;
+  if (count <= kMaxComponents)
+    for (std::uint32_t c = 0; c < count; ++c)
+      for (std::uint32_t d = 0; d < count; ++d)
+        if (c != d && box[d].contains(sample[c])) {
+          candidates.emplace_back(c, d);
+          terms += size[d];
+        }
+  const bool perComponent = count <= kMaxComponents && terms <= kMaxWindingTerms;
   std::vector<int> depth(count, 0);
-  if (count > 1) {
+  if (perComponent && !candidates.empty()) {
     std::vector<std::vector<std::size_t>> trianglesOf(count);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) trianglesOf[component[t]].push_back(t);
-    for (std::uint32_t c = 0; c < count; ++c)
-      for (std::uint32_t d = 0; d < count; ++d) {
-        if (c == d || !box[d].contains(sample[c])) continue;
-        double w = 0.0;
-        for (const std::size_t t : trianglesOf[d]) {
-          const Vec3 a = mesh.corner(t, 0) - sample[c], b = mesh.corner(t, 1) - sample[c], e = mesh.corner(t, 2) - sample[c];
-          const double la = a.norm(), lb = b.norm(), le = e.norm();
-          w += 2.0 * std::atan2(a.dot(b.cross(e)), la * lb * le + a.dot(b) * le + b.dot(e) * la + e.dot(a) * lb);
-        }
-        if (std::abs(w) / (4.0 * M_PI) > 0.5) ++depth[c];
+    for (const auto& [c, d] : candidates) {
+      double w = 0.0;
+      for (const std::size_t t : trianglesOf[d]) {
+        const Vec3 a = mesh.corner(t, 0) - sample[c], b = mesh.corner(t, 1) - sample[c], e = mesh.corner(t, 2) - sample[c];
+        const double la = a.norm(), lb = b.norm(), le = e.norm();
+        w += 2.0 * std::atan2(a.dot(b.cross(e)), la * lb * le + a.dot(b) * le + b.dot(e) * la + e.dot(a) * lb);
       }
+      if (std::abs(w) / (4.0 * M_PI) > 0.5) ++depth[c];
+    }
   }
+  if (!perComponent) volume.assign(count, r.signedVolume);  // every component follows the whole mesh
   std::vector<bool> flip(count, false);
   std::size_t flips = 0;
   for (std::uint32_t c = 0; c < count; ++c) {
@@ -166,9 +183,11 @@ MeshReport prepareProxyMesh(TriangleMesh& mesh) {
     if (flip[component[t]]) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
   r = validateMesh(mesh);
   r.flipped = true;
-  r.warnings.push_back(count == 1 ? "mesh was oriented inward; its winding was flipped to face outward"
-                                  : std::to_string(flips) + " of " + std::to_string(count) +
-                                        " components were oriented inward; their winding was flipped to face out of the solid");
+  if (count == 1 || !perComponent)
+    r.warnings.push_back("mesh was oriented inward; its winding was flipped to face outward");
+  else
+    r.warnings.push_back(std::to_string(flips) + " of " + std::to_string(count) +
+                         " components were oriented inward; their winding was flipped to face out of the solid");
   return r;
 }
 
