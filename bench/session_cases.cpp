@@ -101,8 +101,8 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
     shape.sculpts = size.sculpts;
     shape.strokes = size.strokes;
     const InputScript script = makeHeavySculptSession(shape, folder.string());
-    // The headline (the case's own name) is the largest session run.
-    const bool headline = &size == &sizes.back() || (!options.quick && size.sculpts == 1000);
+    // The headline (the case's own name): 1,000 sculpts, or with --quick the largest run.
+    const bool headline = options.quick ? &size == &sizes.back() : size.sculpts == 1000;
     const std::string name = headline ? std::string("session.heavy_sculpt")
                                       : "session.heavy_sculpt." + std::to_string(size.sculpts) + "_sculpts";
     std::printf("  %s: %zu sculpts, %zu strokes: exact ...\n", name.c_str(), size.sculpts, size.strokes);

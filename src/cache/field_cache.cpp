@@ -113,6 +113,12 @@ CellLookup FieldCache::Impl::lookupCell(const Cell& c, bool forQuery, CellCorner
   out.leaf = leaf0;
   const int offset0 = voxelOffsetInLeaf(c.i[0], c.i[1], c.i[2]);
   const bool interior = (c.i[0] & 7) != 7 && (c.i[1] & 7) != 7 && (c.i[2] & 7) != 7;
+  if (interior && leaf0->ready(offset0)) {
+    const VoxelSample* v = leaf0->voxels + offset0;
+    out.corner[0] = v, out.corner[1] = v + 1, out.corner[2] = v + 8, out.corner[3] = v + 9;
+    out.corner[4] = v + 64, out.corner[5] = v + 65, out.corner[6] = v + 72, out.corner[7] = v + 73;
+    return CellLookup::Hit;
+  }
   CacheLeaf* cornerLeaf[8];
   int cornerOffset[8];
   for (int n = 0; n < 8; ++n) {
@@ -140,14 +146,31 @@ CellLookup FieldCache::Impl::lookupCell(const Cell& c, bool forQuery, CellCorner
     const std::uint32_t now = tick.load(std::memory_order_relaxed);
     if (leaf0->lastUse.load(std::memory_order_relaxed) != now) leaf0->lastUse.store(now, std::memory_order_relaxed);
   }
-  if (!options.exactAtFeatures) return CellLookup::Hit;
+  if (!options.exactAtFeatures) {
+    leaf0->setReady(offset0);
+    return CellLookup::Hit;
+  }
   if (!CacheLeaf::bit(leaf0->tested, offset0)) {
     std::uint32_t normals[8];
     for (int n = 0; n < 8; ++n) normals[n] = cornerLeaf[n]->proxyNormals[cornerOffset[n]];
-    if (cellIsSmooth(normals, options.toleranceVoxels)) CacheLeaf::setBit(leaf0->smooth, offset0);
+    bool smooth = cellIsSmooth(normals, options.toleranceVoxels);
+    if (!smooth) {
+      // The corners' gradients turn: smooth curvature or a crease. One exact sample at the
+      // cell centre tells them apart: the interpolant's error there.
+      const double half[3] = {0.5, 0.5, 0.5};
+      const Vec3 centre = lattice.voxelWorld(c.i[0], c.i[1], c.i[2]) + Vec3::Constant(0.5 * lattice.h);
+      VoxelSample sculpt{0, {0, 0, 0}};
+      sculpts.subtractGridKernels(centre, *leaf0, sculpt);
+      const double exactValue = exact.sampleProxy(centre, hint).value + sculpt.value * fixed.valueQuantum;
+      smooth = std::abs(interpolateCell(out.corner, half, lattice.h, fixed).value - exactValue) <=
+               options.toleranceVoxels * lattice.h;
+    }
+    if (smooth) CacheLeaf::setBit(leaf0->smooth, offset0);
     CacheLeaf::setBit(leaf0->tested, offset0);
   }
-  return CacheLeaf::bit(leaf0->smooth, offset0) ? CellLookup::Hit : CellLookup::Feature;
+  if (!CacheLeaf::bit(leaf0->smooth, offset0)) return CellLookup::Feature;
+  leaf0->setReady(offset0);
+  return CellLookup::Hit;
 }
 
 FieldSample FieldCache::Impl::interpolate(const CellCorners& cell, const double t[3], const Vec3& p) const {

@@ -23,8 +23,12 @@
 namespace overcoat {
 
 struct CacheLeaf {
-  int origin[3] = {0, 0, 0};       // index of the first voxel (multiples of 8)
+  // The read path's fast lane first, on one cache line: a cell marked ready has its corners
+  // filled and interpolates (a warm query reads this and the corner samples only).
   VoxelSample* voxels = nullptr;   // 512 samples, voxel (i,j,k) at voxelOffsetInLeaf
+  std::array<std::atomic<std::uint64_t>, 7> readyLow{};   // cells 0..447 ready (see ready())
+  std::atomic<std::uint64_t> readyHigh{0};                // cells 448..511
+  int origin[3] = {0, 0, 0};       // index of the first voxel (multiples of 8)
   std::array<std::uint32_t, kLeafVoxels> proxyNormals{};  // packUnitVector(grad f_P), filled voxels
   std::array<std::atomic<std::uint64_t>, 8> claimed{};    // voxel being filled (or filled)
   std::array<std::atomic<std::uint64_t>, 8> filled{};     // voxel filled bits
@@ -40,6 +44,14 @@ struct CacheLeaf {
   std::vector<std::uint32_t> gridKernels;
   std::uint64_t serial = 0;        // unique per allocation
 
+  bool ready(int offset) const {
+    const std::atomic<std::uint64_t>& w = offset < 448 ? readyLow[offset >> 6] : readyHigh;
+    return (w.load(std::memory_order_acquire) >> (offset & 63)) & 1u;
+  }
+  void setReady(int offset) {
+    std::atomic<std::uint64_t>& w = offset < 448 ? readyLow[offset >> 6] : readyHigh;
+    w.fetch_or(std::uint64_t(1) << (offset & 63), std::memory_order_release);
+  }
   static bool bit(const std::array<std::atomic<std::uint64_t>, 8>& bits, int offset) {
     return (bits[offset >> 6].load(std::memory_order_acquire) >> (offset & 63)) & 1u;
   }

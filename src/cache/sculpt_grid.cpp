@@ -139,6 +139,7 @@ SculptSyncReport SculptGrid::sync(LeafStore& leaves) {
     applied_.pop_back();
     appliedSerials_.pop_back();
     onGrid_.pop_back();
+    supports_.pop_back();
   }
   for (std::size_t i = common; i < strokes.size(); ++i) {
     const SculptStroke& s = strokes[i];
@@ -153,6 +154,7 @@ SculptSyncReport SculptGrid::sync(LeafStore& leaves) {
     applied_.push_back(s);
     appliedSerials_.push_back(serials[i]);
     onGrid_.push_back(grid ? 1 : 0);
+    supports_.push_back(s.supportBounds());
   }
   if (narrowChanged) rebuildNarrow();
   for (const Aabb& box : report.changedSupportsWorld)
@@ -176,6 +178,7 @@ void SculptGrid::rebuildNarrow() {
 double SculptGrid::regionBound(const Vec3& centre, double halfDiagonal, const Aabb& box) const {
   double bound = 0.0;
   exact_.sculptIndex().forEachCandidateIn(box, [&](std::uint32_t id) {
+    if (!intersects(supports_[id], box)) return;
     const SculptStroke& s = applied_[id];
     const double r = std::max(0.0, polylineDistance(centre, s) - halfDiagonal);
     bound += std::abs(s.amplitude) * sculptKernel(r, s.radius);
@@ -191,8 +194,8 @@ void SculptGrid::refreshLeaf(CacheLeaf& leaf) const {
   leaf.narrowLipschitz = 0.0;
   leaf.gridKernels.clear();
   exact_.sculptIndex().forEachCandidateIn(box, [&](std::uint32_t id) {
+    if (!intersects(supports_[id], box)) return;
     const SculptStroke& s = applied_[id];
-    if (!intersects(s.supportBounds(), box)) return;
     leaf.sculptBound += std::abs(s.amplitude) * sculptKernel(std::max(0.0, polylineDistance(centre, s) - halfDiagonal), s.radius);
     if (!onGrid_[id]) {
       leaf.narrowLipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);

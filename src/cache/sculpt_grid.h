@@ -69,6 +69,7 @@ class SculptGrid {
   std::vector<std::uint64_t> appliedSerials_;
   std::vector<SculptStroke> applied_;  // copies: removal needs the stroke the field no longer has
   std::vector<char> onGrid_;           // per applied stroke (same positions as the exact field's)
+  std::vector<Aabb> supports_;         // per applied stroke: its support's box
   std::vector<SculptStroke> narrow_;
   SculptIndex narrowIndex_{1.0};
 };

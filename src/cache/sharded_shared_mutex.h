@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <functional>
 #include <shared_mutex>
+#include <pthread.h>
+
 #include <thread>
 
 namespace overcoat {
@@ -24,7 +26,8 @@ class ShardedSharedMutex {
   // The calling thread's shard, in [0, kShards). Thread ids are addresses with zero low
   // bits, hence the multiplicative mix.
   static std::size_t threadShard() {
-    const std::uint64_t id = std::hash<std::thread::id>{}(std::this_thread::get_id());
+    // pthread_self: std::hash of a std::thread::id runs a byte hash on every call.
+    const auto id = static_cast<std::uint64_t>(pthread_self());
     return static_cast<std::size_t>((id * 0x9E3779B97F4A7C15ull) >> 60);
   }
 

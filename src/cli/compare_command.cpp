@@ -153,6 +153,7 @@ int run(const Options& o, bool voxelGiven) {
     nlohmann::json j = {
         {"source", o.source},
         {"proxy", source->proxy->name},
+        {"sculpts", field.sculpts().size()},
         {"voxel_size", h},
         {"band_voxels", o.band},
         {"level", o.level},
