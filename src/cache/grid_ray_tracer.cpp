@@ -151,7 +151,7 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
             const double step = std::abs(proxy - level) - leaf->sculptBound;
             if (step >= kApproachVoxels * m.lattice.h) {
               const int leafLo[3] = {leafIndex[0] * kLeafDim, leafIndex[1] * kLeafDim, leafIndex[2] * kLeafDim};
-              t = std::min(t + step, nudge(regionExit(ray, leafLo, kLeafDim)));
+              t = std::max(nudge(t), std::min(t + step, nudge(regionExit(ray, leafLo, kLeafDim))));
               break;  // locate the ray again
             }
             probeAfter = t + kApproachVoxels * m.lattice.h;
