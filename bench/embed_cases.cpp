@@ -74,6 +74,19 @@ BenchResults embedCase(const std::string& caseName, const ToolSettings& tool, co
       stats[k] = repeatSeconds(0, reps, [&] { last[k] = embedder.embed(camera, stroke, tool); }).scaled(1e3);
       after = cache.stats();
     }
+    // The same stroke on a fresh cache each time, fills included: a stroke in a place no
+    // stroke was painted before, as most strokes of a session are.
+    std::vector<double> freshTimes;
+    std::uint64_t freshVoxels = 0;
+    for (int r = 0; r < reps; ++r) {
+      FieldCache fresh(exact);
+      fresh.setActiveLevels({0.0, 0.3});
+      const StrokeEmbedder onFresh(fresh, eo);
+      const double t0 = nowSeconds();
+      onFresh.embed(camera, stroke, tool);
+      freshTimes.push_back((nowSeconds() - t0) * 1e3);
+      freshVoxels += fresh.stats().voxelsFilled;
+    }
     // Per timed stroke on the warm cache: where its samples were answered.
     const auto perStroke = [&](std::uint64_t a, std::uint64_t b) { return double(b - a) / reps; };
     const nlohmann::json cacheUse = {{"hits", perStroke(before.hits, after.hits)},
@@ -110,6 +123,13 @@ BenchResults embedCase(const std::string& caseName, const ToolSettings& tool, co
       if (k == 1) r.extra["cache_per_stroke"] = cacheUse;
       out.push_back(r);
     }
+    BenchResult fresh = timedResult(caseName + ".cached_fresh_" + suffix, statsOf(freshTimes), "ms/stroke", 1);
+    fresh.peer = "exact field, same stroke and sculpts";
+    fresh.peerValue = stats[0].median;
+    fresh.extra = {{"field", "cached, a fresh cache per stroke (fills paid)"},
+                   {"sculpt_strokes", sculptCount},
+                   {"voxels_filled_per_stroke", double(freshVoxels) / reps}};
+    out.push_back(fresh);
   }
   return out;
 }
