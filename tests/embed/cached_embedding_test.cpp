@@ -33,7 +33,7 @@ TEST_CASE("exact and cached embedding agree; strokes over tolerance are polished
     // and 0.020 voxel (level 0.1), so nothing is polished.
     CHECK(check.maxErrorVoxels < cache.toleranceVoxels());
     CHECK(check.polished == (check.maxErrorVoxels > cache.toleranceVoxels()));
-    CHECK(cache.stats().leavesFilled > 0);
+    CHECK(cache.stats().voxelsFilled > 0);
     const auto& a = onExact.pieces[0].pointsWorld;
     const auto& b = onCache.pieces[0].pointsWorld;
     REQUIRE(a.size() == b.size());
