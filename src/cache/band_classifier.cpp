@@ -12,10 +12,6 @@ Aabb regionBox(const VoxelLattice& lattice, std::uint64_t key, int log2) {
   return lattice.regionBoxWorld(unpackKeyAxis(key, 0) * dim, unpackKeyAxis(key, 1) * dim, unpackKeyAxis(key, 2) * dim, dim);
 }
 
-bool intersects(const Aabb& a, const Aabb& b) {
-  return (a.lo.array() <= b.hi.array()).all() && (b.lo.array() <= a.hi.array()).all();
-}
-
 }  // namespace
 
 BandClassifier::BandClassifier(const VoxelLattice& lattice, double bandHalfWidthVoxels)
@@ -51,9 +47,9 @@ bool BandClassifier::blockIsOutside(const ProxyField& exact, const SculptGrid& s
 
 void BandClassifier::forgetNear(const Aabb& box) {
   for (auto it = rejectedLeaves_.begin(); it != rejectedLeaves_.end();)
-    it = intersects(regionBox(lattice_, *it, kLeafLog2), box) ? rejectedLeaves_.erase(it) : std::next(it);
+    it = regionBox(lattice_, *it, kLeafLog2).intersects(box) ? rejectedLeaves_.erase(it) : std::next(it);
   for (auto it = blocks_.begin(); it != blocks_.end();)
-    it = intersects(regionBox(lattice_, it->first, kBlockLog2), box) ? blocks_.erase(it) : std::next(it);
+    it = regionBox(lattice_, it->first, kBlockLog2).intersects(box) ? blocks_.erase(it) : std::next(it);
 }
 
 void BandClassifier::clear() {

@@ -14,15 +14,15 @@ void addWrapped(std::int32_t& target, std::int64_t delta) {
   target = static_cast<std::int32_t>(static_cast<std::uint32_t>(target) + static_cast<std::uint32_t>(delta));
 }
 
-bool intersects(const Aabb& a, const Aabb& b) {
-  return (a.lo.array() <= b.hi.array()).all() && (b.lo.array() <= a.hi.array()).all();
+// The region a leaf's cells cover (its voxels and one more layer on the + sides).
+Aabb leafRegion(const VoxelLattice& lattice, const CacheLeaf& leaf) {
+  return lattice.regionBoxWorld(leaf.origin[0], leaf.origin[1], leaf.origin[2], kLeafDim);
 }
 
-Aabb leafBoxWorld(const VoxelLattice& lattice, const CacheLeaf& leaf) {
-  Aabb box;
-  box.extend(lattice.voxelWorld(leaf.origin[0], leaf.origin[1], leaf.origin[2]));
-  box.extend(lattice.voxelWorld(leaf.origin[0] + kLeafDim - 1, leaf.origin[1] + kLeafDim - 1, leaf.origin[2] + kLeafDim - 1));
-  return box;
+// Kernel s's |K| C at the nearest approach of a region (centre, half diagonal) to its
+// centerline: a bound on |K C| over the region.
+double kernelBoundOver(const SculptStroke& s, const Vec3& centre, double halfDiagonal) {
+  return std::abs(s.amplitude) * sculptKernel(std::max(0.0, polylineDistance(centre, s) - halfDiagonal), s.radius);
 }
 
 // Calls visit(leaf) for every allocated leaf whose voxels may lie in boxWorld.
@@ -39,7 +39,7 @@ void forEachLeafIn(const LeafStore& leaves, const VoxelLattice& lattice, const A
   if (span > 4 * leaves.size() + 64) {
     // A support larger than the cache: walk the leaves instead of the keys.
     leaves.forEach([&](std::uint64_t, CacheLeaf& leaf) {
-      if (intersects(leafBoxWorld(lattice, leaf), boxWorld)) visit(leaf);
+      if (leafRegion(lattice, leaf).intersects(boxWorld)) visit(leaf);
     });
     return;
   }
@@ -57,16 +57,12 @@ std::uint32_t segmentsMeeting(const SculptStroke& s, const Aabb& box, std::vecto
     Aabb capsule;
     capsule.extend(s.pointsWorld[k]);
     capsule.extend(s.pointsWorld.size() > 1 ? s.pointsWorld[k + 1] : s.pointsWorld[k]);
-    if (intersects(capsule.expanded(s.radius), box)) {
+    if (capsule.expanded(s.radius).intersects(box)) {
       out.push_back(k);
       ++n;
     }
   }
   return n;
-}
-
-Aabb leafRegion(const VoxelLattice& lattice, const CacheLeaf& leaf) {
-  return lattice.regionBoxWorld(leaf.origin[0], leaf.origin[1], leaf.origin[2], kLeafDim);
 }
 
 }  // namespace
@@ -94,7 +90,7 @@ std::uint64_t SculptGrid::applyKernel(LeafStore& leaves, const SculptStroke& s, 
   std::uint64_t updated = 0;
   std::vector<std::uint32_t> segments;
   forEachLeafIn(leaves, lattice_, support, [&](CacheLeaf& leaf) {
-    if (!intersects(leafBoxWorld(lattice_, leaf), support)) return;
+    if (!leafRegion(lattice_, leaf).intersects(support)) return;
     // The segment list the leaf's fills use (refreshLeaf), so both give the same integers.
     segments.clear();
     if (segmentsMeeting(s, leafRegion(lattice_, leaf), segments) == 0) return;
@@ -178,10 +174,8 @@ void SculptGrid::rebuildNarrow() {
 double SculptGrid::regionBound(const Vec3& centre, double halfDiagonal, const Aabb& box) const {
   double bound = 0.0;
   exact_.sculptIndex().forEachCandidateIn(box, [&](std::uint32_t id) {
-    if (!intersects(supports_[id], box)) return;
-    const SculptStroke& s = applied_[id];
-    const double r = std::max(0.0, polylineDistance(centre, s) - halfDiagonal);
-    bound += std::abs(s.amplitude) * sculptKernel(r, s.radius);
+    if (!supports_[id].intersects(box)) return;
+    bound += kernelBoundOver(applied_[id], centre, halfDiagonal);
   });
   return bound;
 }
@@ -194,9 +188,9 @@ void SculptGrid::refreshLeaf(CacheLeaf& leaf) const {
   leaf.narrowLipschitz = 0.0;
   leaf.gridKernels.clear();
   exact_.sculptIndex().forEachCandidateIn(box, [&](std::uint32_t id) {
-    if (!intersects(supports_[id], box)) return;
+    if (!supports_[id].intersects(box)) return;
     const SculptStroke& s = applied_[id];
-    leaf.sculptBound += std::abs(s.amplitude) * sculptKernel(std::max(0.0, polylineDistance(centre, s) - halfDiagonal), s.radius);
+    leaf.sculptBound += kernelBoundOver(s, centre, halfDiagonal);
     if (!onGrid_[id]) {
       leaf.narrowLipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);
       return;
@@ -213,7 +207,7 @@ double SculptGrid::narrowLipschitzIn(const Aabb& box) const {
   double sum = 0.0;
   if (narrow_.empty()) return sum;
   narrowIndex_.forEachCandidateIn(box, [&](std::uint32_t id) {
-    if (intersects(narrow_[id].supportBounds(), box))
+    if (narrow_[id].supportBounds().intersects(box))
       sum += std::abs(narrow_[id].amplitude) * sculptKernelLipschitz(narrow_[id].radius);
   });
   return sum;

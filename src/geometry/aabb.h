@@ -33,6 +33,8 @@ struct Aabb {
     const Vec3 c = center(), h = 0.5 * factor * extent();
     return {c - h, c + h};
   }
+  // True when the boxes share a point (closed boxes).
+  bool intersects(const Aabb& o) const { return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all(); }
   bool contains(const Vec3& p) const {
     return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
   }
