@@ -1,8 +1,8 @@
-# The cache tests (issue 3): lazy fill, sculpt invalidation, accuracy against the exact
+# The cache tests (issue 3): lazy fill, sculpt updates, accuracy against the exact
 # field, eviction, concurrency, export, and the commands built on them.
 overcoat_add_test(test_cache
   SOURCES field_cache_fill_test.cpp field_cache_accuracy_test.cpp field_cache_sculpt_test.cpp
-          field_cache_eviction_test.cpp field_cache_concurrency_test.cpp leaf_table_test.cpp
+          field_cache_eviction_test.cpp field_cache_concurrency_test.cpp leaf_store_test.cpp
           level_set_export_test.cpp cache_cli_test.cpp
   LIBS overcoat_cache TBB::tbb LABEL cache)
 add_dependencies(test_cache overcoat)
