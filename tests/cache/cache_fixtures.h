@@ -34,6 +34,14 @@ inline bool leafHoldsCornerOf(const FieldCache& cache, const CachedLeaf& leaf, c
   return false;
 }
 
+// fillBands from the proxy's vertices, stopped after `maxWaves` waves (the bands of the test
+// meshes are complete after a few): a bound on what fillBands may cost in the tests that only
+// need the band filled. Returns the leaves completed.
+inline std::size_t fillBandsFromVertices(FieldCache& cache, std::size_t maxWaves = 6) {
+  std::size_t waves = 0;
+  return cache.fillBands(cache.exact().meshDistance().mesh().vertices, [&](std::size_t) { return ++waves < maxWaves; });
+}
+
 // A point on the proxy surface: the centroid of triangle t (world units).
 inline Vec3 surfacePoint(const ProxyField& field, std::size_t t) {
   const TriangleMesh& m = field.meshDistance().mesh();

@@ -1,14 +1,56 @@
-// The lazy fill: what gets filled, when, and what is answered exactly instead.
+// The lazy fill: which voxels get filled, when, with what, and what is answered exactly instead.
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <map>
+#include <random>
+#include <set>
 
 #include "cache/band_points.h"
 #include "cache_fixtures.h"
 #include "util/error.h"
 
 using namespace overcoat;
+
+namespace {
+
+constexpr double kSqrt3 = 1.7320508075688772;
+
+// Voxel index (i,j,k) of a world position that is a voxel centre.
+std::array<int, 3> voxelIndexOf(const FieldCache& cache, const Vec3& pWorld) {
+  const Vec3 u = (pWorld - cache.voxelOriginWorld()) / cache.voxelSize();
+  return {int(std::lround(u.x())), int(std::lround(u.y())), int(std::lround(u.z()))};
+}
+
+// Calls visit(voxel index, centre, value) for every filled voxel of the leaves.
+template <typename Visit>
+void forEachFilledVoxel(const FieldCache& cache, const std::vector<CachedLeaf>& leaves, Visit&& visit) {
+  const double h = cache.voxelSize();
+  for (const CachedLeaf& leaf : leaves)
+    for (int o = 0; o < 512; ++o) {
+      if (std::isnan(leaf.values[o])) continue;
+      const int i = o >> 6, j = (o >> 3) & 7, k = o & 7;
+      const std::array<int, 3> index = {leaf.originIndex[0] + i, leaf.originIndex[1] + j, leaf.originIndex[2] + k};
+      visit(index, Vec3(leaf.voxelCentresWorld.lo + h * Vec3(i, j, k)), leaf.values[o]);
+    }
+}
+
+// The eight corner voxels of the trilinear cell holding pWorld.
+std::set<std::array<int, 3>> cellCorners(const FieldCache& cache, const Vec3& pWorld) {
+  const Vec3 u = (pWorld - cache.voxelOriginWorld()) / cache.voxelSize();
+  std::set<std::array<int, 3>> out;
+  for (int n = 0; n < 8; ++n)
+    out.insert({int(std::floor(u.x())) + (n >> 2), int(std::floor(u.y())) + ((n >> 1) & 1), int(std::floor(u.z())) + (n & 1)});
+  return out;
+}
+
+bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+}  // namespace
 
 TEST_CASE("a query far from every band fills nothing and is answered exactly", "[cache][fill]") {
   const auto field = test::loadTestField("sphere.obj");
@@ -21,77 +63,139 @@ TEST_CASE("a query far from every band fills nothing and is answered exactly", "
     const FieldSample exact = field->sample(p);
     CHECK(cached.value == exact.value);
     CHECK(cached.gradient == exact.gradient);
+    CHECK(!cache.isCached(p));
   }
   std::vector<FieldSample> batch;
   cache.sampleBatch(far, batch);
   for (std::size_t i = 0; i < far.size(); ++i) CHECK(batch[i].value == field->sample(far[i]).value);
 
   const FieldCacheStats s = cache.stats();
-  CHECK(s.leavesFilled == 0);
+  CHECK(s.voxelsFilled == 0);
+  CHECK(s.leavesAllocated == 0);
   CHECK(s.leavesResident == 0);
   CHECK(s.exactFallbacks == 2 * far.size());
   CHECK(s.hits == 0);
   CHECK(s.misses == 0);
+  CHECK(s.hitRate() == 0.0);
   CHECK(cache.residentLeaves().empty());
   CHECK(s.leafBytes == 0);
 }
 
-TEST_CASE("a query in the band fills only the leaves its cell touches, then hits", "[cache][fill]") {
+TEST_CASE("a query in the band fills only the voxels of its cell, then hits", "[cache][fill]") {
   const auto field = test::loadTestField("torus.obj");
   FieldCache cache(*field);
   const double h = cache.voxelSize();
+  // Surface points whose cells lie inside one leaf (no corner on a leaf's last layer) and on
+  // a leaf's corner (the cell's corners in eight leaves).
   const Vec3 p = test::surfacePoint(*field, 17);
 
   const FieldSample first = cache.sample(p);
   FieldCacheStats s = cache.stats();
   CHECK(s.misses + s.featureFallbacks == 1);
-  CHECK(s.leavesFilled >= 1);
-  CHECK(s.leavesFilled <= 8);
-  for (const CachedLeaf& leaf : cache.residentLeaves(false)) CHECK(test::leafHoldsCornerOf(cache, leaf, p));
-  CHECK(std::abs(first.value - field->sample(p).value) <= 0.5 * h);
+  CHECK(s.voxelsFilled == 8);
+  // The filled voxels are exactly the corners of p's cell, in the leaves holding them.
+  const std::vector<CachedLeaf> leaves = cache.residentLeaves(true);
+  CHECK(leaves.size() == s.leavesResident);
+  CHECK(s.leavesAllocated == leaves.size());
+  int filled = 0;
+  for (const CachedLeaf& leaf : leaves) {
+    CHECK(test::leafHoldsCornerOf(cache, leaf, p));
+    filled += leaf.filledVoxels;
+  }
+  CHECK(filled == 8);
+  std::set<std::array<int, 3>> got;
+  forEachFilledVoxel(cache, leaves, [&](const std::array<int, 3>& index, const Vec3&, float) { got.insert(index); });
+  CHECK(got == cellCorners(cache, p));
+  CHECK(std::abs(first.value - field->sample(p).value) <= cache.toleranceVoxels() * h);
 
-  const std::uint64_t filled = s.leavesFilled;
-  const bool feature = s.featureFallbacks == 1;  // p's cell judged non-linear: answered exactly
+  const bool feature = s.featureFallbacks == 1;  // p's cell judged non-smooth: answered exactly
   const FieldSample again = cache.sample(p);
   s = cache.stats();
   CHECK(again.value == first.value);
-  CHECK(s.leavesFilled == filled);
+  CHECK(again.gradient == first.gradient);
+  CHECK(s.voxelsFilled == 8);
   CHECK(s.hits == (feature ? 0 : 1));
   CHECK(s.featureFallbacks == (feature ? 2 : 0));
   CHECK(cache.isCached(p) == !feature);
+
+  // A point in the same cell fills nothing more either.
+  const Vec3 u = (p - cache.voxelOriginWorld()) / h;
+  const Vec3 sameCell = cache.voxelOriginWorld() + h * Vec3(std::floor(u.x()) + 0.5, std::floor(u.y()) + 0.25, std::floor(u.z()) + 0.75);
+  cache.sample(sameCell);
+  CHECK(cache.stats().voxelsFilled == 8);
+  // A point one cell over fills the four voxels of the new face only.
+  cache.sample(sameCell + Vec3(h, 0.0, 0.0));
+  CHECK(cache.stats().voxelsFilled == 12);
 }
 
-TEST_CASE("a batch fills exactly the band leaves its points need", "[cache][fill]") {
-  const auto field = test::loadTestField("star.obj");
-  FieldCache cache(*field, test::optionsAcross(*field, 128));
-  const double h = cache.voxelSize();
-  // A short "stroke" along the surface: points near a few neighbouring triangles.
-  std::vector<Vec3> points;
-  for (std::size_t t = 0; t < 6; ++t)
-    for (int k = 0; k < 5; ++k) points.push_back(test::surfacePoint(*field, t) + Vec3(0.3 * k, -0.2 * k, 0.1 * k) * h);
-  std::vector<FieldSample> out;
-  cache.sampleBatch(points, out);
-
-  const std::vector<CachedLeaf> leaves = cache.residentLeaves(false);
-  REQUIRE(!leaves.empty());
-  for (const CachedLeaf& leaf : leaves) {
-    bool needed = false;
-    for (const Vec3& p : points) needed = needed || test::leafHoldsCornerOf(cache, leaf, p);
-    CHECK(needed);
+TEST_CASE("a band query whose cell spans several leaves is served from the grid the first time", "[cache][fill]") {
+  // A cell whose lower corner is a leaf's last voxel along one axis has its corners in two
+  // leaves; along two axes, in four; along all three, in eight.
+  const auto field = test::loadTestField("sphere.obj");
+  const Vec3 c = field->bounds().center();
+  for (const int axes : {1, 2, 3}) {
+    FieldCache cache(*field, test::optionsAcross(*field, 128));
+    const double h = cache.voxelSize();
+    // A point on the sphere whose cell is such a cell (directions on a Fibonacci spiral).
+    Vec3 p = Vec3::Zero();
+    bool found = false;
+    for (int n = 0; n < 200000 && !found; ++n) {
+      const double z = 1.0 - 2.0 * (n + 0.5) / 200000.0, r = std::sqrt(1.0 - z * z), a = 2.39996322972865332 * n;
+      p = c + Vec3(r * std::cos(a), r * std::sin(a), z);
+      const Vec3 u = (p - cache.voxelOriginWorld()) / h;
+      int last = 0;
+      for (int k = 0; k < 3; ++k) last += (int(std::floor(u[k])) & 7) == 7 ? 1 : 0;
+      found = last == axes && std::abs(field->sample(p).value) < h;
+    }
+    REQUIRE(found);
+    const FieldSample first = cache.sample(p);
+    const FieldCacheStats s = cache.stats();
+    INFO((1 << axes) << " leaves: " << s.leavesAllocated << " allocated, " << s.voxelsFilled << " voxels filled, "
+                     << s.exactFallbacks << " exact answers");
+    CHECK(s.leavesAllocated == std::uint64_t(1 << axes));
+    CHECK(s.voxelsFilled == 8);
+    CHECK(s.exactFallbacks == 0);
+    CHECK(s.misses + s.featureFallbacks == 1);
+    // The same query again: the same answer.
+    const FieldSample again = cache.sample(p);
+    CHECK(again.value == first.value);
+    CHECK(again.gradient == first.gradient);
   }
-  // Every point that the cache serves by interpolation has all its corners resident.
-  const FieldCacheStats s = cache.stats();
-  CHECK(s.exactFallbacks == 0);
-  CHECK(s.misses + s.featureFallbacks == points.size());
-  CHECK(s.leavesFilled == leaves.size());
 }
 
-TEST_CASE("leaves are filled only near an active level; far points are answered exactly", "[cache][fill]") {
+TEST_CASE("filled voxels hold the exact field at their centres", "[cache][fill]") {
+  for (const char* name : {"star.obj", "torus.obj"}) {
+    SECTION(name) {
+      const auto field = test::loadTestField(name);
+      FieldCache cache(*field, test::optionsAcross(*field, 64));
+      const double h = cache.voxelSize();
+      // Some voxels by queries, whole leaves by fillBands.
+      const BandPoints band = sampleBandPoints(*field, 0.0, 2.0 * h, 200, 3);
+      std::vector<FieldSample> out;
+      cache.sampleBatch(band.pointsWorld, out);
+      cache.fillBands({test::surfacePoint(*field, 0)}, [](std::size_t n) { return n < 40; });
+      std::size_t checked = 0;
+      double worst = 0.0;
+      forEachFilledVoxel(cache, cache.residentLeaves(true), [&](const std::array<int, 3>& index, const Vec3& centre, float v) {
+        CHECK(voxelIndexOf(cache, centre) == index);
+        const double e = std::abs(double(v) - field->sample(centre).value) / h;
+        worst = std::max(worst, e);
+        ++checked;
+      });
+      INFO(name << ": " << checked << " voxels, largest |stored - exact| " << worst << " voxel");
+      CHECK(checked > 10000);
+      CHECK(worst <= 1e-4);
+      CHECK(cache.stats().voxelsFilled == checked);  // nothing evicted: every fill is still there
+    }
+  }
+}
+
+TEST_CASE("leaves outside every band are rejected and points there are answered exactly", "[cache][fill]") {
   const auto field = test::loadTestField("box.obj");
   FieldCache cache(*field, test::optionsAcross(*field, 64));
   const double h = cache.voxelSize();
   const double band = cache.bandHalfWidthVoxels();
-  // Uniform points over twice the box: most are far from the surface.
+  // Uniform points over four times the box: most are far from the surface.
   std::vector<Vec3> points;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -100,112 +204,192 @@ TEST_CASE("leaves are filled only near an active level; far points are answered 
   std::vector<FieldSample> out;
   cache.sampleBatch(points, out);
 
-  // Unsculpted, the field is 1-Lipschitz: a filled leaf's centre must be within the fill
-  // test's reach of the zero level.
-  const double reach = (3.5 * std::sqrt(3.0) + band + std::sqrt(3.0)) * h;
-  for (const CachedLeaf& leaf : cache.residentLeaves(false))
-    CHECK(std::abs(field->sample(leaf.voxelCentresWorld.center()).value) <= reach);
-  // A point whose cell's leaves all lie beyond the reach (their centres are within 4.5
-  // sqrt(3) voxels of it) gets the exact answer, bit for bit.
-  std::size_t far = 0;
+  // A leaf is kept when |f| at its region's centre is within (band + sqrt 3) voxels plus the
+  // region's half diagonal (4 sqrt 3) of the level; the leaves a kept leaf's cells reach into
+  // are allocated too (a neighbour, its centre up to 8 sqrt 3 further). Unsculpted, f is
+  // 1-Lipschitz: every filled voxel lies within (band + 18 sqrt 3) voxels of the level.
+  const double voxelReach = (band + 18.0 * kSqrt3) * h;
+  double largest = 0.0;
+  forEachFilledVoxel(cache, cache.residentLeaves(true), [&](const std::array<int, 3>&, const Vec3&, float v) {
+    largest = std::max(largest, std::abs(double(v)));
+  });
+  INFO("largest |f| at a filled voxel " << largest / h << " voxels");
+  CHECK(largest <= voxelReach);
+  // A point further than the reach of every leaf that can serve it gets the exact answer,
+  // bit for bit.
+  const double pointReach = (band + 17.0 * kSqrt3) * h;
+  std::size_t far = 0, near = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const FieldSample exact = field->sample(points[i]);
-    if (std::abs(exact.value) > reach + 4.5 * std::sqrt(3.0) * h + 1e-9) {
+    if (std::abs(exact.value) > pointReach) {
       ++far;
       CHECK(out[i].value == exact.value);
+      CHECK(out[i].gradient == exact.gradient);
     } else if (std::abs(exact.value) <= band * h) {
-      CHECK(std::abs(out[i].value - exact.value) <= 0.5 * h);
+      ++near;
+      CHECK(std::abs(out[i].value - exact.value) <= 2.0 * cache.toleranceVoxels() * h);
     }
   }
   CHECK(far > 1000);
+  CHECK(near > 10);
   const FieldCacheStats s = cache.stats();
   CHECK(s.exactFallbacks >= far);
   CHECK(s.leavesRejected > 0);
+  CHECK(s.leavesResident < s.leavesRejected + s.leavesResident);
 }
 
-TEST_CASE("changing the active levels keeps the leaves still needed and releases the rest", "[cache][fill]") {
+TEST_CASE("changing the active levels keeps the filled voxels", "[cache][fill]") {
   const auto field = test::loadTestField("sphere.obj");
   FieldCache cache(*field, test::optionsAcross(*field, 128));
   const double h = cache.voxelSize();
   const Vec3 onSurface = test::surfacePoint(*field, 3);
   const Vec3 normal = field->sample(onSurface).gradient.normalized();
   const std::vector<Vec3> stroke = {onSurface, onSurface + 0.5 * h * normal, onSurface - 0.5 * h * normal};
-  std::vector<FieldSample> out;
-  cache.sampleBatch(stroke, out);
+  std::vector<FieldSample> first;
+  cache.sampleBatch(stroke, first);
   const std::vector<CachedLeaf> before = cache.residentLeaves(true);
   REQUIRE(!before.empty());
+  const std::uint64_t filled = cache.stats().voxelsFilled;
+  REQUIRE(filled >= 8);
 
-  // Adding a level keeps every leaf, untouched.
-  cache.setActiveLevels({0.0, 5.0 * h});
-  std::vector<CachedLeaf> after = cache.residentLeaves(true);
-  CHECK(after.size() == before.size());
-  CHECK(cache.stats().leavesReleased == 0);
-  for (const CachedLeaf& a : after) {
-    bool same = false;
-    for (const CachedLeaf& b : before) same = same || (a.fillSerial == b.fillSerial && a.values == b.values);
-    CHECK(same);
-  }
-  CHECK(cache.activeLevels() == std::vector<double>{0.0, 5.0 * h});
+  const auto unchanged = [&] {
+    const std::vector<CachedLeaf> after = cache.residentLeaves(true);
+    CHECK(after.size() == before.size());
+    std::map<std::uint64_t, const CachedLeaf*> bySerial;
+    for (const CachedLeaf& a : after) bySerial[a.serial] = &a;
+    for (const CachedLeaf& b : before) {
+      const auto it = bySerial.find(b.serial);
+      REQUIRE(it != bySerial.end());
+      CHECK(it->second->originIndex == b.originIndex);
+      CHECK(it->second->filledVoxels == b.filledVoxels);
+      CHECK(sameBits(it->second->values, b.values));
+    }
+  };
 
-  // A level 20 voxels out needs none of them: released; the surface is now answered exactly.
+  // Adding a level keeps every voxel, untouched.
+  cache.setActiveLevels({5.0 * h, 0.0});
+  unchanged();
+  CHECK(cache.activeLevels() == std::vector<double>{0.0, 5.0 * h});  // sorted
+
+  // A level 20 voxels out: the voxels stay, and the stroke is still served from them.
   const double far = 20.0 * h;
   cache.setActiveLevels({far});
-  CHECK(cache.residentLeaves(false).empty());
-  CHECK(cache.stats().leavesReleased == before.size());
-  CHECK(cache.sample(onSurface).value == field->sample(onSurface).value);
-  CHECK(cache.stats().leavesFilled == before.size());
-  // ... and the new level's band is cached.
+  unchanged();
+  std::vector<FieldSample> again;
+  cache.sampleBatch(stroke, again);
+  for (std::size_t i = 0; i < stroke.size(); ++i) CHECK(again[i].value == first[i].value);
+  CHECK(cache.stats().voxelsFilled == filled);
+  // The new level's band is filled on demand and accurate.
   const Vec3 onFar = onSurface + far * normal;
   const FieldSample s = cache.sample(onFar);
-  CHECK(cache.stats().leavesFilled > before.size());
-  CHECK(std::abs(s.value - field->sample(onFar).value) <= 0.05 * h);
+  CHECK(cache.stats().voxelsFilled > filled);
+  CHECK(std::abs(s.value - field->sample(onFar).value) <= cache.toleranceVoxels() * h);
+  // Far from the new level (8 voxels inside, elsewhere on the sphere, in no resident leaf): exact.
+  const Vec3 elsewhereOnSurface = test::surfacePoint(*field, 300);
+  const Vec3 between = elsewhereOnSurface - 8.0 * h * field->sample(elsewhereOnSurface).gradient.normalized();
+  for (const CachedLeaf& leaf : cache.residentLeaves(false)) REQUIRE(!test::leafHoldsCornerOf(cache, leaf, between));
+  const std::uint64_t fallbacks = cache.stats().exactFallbacks;
+  CHECK(cache.sample(between).value == field->sample(between).value);
+  CHECK(cache.stats().exactFallbacks == fallbacks + 1);
 
-  // No level: nothing is cached.
+  // No level: nothing new is cached.
   cache.setActiveLevels({});
-  CHECK(cache.residentLeaves(false).empty());
-  CHECK(cache.sample(onFar).value == field->sample(onFar).value);
+  CHECK(cache.activeLevels().empty());
+  const Vec3 elsewhere = test::surfacePoint(*field, 500);
+  for (const CachedLeaf& leaf : cache.residentLeaves(false)) REQUIRE(!test::leafHoldsCornerOf(cache, leaf, elsewhere));
+  const std::size_t resident = cache.stats().leavesResident;
+  CHECK(cache.sample(elsewhere).value == field->sample(elsewhere).value);
+  CHECK(cache.stats().leavesResident == resident);
 }
 
-TEST_CASE("fillBands fills the whole band, and stops when asked to", "[cache][fill]") {
+TEST_CASE("fillBands fills whole leaves of the band, and stops when asked to", "[cache][fill]") {
   const auto field = test::loadTestField("torus.obj");
   FieldCache whole(*field, test::optionsAcross(*field, 64));
-  std::size_t waves = 0;
-  const std::size_t n = whole.fillBands(field->meshDistance().mesh().vertices, [&](std::size_t) { return ++waves > 0; });
-  CHECK(n == whole.stats().leavesResident);
-  CHECK(waves > 2);
-  // Every band point is now served without a fill.
   const double h = whole.voxelSize();
+  std::vector<std::size_t> progress;
+  // The band is a few waves from the mesh's vertices; 12 waves would be far past it (each
+  // wave reaches one leaf further, up to 8 sqrt 3 voxels).
+  const std::size_t n = whole.fillBands(field->meshDistance().mesh().vertices, [&](std::size_t done) {
+    progress.push_back(done);
+    return progress.size() < 12;
+  });
+  INFO(progress.size() << " waves, " << n << " leaves completed, " << whole.stats().leavesResident << " resident");
+  REQUIRE(progress.size() > 1);
+  CHECK(progress.size() < 12);  // it stopped by itself: no band leaf left to reach
+  CHECK(progress.back() == n);
+  CHECK(std::is_sorted(progress.begin(), progress.end()));
+  // n leaves are complete, each within the band test's reach of the level: |f| at its
+  // region's centre (its voxel box's centre plus half a voxel) at most (band + sqrt 3) voxels
+  // plus the half diagonal 4 sqrt 3. The others hold only corners the complete ones' cells need.
+  std::size_t complete = 0;
+  double farthest = 0.0;
+  for (const CachedLeaf& leaf : whole.residentLeaves(false)) {
+    if (leaf.filledVoxels != 512) continue;
+    ++complete;
+    const Vec3 regionCentre = leaf.voxelCentresWorld.center() + Vec3::Constant(0.5 * h);
+    farthest = std::max(farthest, std::abs(field->sample(regionCentre).value) / h);
+  }
+  INFO("largest |f| at a complete leaf's centre " << farthest << " voxels");
+  CHECK(complete == n);
+  CHECK(farthest <= whole.bandHalfWidthVoxels() + 5.0 * kSqrt3 + 1e-9);
+  CHECK(whole.stats().leavesResident >= n);
+  // Every band point is now served without a fill.
+  const std::uint64_t filled = whole.stats().voxelsFilled;
   const BandPoints band = sampleBandPoints(*field, 0.0, 3.0 * h, 500, 4);
   std::vector<FieldSample> out;
   whole.sampleBatch(band.pointsWorld, out);
-  CHECK(whole.stats().leavesFilled == n);
-  CHECK(whole.stats().misses == 0);
+  const FieldCacheStats s = whole.stats();
+  CHECK(s.voxelsFilled == filled);
+  CHECK(s.misses == 0);
+  CHECK(s.exactFallbacks == 0);
+  CHECK(s.hits + s.featureFallbacks == band.pointsWorld.size());
 
+  // Stopped after the first wave, and after the third.
   FieldCache cancelled(*field, test::optionsAcross(*field, 64));
-  const std::size_t first = cancelled.fillBands(field->meshDistance().mesh().vertices, [](std::size_t) { return false; });
+  int calls = 0;
+  const std::size_t first = cancelled.fillBands(field->meshDistance().mesh().vertices, [&](std::size_t) { return ++calls < 1; });
+  CHECK(calls == 1);
+  CHECK(first == progress[0]);
   CHECK(first < n);
-  CHECK(first == cancelled.stats().leavesResident);
+  FieldCache three(*field, test::optionsAcross(*field, 64));
+  calls = 0;
+  CHECK(three.fillBands(field->meshDistance().mesh().vertices, [&](std::size_t) { return ++calls < 3; }) == progress[2]);
+  CHECK(calls == 3);
+  // Seeds outside every band fill nothing.
+  FieldCache none(*field, test::optionsAcross(*field, 64));
+  CHECK(none.fillBands({field->bounds().center() + Vec3(0.0, 0.0, 5.0)}) == 0);
+  CHECK(none.stats().voxelsFilled == 0);
 }
 
-TEST_CASE("bad cache options and levels are rejected", "[cache][fill]") {
+TEST_CASE("bad cache options and levels are rejected with a message", "[cache][fill]") {
   const auto field = test::loadTestField("sphere.obj");
-  const auto bad = [&](auto set) {
+  const auto bad = [&](auto set, const std::string& message) {
     FieldCacheOptions o;
     set(o);
+    INFO("expecting: " << message);
     CHECK_THROWS_AS(FieldCache(*field, o), ArgumentError);
+    CHECK_THROWS_WITH(FieldCache(*field, o), Catch::Contains(message));
   };
-  bad([](FieldCacheOptions& o) { o.voxelSize = std::numeric_limits<double>::quiet_NaN(); });
-  bad([](FieldCacheOptions& o) { o.voxelSize = std::numeric_limits<double>::infinity(); });
-  bad([](FieldCacheOptions& o) { o.voxelSize = 1e-9; });  // far more than 2^20 voxels across
-  bad([](FieldCacheOptions& o) { o.bandHalfWidthVoxels = 0.0; });
-  bad([](FieldCacheOptions& o) { o.bandHalfWidthVoxels = -2.0; });
-  bad([](FieldCacheOptions& o) { o.toleranceVoxels = 0.0; });
-  bad([](FieldCacheOptions& o) { o.toleranceVoxels = std::numeric_limits<double>::quiet_NaN(); });
-  bad([](FieldCacheOptions& o) { o.memoryCapBytes = 0; });
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  bad([&](FieldCacheOptions& o) { o.voxelSize = nan; }, "voxel size must be finite");
+  bad([&](FieldCacheOptions& o) { o.voxelSize = inf; }, "voxel size must be finite");
+  bad([](FieldCacheOptions& o) { o.voxelSize = 1e-9; }, "too small for the proxy");  // far more than 2^20 voxels across
+  bad([](FieldCacheOptions& o) { o.bandHalfWidthVoxels = 0.0; }, "band half-width");
+  bad([](FieldCacheOptions& o) { o.bandHalfWidthVoxels = -2.0; }, "band half-width");
+  bad([&](FieldCacheOptions& o) { o.bandHalfWidthVoxels = inf; }, "band half-width");
+  bad([](FieldCacheOptions& o) { o.toleranceVoxels = 0.0; }, "tolerance");
+  bad([&](FieldCacheOptions& o) { o.toleranceVoxels = nan; }, "tolerance");
+  bad([](FieldCacheOptions& o) { o.memoryCapBytes = 0; }, "memory cap");
+  bad([](FieldCacheOptions& o) { o.memoryCapBytes = 1000; }, "memory cap");
+  bad([](FieldCacheOptions& o) { o.minGridSculptRadiusVoxels = -1.0; }, "grid sculpt radius");
+  bad([&](FieldCacheOptions& o) { o.minGridSculptRadiusVoxels = nan; }, "grid sculpt radius");
 
   FieldCache cache(*field);
   CHECK(cache.voxelSize() == Approx(field->meshDistance().bounds().diagonal() / 256.0));
+  CHECK(cache.options().voxelSize == cache.voxelSize());
   CHECK(cache.toleranceVoxels() == 0.05);
-  CHECK_THROWS_AS(cache.setActiveLevels({0.0, std::numeric_limits<double>::quiet_NaN()}), ArgumentError);
+  CHECK(cache.bandHalfWidthVoxels() == 3.0);
+  CHECK_THROWS_AS(cache.setActiveLevels({0.0, nan}), ArgumentError);
+  CHECK_THROWS_WITH(cache.setActiveLevels({inf}), Catch::Contains("finite"));
   CHECK(cache.activeLevels() == std::vector<double>{0.0});
 }
