@@ -1,102 +1,377 @@
-// A sculpt stroke invalidates exactly the leaves its support touches.
+// Sculpt strokes reach the cache by themselves: kernels are added to (and taken back from)
+// the filled voxels in fixed point, nothing is refilled, and the result does not depend on
+// whether a voxel was filled before or after a stroke.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <random>
 
 #include "cache/band_points.h"
 #include "cache_fixtures.h"
+#include "field/sculpt_index.h"
 #include "field/sculpt_kernel.h"
 
 using namespace overcoat;
 
 namespace {
 
-// Does the leaf's box of voxel centres meet the box?
-bool touches(const CachedLeaf& leaf, const Aabb& box) {
-  return (leaf.voxelCentresWorld.lo.array() <= box.hi.array()).all() &&
-         (leaf.voxelCentresWorld.hi.array() >= box.lo.array()).all();
+std::uint32_t bitsOf(float v) {
+  std::uint32_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
 }
 
-// The exact field at the leaf's voxel centres, as the cache stores it (float).
-std::vector<float> exactLeafValues(const ProxyField& field, const CachedLeaf& leaf, double h) {
-  std::vector<float> v(512);
-  for (int i = 0; i < 8; ++i)
-    for (int j = 0; j < 8; ++j)
-      for (int k = 0; k < 8; ++k)
-        v[i * 64 + j * 8 + k] = static_cast<float>(field.sample(leaf.voxelCentresWorld.lo + h * Vec3(i, j, k)).value);
-  return v;
+bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+Vec3 voxelCentre(const FieldCache& cache, const CachedLeaf& leaf, int offset) {
+  return leaf.voxelCentresWorld.lo + cache.voxelSize() * Vec3(offset >> 6, (offset >> 3) & 7, offset & 7);
+}
+
+std::map<std::array<int, 3>, CachedLeaf> byOrigin(const std::vector<CachedLeaf>& leaves) {
+  std::map<std::array<int, 3>, CachedLeaf> out;
+  for (const CachedLeaf& leaf : leaves) out.emplace(leaf.originIndex, leaf);
+  return out;
+}
+
+// Random strokes on the unit sphere (centre c) within `spreadRadians` of +z: dabs and short
+// polylines, radius in [rMin, rMax] and height in [-hMax, hMax] times the radius (both in
+// world units), with the amplitude measured on the field as it is when each is added.
+std::vector<SculptStroke> addRandomSculpts(ProxyField& field, const Vec3& c, int count, double rMin, double rMax,
+                                           double heightFraction, double spreadRadians, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<SculptStroke> added;
+  const auto onSphere = [&](double theta, double phi) -> Vec3 {
+    return c + Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+  };
+  for (int n = 0; n < count; ++n) {
+    SculptStroke s;
+    s.radius = rMin + (rMax - rMin) * u(rng);
+    const double theta = spreadRadians * std::sqrt(u(rng)), phi = 2.0 * M_PI * u(rng);
+    const int points = 1 + int(4 * u(rng));
+    for (int k = 0; k < points; ++k) s.pointsWorld.push_back(onSphere(theta + 0.3 * s.radius * k, phi + 0.2 * k * s.radius));
+    const double height = heightFraction * s.radius * (2.0 * u(rng) - 1.0);
+    s.amplitude = field.amplitudeForHeight(s.pointsWorld, height);
+    field.addSculpt(s);
+    added.push_back(s);
+  }
+  return added;
+}
+
+// Points x with |f(x)| <= halfWidth inside the support of one of the strokes, drawn uniformly
+// from the supports' boxes and kept by the exact field.
+std::vector<Vec3> bandPointsInSupports(const ProxyField& field, const std::vector<SculptStroke>& strokes,
+                                       double halfWidth, std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> out;
+  for (std::size_t tries = 0; out.size() < count && tries < 2000 * count; ++tries) {
+    const SculptStroke& s = strokes[std::size_t(u(rng) * strokes.size()) % strokes.size()];
+    const Aabb box = s.supportBounds();
+    const Vec3 p = box.lo + Vec3(u(rng), u(rng), u(rng)).cwiseProduct(box.extent());
+    if (polylineDistance(p, s) < s.radius && std::abs(field.sample(p).value) <= halfWidth) out.push_back(p);
+  }
+  return out;
+}
+
+struct Errors {
+  double p99 = 0.0, max = 0.0;  // voxels
+  std::size_t flipsBeyondTolerance = 0;
+};
+
+// The cache against ProxyField::sample at the points; checks on a subset that the exact field
+// is the proxy distance minus the brute-force sum of every kernel.
+Errors compareWithExact(const FieldCache& cache, const ProxyField& field, const std::vector<Vec3>& points) {
+  std::vector<FieldSample> cached;
+  cache.sampleBatch(points, cached);
+  const double h = cache.voxelSize();
+  Errors e;
+  std::vector<double> err;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const FieldSample exact = field.sample(points[i]);
+    if (i % 16 == 0) {
+      const double brute = field.sampleProxy(points[i]).value - SculptIndex::evaluateBruteForce(points[i], field.sculpts()).value;
+      REQUIRE(std::abs(brute - exact.value) <= 1e-9 * h);
+    }
+    err.push_back(std::abs(cached[i].value - exact.value) / h);
+    if ((cached[i].value < 0.0) != (exact.value < 0.0) && std::abs(exact.value) > cache.toleranceVoxels() * h)
+      ++e.flipsBeyondTolerance;
+  }
+  std::sort(err.begin(), err.end());
+  e.p99 = err[err.size() * 99 / 100];
+  e.max = err.back();
+  return e;
 }
 
 }  // namespace
 
-TEST_CASE("after a sculpt, leaves in its support hold sculpted values and the others are untouched",
+TEST_CASE("a sculpt reaches the cache by itself: kernels added over the filled voxels, none refilled, undo exact",
           "[cache][sculpt]") {
   auto field = test::loadTestField("sphere.obj");
   FieldCache cache(*field, test::optionsAcross(*field, 96));
   const double h = cache.voxelSize();
-  // Fill the whole zero band.
-  cache.fillBands(field->meshDistance().mesh().vertices);
+  test::fillBandsFromVertices(cache);
   const std::vector<CachedLeaf> before = cache.residentLeaves(true);
   REQUIRE(before.size() > 100);
 
-  // An outward bump on the side facing +x.
+  // An outward bump of 6 voxels on the side facing +x (radius about 7 voxels: on the grid).
   const Vec3 centre = field->bounds().center();
-  SculptStroke stroke;
   const Vec3 a = centre + Vec3(1.0, 0.0, 0.0), b = centre + Vec3(0.95, 0.3, 0.0);
+  SculptStroke stroke;
   stroke.pointsWorld = {a, b};
   stroke.radius = 0.25;
+  REQUIRE(stroke.radius >= cache.options().minGridSculptRadiusVoxels * h);
   stroke.amplitude = field->amplitudeForHeight(stroke.pointsWorld, 6.0 * h);
   REQUIRE(stroke.amplitude > 0.0);  // outward
-  field->addSculpt(stroke);
-  cache.invalidate(stroke.supportBounds());
+  const Vec3 probe = centre + (0.5 * (a + b) - centre).normalized();  // on the unsculpted surface, in the support
+  const FieldSample unsculpted = cache.sample(probe);
+  REQUIRE(cache.isCached(probe));
+  const FieldCacheStats s0 = cache.stats();
 
-  std::size_t inside = 0, outside = 0;
-  const std::vector<CachedLeaf> afterLeaves = cache.residentLeaves(true);
-  std::map<std::uint64_t, const CachedLeaf*> after;
-  for (const CachedLeaf& leaf : afterLeaves) after[leaf.fillSerial] = &leaf;
+  field->addSculpt(stroke);  // nothing is called on the cache
+  const FieldSample sculpted = cache.sample(probe);
+  const FieldCacheStats s1 = cache.stats();
+  INFO("probe: unsculpted " << unsculpted.value / h << ", cached " << sculpted.value / h << ", exact "
+                            << field->sample(probe).value / h << " voxels");
+  CHECK(field->sample(probe).value < unsculpted.value - 3.0 * h);  // the sculpt moved the field there
+  CHECK(std::abs(sculpted.value - field->sample(probe).value) <= cache.toleranceVoxels() * h);
+  CHECK(s1.voxelsFilled == s0.voxelsFilled);  // updated in place, not refilled
+  CHECK(s1.hits == s0.hits + 1);
+  CHECK(s1.sculptKernelsApplied == 1);
+  CHECK(s1.sculptVoxelsUpdated > 0);
+  CHECK(s1.gridSculpts == 1);
+  CHECK(s1.exactSculpts == 0);
+  CHECK(s1.leavesInvalidated == 0);
+
+  // Every leaf is still resident (same serial); voxels in the support hold the sculpted
+  // exact field, the others are bit for bit what they were.
+  const auto after = [&] {
+    std::map<std::uint64_t, CachedLeaf> m;
+    for (const CachedLeaf& leaf : cache.residentLeaves(true)) m.emplace(leaf.serial, leaf);
+    return m;
+  }();
+  std::size_t changed = 0, untouched = 0, updatedCount = 0;
+  double worst = 0.0;
   for (const CachedLeaf& leaf : before) {
-    const auto kept = after.find(leaf.fillSerial);
-    if (touches(leaf, stroke.supportBounds())) {
-      ++inside;
-      CHECK(kept == after.end());  // dropped
-    } else {
-      ++outside;
-      REQUIRE(kept != after.end());  // the same fill, the same values
-      CHECK(kept->second->values == leaf.values);
+    const auto it = after.find(leaf.serial);
+    REQUIRE(it != after.end());
+    for (int o = 0; o < 512; ++o) {
+      if (std::isnan(leaf.values[o])) {
+        CHECK(std::isnan(it->second.values[o]));  // not filled by the update either
+        continue;
+      }
+      const Vec3 p = voxelCentre(cache, leaf, o);
+      const double kernel = stroke.amplitude * sculptKernel(polylineDistance(p, stroke), stroke.radius);
+      const float now = it->second.values[o];
+      if (polylineDistance(p, stroke) >= stroke.radius) {
+        ++untouched;
+        CHECK(bitsOf(now) == bitsOf(leaf.values[o]));
+      } else {
+        ++updatedCount;
+        if (std::abs(kernel) > 1e-3 * h) {
+          ++changed;
+          CHECK(now != leaf.values[o]);
+        }
+        worst = std::max(worst, std::abs(double(now) - field->sample(p).value) / h);
+      }
     }
   }
-  CHECK(inside > 0);
-  CHECK(outside > inside);
-  CHECK(cache.stats().leavesInvalidated == inside);
-  CHECK(cache.residentLeaves(false).size() == outside);
+  INFO("voxels in the support " << updatedCount << " (changed " << changed << "), outside " << untouched
+                                << "; largest |stored - exact| in the support " << worst << " voxel");
+  CHECK(changed > 100);
+  CHECK(untouched > changed);
+  CHECK(worst <= 1e-4);
+  CHECK(s1.sculptVoxelsUpdated == updatedCount);
 
-  // The next queries refill the support with the sculpted field.
-  const std::vector<Vec3> probes = {a, b, 0.5 * (a + b), a + Vec3(0.0, 0.1, 0.05)};
-  std::vector<Vec3> nearSurface;
-  for (const Vec3& p : probes) {
-    // Move onto the sculpted surface along the gradient (one Newton step is close enough).
-    const FieldSample s = field->sample(p);
-    nearSurface.push_back(p - s.value * s.gradient / s.gradient.squaredNorm());
-  }
-  std::vector<FieldSample> cached;
-  cache.sampleBatch(nearSurface, cached);
-  for (std::size_t i = 0; i < nearSurface.size(); ++i)
-    CHECK(std::abs(cached[i].value - field->sample(nearSurface[i]).value) <= cache.toleranceVoxels() * h);
-  std::size_t refilled = 0;
-  for (const CachedLeaf& leaf : cache.residentLeaves(true)) {
-    if (!touches(leaf, stroke.supportBounds())) continue;
-    ++refilled;
-    CHECK(leaf.values == exactLeafValues(*field, leaf, h));  // sculpted values, exactly
-  }
-  CHECK(refilled > 0);
-
-  // Undo: remove the stroke, invalidate again, and the cache agrees with the unsculpted field.
+  // Undo: again by itself; every voxel is back, bit for bit, and still nothing was refilled.
   field->removeLastSculpt();
-  cache.invalidate(stroke.supportBounds());
-  cache.sampleBatch(nearSurface, cached);
-  for (std::size_t i = 0; i < nearSurface.size(); ++i)
-    CHECK(std::abs(cached[i].value - field->sample(nearSurface[i]).value) <= cache.toleranceVoxels() * h);
+  const FieldSample undone = cache.sample(probe);
+  CHECK(undone.value == unsculpted.value);
+  CHECK(undone.gradient == unsculpted.gradient);
+  const FieldCacheStats s2 = cache.stats();
+  CHECK(s2.voxelsFilled == s0.voxelsFilled);
+  CHECK(s2.sculptKernelsApplied == 2);
+  CHECK(s2.sculptVoxelsUpdated == 2 * updatedCount);
+  CHECK(s2.gridSculpts == 0);
+  std::size_t compared = 0;
+  for (const CachedLeaf& leaf : cache.residentLeaves(true))
+    for (const CachedLeaf& old : before)
+      if (old.serial == leaf.serial) {
+        ++compared;
+        CHECK(sameBits(leaf.values, old.values));
+      }
+  CHECK(compared == before.size());
+}
+
+TEST_CASE("a voxel filled after a sculpt holds the same integers as one filled before and updated",
+          "[cache][sculpt]") {
+  auto fieldA = test::loadTestField("sphere.obj");
+  auto fieldB = test::loadTestField("sphere.obj");
+  FieldCache early(*fieldA, test::optionsAcross(*fieldA, 96));  // fills, then sculpts
+  FieldCache late(*fieldB, test::optionsAcross(*fieldB, 96));   // sculpts, then fills
+  const double h = early.voxelSize();
+  const Vec3 c = fieldA->bounds().center();
+  // Overlapping strokes of both signs, a polyline crossing many leaves among them, all on
+  // the grid (radius >= 4 voxels).
+  std::vector<SculptStroke> strokes(4);
+  strokes[0].pointsWorld = {c + Vec3(0.0, 0.0, 1.0), c + Vec3(0.3, 0.0, 0.95), c + Vec3(0.6, 0.1, 0.8), c + Vec3(0.8, 0.3, 0.5)};
+  strokes[0].radius = 6.0 * h;
+  strokes[0].amplitude = 2.0 * h;
+  strokes[1].pointsWorld = {c + Vec3(0.2, 0.05, 0.98)};
+  strokes[1].radius = 12.0 * h;
+  strokes[1].amplitude = -3.0 * h;
+  strokes[2].pointsWorld = {c + Vec3(0.6, 0.0, 0.8), c + Vec3(0.6, 0.3, 0.75)};
+  strokes[2].radius = 4.5 * h;
+  strokes[2].amplitude = 2.5 * h;
+  strokes[3].pointsWorld = {c + Vec3(0.0, 0.3, 0.95)};  // added and taken back in `early` only
+  strokes[3].radius = 9.0 * h;
+  strokes[3].amplitude = 4.0 * h;
+  const std::vector<Vec3> seeds = fieldA->meshDistance().mesh().vertices;
+
+  // early: part of the band before the strokes (whole leaves and single query cells), the
+  // rest after, with an extra stroke added and undone in between.
+  early.fillBands(seeds, [](std::size_t n) { return n < 300; });
+  const BandPoints probes = sampleBandPoints(*fieldA, 0.0, 3.0 * h, 300, 61);
+  std::vector<FieldSample> out;
+  early.sampleBatch(probes.pointsWorld, out);
+  fieldA->addSculpt(strokes[0]);
+  early.sample(c + Vec3(0.0, 0.0, 1.0));
+  fieldA->addSculpt(strokes[1]);
+  fieldA->addSculpt(strokes[3]);
+  early.sample(c + Vec3(0.0, 0.0, 1.0));
+  fieldA->removeLastSculpt();
+  fieldA->addSculpt(strokes[2]);
+  test::fillBandsFromVertices(early);
+  CHECK(early.stats().sculptKernelsApplied == 5);
+  CHECK(early.stats().gridSculpts == 3);
+
+  for (const int k : {0, 1, 2}) fieldB->addSculpt(strokes[k]);
+  test::fillBandsFromVertices(late);
+  CHECK(late.stats().sculptKernelsApplied == 3);
+
+  const auto a = byOrigin(early.residentLeaves(true)), b = byOrigin(late.residentLeaves(true));
+  std::size_t compared = 0, inSupport = 0, differ = 0;
+  for (const auto& [origin, leafA] : a) {
+    const auto it = b.find(origin);
+    if (it == b.end()) continue;
+    for (int o = 0; o < 512; ++o) {
+      if (std::isnan(leafA.values[o]) || std::isnan(it->second.values[o])) continue;
+      ++compared;
+      const Vec3 p = voxelCentre(early, leafA, o);
+      for (const SculptStroke& s : strokes)
+        if (polylineDistance(p, s) < s.radius) {
+          ++inSupport;
+          break;
+        }
+      if (bitsOf(leafA.values[o]) != bitsOf(it->second.values[o])) ++differ;
+    }
+  }
+  INFO(compared << " voxels filled in both, " << inSupport << " of them in a support");
+  CHECK(differ == 0);
+  CHECK(compared > 20000);
+  CHECK(inSupport > 1000);
+  // And the two answer alike where both have the cells filled.
+  const BandPoints band = sampleBandPoints(*fieldA, 0.0, 2.0 * h, 500, 62);
+  std::size_t same = 0;
+  for (const Vec3& p : band.pointsWorld) {
+    if (!early.isCached(p) || !late.isCached(p)) continue;
+    ++same;
+    const FieldSample x = early.sample(p), y = late.sample(p);
+    CHECK(x.value == y.value);
+    CHECK(x.gradient == y.gradient);
+  }
+  CHECK(same > 400);
+}
+
+TEST_CASE("the cached sculpted field agrees with the exact one in the band", "[cache][sculpt]") {
+  auto field = test::loadTestField("sphere.obj");
+  FieldCache before(*field, test::optionsAcross(*field, 128));  // filled before the sculpts
+  const double h = before.voxelSize();
+  const Vec3 c = field->bounds().center();
+  std::vector<FieldSample> out;
+  before.sampleBatch(sampleBandPoints(*field, 0.0, 3.0 * h, 3000, 71).pointsWorld, out);
+  // 30 strokes of radius 8-16 voxels and height up to 0.3 R, over the upper half.
+  const std::vector<SculptStroke> strokes = addRandomSculpts(*field, c, 30, 8.0 * h, 16.0 * h, 0.3, 1.2, 72);
+  FieldCache after(*field, test::optionsAcross(*field, 128));  // filled after them
+
+  const std::vector<Vec3> points = bandPointsInSupports(*field, strokes, 3.0 * h, 3000, 73);
+  REQUIRE(points.size() == 3000);
+  const Errors eb = compareWithExact(before, *field, points), ea = compareWithExact(after, *field, points);
+  INFO("filled before: p99 " << eb.p99 << " max " << eb.max << "; filled after: p99 " << ea.p99 << " max " << ea.max
+                             << " voxels");
+  CHECK(before.stats().gridSculpts == 30);
+  CHECK(before.stats().sculptVoxelsUpdated > 0);
+  CHECK(eb.p99 <= before.toleranceVoxels());
+  CHECK(ea.p99 <= after.toleranceVoxels());
+  CHECK(eb.max <= 2.0 * before.toleranceVoxels());
+  CHECK(ea.max <= 2.0 * after.toleranceVoxels());
+  CHECK(eb.flipsBeyondTolerance == 0);
+  CHECK(ea.flipsBeyondTolerance == 0);
+}
+
+TEST_CASE("kernels narrower than the grid holds are evaluated exactly", "[cache][sculpt]") {
+  auto field = test::loadTestField("sphere.obj");
+  FieldCache cache(*field, test::optionsAcross(*field, 128));
+  const double h = cache.voxelSize();
+  const Vec3 c = field->bounds().center();
+  std::vector<FieldSample> out;
+  cache.sampleBatch(sampleBandPoints(*field, 0.0, 3.0 * h, 2000, 81).pointsWorld, out);
+  // 20 narrow strokes (radius 1.5-3.5 voxels, height up to 0.5 R) and one wide one.
+  std::vector<SculptStroke> narrow = addRandomSculpts(*field, c, 20, 1.5 * h, 3.5 * h, 0.5, 0.8, 82);
+  SculptStroke wide;
+  wide.pointsWorld = {c + Vec3(0.0, 0.0, 1.0)};
+  wide.radius = 10.0 * h;
+  wide.amplitude = field->amplitudeForHeight(wide.pointsWorld, 2.0 * h);
+  field->addSculpt(wide);
+  const std::vector<Vec3> points = bandPointsInSupports(*field, narrow, 3.0 * h, 2000, 83);
+  REQUIRE(points.size() == 2000);
+  const Errors e = compareWithExact(cache, *field, points);
+  INFO("near narrow kernels: p99 " << e.p99 << " max " << e.max << " voxels");
+  const FieldCacheStats s = cache.stats();
+  CHECK(s.exactSculpts == 20);
+  CHECK(s.gridSculpts == 1);
+  CHECK(s.sculptKernelsApplied == 1);
+  CHECK(e.max <= cache.toleranceVoxels());
+  CHECK(e.flipsBeyondTolerance == 0);
+  // The narrow kernels changed no voxel: without the wide one, the voxels are the proxy's.
+  field->removeLastSculpt();
+  cache.sample(points[0]);  // catches up
+  CHECK(cache.stats().gridSculpts == 0);
+  double worst = 0.0;
+  for (const CachedLeaf& leaf : cache.residentLeaves(true))
+    for (int o = 0; o < 512; ++o)
+      if (!std::isnan(leaf.values[o]))
+        worst = std::max(worst, std::abs(leaf.values[o] - field->sampleProxy(voxelCentre(cache, leaf, o)).value) / h);
+  CHECK(worst <= 1e-4);
+  CHECK(cache.stats().exactSculpts == 20);
+}
+
+TEST_CASE("many small steep overlapping sculpts stay within twice the tolerance", "[cache][sculpt]") {
+  auto field = test::loadTestField("sphere.obj");
+  FieldCache cache(*field, test::optionsAcross(*field, 128));
+  const double h = cache.voxelSize();
+  const Vec3 c = field->bounds().center();
+  std::vector<FieldSample> out;
+  cache.sampleBatch(sampleBandPoints(*field, 0.0, 3.0 * h, 2000, 91).pointsWorld, out);
+  // 100 strokes of radius 4-6 voxels and height up to 0.5 R, crowded in a cap of 0.35 rad
+  // (about 13 voxels across per stroke radius): each overlaps many others.
+  const std::vector<SculptStroke> strokes = addRandomSculpts(*field, c, 100, 4.0 * h, 6.0 * h, 0.5, 0.35, 92);
+  const std::vector<Vec3> points = bandPointsInSupports(*field, strokes, 3.0 * h, 4000, 93);
+  REQUIRE(points.size() == 4000);
+  const Errors e = compareWithExact(cache, *field, points);
+  FieldCache fresh(*field, test::optionsAcross(*field, 128));
+  const Errors f = compareWithExact(fresh, *field, points);
+  INFO("updated: p99 " << e.p99 << " max " << e.max << "; filled after: p99 " << f.p99 << " max " << f.max << " voxels");
+  CHECK(cache.stats().gridSculpts == 100);
+  CHECK(e.p99 <= 2.0 * cache.toleranceVoxels());
+  CHECK(f.p99 <= 2.0 * fresh.toleranceVoxels());
+  CHECK(e.flipsBeyondTolerance == 0);
+  CHECK(f.flipsBeyondTolerance == 0);
 }
 
 TEST_CASE("the band follows a sculpted surface that moved out of the old band", "[cache][sculpt]") {
@@ -104,21 +379,24 @@ TEST_CASE("the band follows a sculpted surface that moved out of the old band", 
   FieldCache cache(*field, test::optionsAcross(*field, 96));
   const double h = cache.voxelSize();
   const Vec3 centre = field->bounds().center(), top = centre + Vec3(0.0, 0.0, 1.0);
-  // Query well outside the sphere first: rejected (outside the band), answered exactly.
-  const Vec3 probe = top + Vec3(0.0, 0.0, 12.0 * h);
+  // Query well outside the sphere first: rejected (outside the band), answered exactly. (A
+  // leaf is rejected when |f| at its centre, up to 4 sqrt 3 voxels away, exceeds the band
+  // plus sqrt 3 plus its half diagonal 4 sqrt 3: about 18.6 voxels for the probe's leaf.)
+  const Vec3 probe = top + Vec3(0.0, 0.0, 20.0 * h);
   CHECK(cache.sample(probe).value == field->sample(probe).value);
   CHECK(cache.stats().exactFallbacks == 1);
+  CHECK(cache.stats().leavesRejected >= 1);
 
-  // A big outward bump puts the surface at the probe: f(probe) = 12h - K C(12h, R) = 0.
+  // A big outward bump puts the surface at the probe: f(probe) = 20h - K C(20h, R) = 0.
   SculptStroke stroke;
   stroke.pointsWorld = {top};
-  stroke.radius = 0.8;
-  stroke.amplitude = 12.0 * h / sculptKernel(12.0 * h, stroke.radius);
+  stroke.radius = 1.6;
+  stroke.amplitude = 20.0 * h / sculptKernel(20.0 * h, stroke.radius);
   field->addSculpt(stroke);
-  cache.invalidate(stroke.supportBounds());
   REQUIRE(std::abs(field->sample(probe).value) < 3.0 * h);
   const FieldSample s = cache.sample(probe);
-  CHECK(cache.stats().leavesFilled > 0);
+  CHECK(cache.stats().voxelsFilled > 0);
+  CHECK(cache.stats().exactFallbacks == 1);
   CHECK(std::abs(s.value - field->sample(probe).value) <= cache.toleranceVoxels() * h);
 
   // And the sculpted band, sampled at random, is as accurate as an unsculpted one.
@@ -128,7 +406,9 @@ TEST_CASE("the band follows a sculpted surface that moved out of the old band", 
   std::vector<double> err;
   for (std::size_t i = 0; i < cached.size(); ++i) err.push_back(std::abs(cached[i].value - band.samples[i].value) / h);
   std::sort(err.begin(), err.end());
+  INFO("p99 " << err[err.size() * 99 / 100] << " max " << err.back() << " voxels");
   CHECK(err[err.size() * 99 / 100] <= cache.toleranceVoxels());
+  CHECK(cache.stats().exactFallbacks == 1);
 }
 
 TEST_CASE("levelDistanceBound is a safe step for the cached field, sculpted or not", "[cache][sculpt]") {
@@ -141,6 +421,12 @@ TEST_CASE("levelDistanceBound is a safe step for the cached field, sculpted or n
   field->addSculpt(stroke);
   FieldCache cache(*field, test::optionsAcross(*field, 128));
   const double h = cache.voxelSize();
+  // A narrow stroke too, evaluated exactly at each query.
+  SculptStroke narrow;
+  narrow.pointsWorld = {top + Vec3(-0.2, 0.0, -0.02)};
+  narrow.radius = 2.0 * h;
+  narrow.amplitude = field->amplitudeForHeight(narrow.pointsWorld, 0.8 * h);
+  field->addSculpt(narrow);
   const BandPoints band = sampleBandPoints(*field, 0.0, 3.0 * h, 400, 22);
   std::mt19937_64 rng(23);
   std::normal_distribution<double> g(0.0, 1.0);
@@ -161,4 +447,5 @@ TEST_CASE("levelDistanceBound is a safe step for the cached field, sculpted or n
     }
   }
   CHECK(checked > 200);
+  CHECK(cache.stats().exactSculpts == 1);
 }
