@@ -10,6 +10,8 @@
 #include <atomic>
 #include <cmath>
 #include <catch2/catch.hpp>
+#include <cstring>
+#include <map>
 #include <thread>
 
 #include "cache/band_points.h"
@@ -76,26 +78,39 @@ TEST_CASE("sample() from many threads at once equals serial sampling", "[cache][
       REQUIRE(parallel[t][i].value == serial[i].value);
       REQUIRE(parallel[t][i].gradient == serial[i].gradient);
     }
-  // The filled sets may differ by a few leaves: a point whose cell has a corner leaf already
-  // known to be outside the band is answered exactly without asking for its other corners,
-  // so what else gets filled depends on the order in which points arrive.
-  const double filledShared = double(shared.stats().leavesFilled), filledSerial = double(serialCache.stats().leavesFilled);
-  CHECK(std::abs(filledShared - filledSerial) <= std::max(3.0, 0.03 * filledSerial));
+  // Every voxel holds the same integers whoever filled it: the voxels both caches filled agree
+  // bit for bit.
+  std::map<std::array<int, 3>, CachedLeaf> serialLeaves;
+  for (const CachedLeaf& leaf : serialCache.residentLeaves(true)) serialLeaves.emplace(leaf.originIndex, leaf);
+  std::size_t compared = 0;
+  for (const CachedLeaf& leaf : shared.residentLeaves(true)) {
+    const auto it = serialLeaves.find(leaf.originIndex);
+    if (it == serialLeaves.end()) continue;
+    for (int o = 0; o < 512; ++o)
+      if (!std::isnan(leaf.values[o]) && !std::isnan(it->second.values[o])) {
+        ++compared;
+        REQUIRE(std::memcmp(&leaf.values[o], &it->second.values[o], sizeof(float)) == 0);
+      }
+  }
+  CHECK(compared > 1000);
+  const FieldCacheStats s = shared.stats();
+  CHECK(s.hits > 0);
+  CHECK(s.exactFallbacks > 0);
+  CHECK(s.hits + s.misses + s.exactFallbacks + s.featureFallbacks == kThreads * points.size());
 }
 
-TEST_CASE("sampleBatch, invalidate and level changes from many threads keep answers right",
-          "[cache][concurrency]") {
+TEST_CASE("sampleBatch and level changes from many threads give the serial answers", "[cache][concurrency]") {
   const auto limit = tbbLimitForTsan();
   const auto field = test::loadTestField("sphere.obj");
-  FieldCacheOptions options = test::optionsAcross(*field, 96);
-  options.memoryCapBytes = 500 * 2200;  // evictions too (the band holds about 1500 leaves)
-  FieldCache reference(*field, test::optionsAcross(*field, 96));
+  const FieldCacheOptions options = test::optionsAcross(*field, 96);
+  FieldCache reference(*field, options);
   const std::vector<Vec3> points = mixedPoints(*field, reference.voxelSize(), 42);
-  std::vector<FieldSample> expected;
-  reference.sampleBatch(points, expected);
+  std::vector<FieldSample> expected(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) expected[i] = reference.sample(points[i]);
 
   FieldCache shared(*field, options);
-  std::atomic<bool> failed{false};
+  std::atomic<std::size_t> mismatches{0};
+  std::atomic<int> levelChanges{0};
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
@@ -106,25 +121,62 @@ TEST_CASE("sampleBatch, invalidate and level changes from many threads keep answ
           const std::vector<Vec3> chunk(points.begin() + begin, points.begin() + std::min(begin + size, points.size()));
           std::vector<FieldSample> got;
           shared.sampleBatch(chunk, got);
-          // The cached answer, or the exact one where a point's leaves kept being evicted
-          // by other threads before it could read them.
           for (std::size_t i = 0; i < chunk.size(); ++i)
-            if (got[i].value != expected[begin + i].value && got[i].value != field->sample(chunk[i]).value)
-              failed = true;
-          // The field does not change, so dropping leaves or re-setting the same levels
-          // must not change any answer.
-          if (t == 0 && begin % 4 == 0) shared.invalidate(Aabb{chunk.front(), chunk.front()}.expanded(0.1));
-          if (t == 1 && begin % 8 == 0) shared.setActiveLevels({0.0});
+            if (!(got[i].value == expected[begin + i].value && got[i].gradient == expected[begin + i].gradient))
+              ++mismatches;
+          // Re-setting the levels drops every band decision while others sample; the field
+          // does not change, so no answer may change.
+          if (t == 1 && begin % 4 == 1) {
+            shared.setActiveLevels({0.0});
+            ++levelChanges;
+          }
           if (t == 2) (void)shared.stats();
+          if (t == 3) (void)shared.residentLeaves(begin % 2 == 0);
         }
       }
     });
   for (std::thread& th : threads) th.join();
-  CHECK(!failed);
+  CHECK(mismatches == 0);
+  CHECK(levelChanges > 5);
   const FieldCacheStats s = shared.stats();
-  CHECK(s.leavesInvalidated + s.leavesEvicted > 0);
   CHECK(s.hits > 0);
   CHECK(s.exactFallbacks > 0);
+  CHECK(s.leavesEvicted == 0);
+}
+
+TEST_CASE("sampling from many threads under a small memory cap gives the serial answers or the exact ones",
+          "[cache][concurrency]") {
+  const auto limit = tbbLimitForTsan();
+  const auto field = test::loadTestField("sphere.obj");
+  FieldCacheOptions options = test::optionsAcross(*field, 96);
+  FieldCache reference(*field, options);
+  const std::vector<Vec3> points = mixedPoints(*field, reference.voxelSize(), 44);
+  std::vector<FieldSample> expected(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) expected[i] = reference.sample(points[i]);
+  options.memoryCapBytes = std::max<std::size_t>(reference.stats().leafBytes / 4, 64 * (reference.stats().leafBytes /
+                                                                                          reference.stats().leavesResident));
+  FieldCache capped(*field, options);
+  std::atomic<std::size_t> mismatches{0}, exactAnswers{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (std::size_t n = 0; n < points.size(); ++n) {
+        const std::size_t i = (n * 7 + t * points.size() / kThreads) % points.size();
+        const FieldSample got = capped.sample(points[i]);
+        if (got.value == expected[i].value && got.gradient == expected[i].gradient) continue;
+        // A point whose leaves other threads kept evicting before it could read them is
+        // answered by the exact field.
+        const FieldSample exact = field->sample(points[i]);
+        if (got.value == exact.value && got.gradient == exact.gradient) ++exactAnswers;
+        else ++mismatches;
+      }
+    });
+  for (std::thread& th : threads) th.join();
+  INFO(exactAnswers << " exact answers in place of cached ones");
+  CHECK(mismatches == 0);
+  const FieldCacheStats s = capped.stats();
+  CHECK(s.leavesEvicted > 0);
+  CHECK(s.leafBytes <= options.memoryCapBytes + 8 * kThreads * (s.leafBytes / std::max<std::uint64_t>(s.leavesResident, 1)));
 }
 
 TEST_CASE("crossCheck and levelDistanceBound are safe to call from many threads", "[cache][concurrency]") {
