@@ -26,7 +26,7 @@ TEST_CASE("export writes a level set grid whose values and signs match the field
   const auto field = test::loadTestField("torus.obj");
   FieldCache cache(*field, test::optionsAcross(*field, 128));
   const double h = cache.voxelSize();
-  cache.fillBands(field->meshDistance().mesh().vertices);
+  test::fillBandsFromVertices(cache);
   const fs::path file = tempDir() / "torus.vdb";
   const LevelSetExportReport report = writeLevelSetVdb(cache, file.string());
   CHECK(report.activeVoxels > 1000);
@@ -64,7 +64,7 @@ TEST_CASE("export writes a level set grid whose values and signs match the field
 TEST_CASE("export errors name the file and leave nothing behind", "[cache][export]") {
   const auto field = test::loadTestField("sphere.obj");
   FieldCache cache(*field, test::optionsAcross(*field, 64));
-  cache.fillBands(field->meshDistance().mesh().vertices);
+  test::fillBandsFromVertices(cache);
   CHECK_THROWS_AS(writeLevelSetVdb(cache, "/nonexistent-dir/x.vdb"), IoError);
   CHECK_THROWS_WITH(writeLevelSetVdb(cache, "/nonexistent-dir/x.vdb"), Catch::Contains("/nonexistent-dir/x.vdb"));
   CHECK_THROWS_AS(readVdbGridSummaries("/nonexistent-dir/x.vdb"), IoError);
