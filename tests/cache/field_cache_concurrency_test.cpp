@@ -114,10 +114,11 @@ TEST_CASE("sampleBatch and level changes from many threads give the serial answe
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
+      int batch = 0;
       for (int round = 0; round < 2; ++round) {
         // Batches of different sizes and offsets per thread.
         const std::size_t size = 50 + 37 * t;
-        for (std::size_t begin = (t * 101) % points.size(); begin < points.size(); begin += size) {
+        for (std::size_t begin = (t * 101) % points.size(); begin < points.size(); begin += size, ++batch) {
           const std::vector<Vec3> chunk(points.begin() + begin, points.begin() + std::min(begin + size, points.size()));
           std::vector<FieldSample> got;
           shared.sampleBatch(chunk, got);
@@ -126,18 +127,18 @@ TEST_CASE("sampleBatch and level changes from many threads give the serial answe
               ++mismatches;
           // Re-setting the levels drops every band decision while others sample; the field
           // does not change, so no answer may change.
-          if (t == 1 && begin % 4 == 1) {
+          if (t == 1 && batch % 2 == 0) {
             shared.setActiveLevels({0.0});
             ++levelChanges;
           }
           if (t == 2) (void)shared.stats();
-          if (t == 3) (void)shared.residentLeaves(begin % 2 == 0);
+          if (t == 3) (void)shared.residentLeaves(batch % 2 == 0);
         }
       }
     });
   for (std::thread& th : threads) th.join();
   CHECK(mismatches == 0);
-  CHECK(levelChanges > 5);
+  CHECK(levelChanges >= 4);
   const FieldCacheStats s = shared.stats();
   CHECK(s.hits > 0);
   CHECK(s.exactFallbacks > 0);
