@@ -16,8 +16,10 @@
 namespace overcoat {
 namespace {
 
-constexpr double kSqrt3 = 1.7320508075688772;
-constexpr int kLookupRounds = 4;  // then a point whose leaves keep vanishing goes to the exact field
+// A cell's corners may lie in eight leaves, each allocated in a round of its own, after its
+// own leaf's band decision; past that a point whose leaves keep vanishing (evicted by other
+// threads) goes to the exact field.
+constexpr int kLookupRounds = 12;
 
 std::uint64_t nanosSince(std::chrono::steady_clock::time_point since) {
   return static_cast<std::uint64_t>(
@@ -110,10 +112,24 @@ CellLookup FieldCache::Impl::lookupCell(const Cell& c, bool forQuery, CellCorner
     missingForQuery = forQuery;
     return CellLookup::MissingLeaf;
   }
+  if (forQuery) {
+    const std::uint8_t b = leaf0->band.load(std::memory_order_acquire);
+    if (b == CacheLeaf::kOutside) return CellLookup::Outside;
+    if (b == CacheLeaf::kUndecided) {  // allocated for its neighbours' corners: decide it first
+      missingKey = key0;
+      missingForQuery = true;
+      return CellLookup::MissingLeaf;
+    }
+  }
   out.leaf = leaf0;
   const int offset0 = voxelOffsetInLeaf(c.i[0], c.i[1], c.i[2]);
   const bool interior = (c.i[0] & 7) != 7 && (c.i[1] & 7) != 7 && (c.i[2] & 7) != 7;
+  const std::uint32_t now = tick.load(std::memory_order_relaxed);
+  const auto stamp = [now](CacheLeaf& leaf) {
+    if (leaf.lastUse.load(std::memory_order_relaxed) != now) leaf.lastUse.store(now, std::memory_order_relaxed);
+  };
   if (interior && leaf0->ready(offset0)) {
+    stamp(*leaf0);
     const VoxelSample* v = leaf0->voxels + offset0;
     out.corner[0] = v, out.corner[1] = v + 1, out.corner[2] = v + 8, out.corner[3] = v + 9;
     out.corner[4] = v + 64, out.corner[5] = v + 65, out.corner[6] = v + 72, out.corner[7] = v + 73;
@@ -141,13 +157,11 @@ CellLookup FieldCache::Impl::lookupCell(const Cell& c, bool forQuery, CellCorner
       out.filledAny = true;
     }
     out.corner[n] = &cornerLeaf[n]->voxels[cornerOffset[n]];
+    stamp(*cornerLeaf[n]);
   }
-  if (trackUse.load(std::memory_order_relaxed)) {
-    const std::uint32_t now = tick.load(std::memory_order_relaxed);
-    if (leaf0->lastUse.load(std::memory_order_relaxed) != now) leaf0->lastUse.store(now, std::memory_order_relaxed);
-  }
+  const bool inside = leaf0->band.load(std::memory_order_acquire) == CacheLeaf::kInside;
   if (!options.exactAtFeatures) {
-    leaf0->setReady(offset0);
+    if (inside) leaf0->setReady(offset0);
     return CellLookup::Hit;
   }
   if (!CacheLeaf::bit(leaf0->tested, offset0)) {
@@ -169,7 +183,7 @@ CellLookup FieldCache::Impl::lookupCell(const Cell& c, bool forQuery, CellCorner
     CacheLeaf::setBit(leaf0->tested, offset0);
   }
   if (!CacheLeaf::bit(leaf0->smooth, offset0)) return CellLookup::Feature;
-  leaf0->setReady(offset0);
+  if (inside) leaf0->setReady(offset0);
   return CellLookup::Hit;
 }
 
@@ -184,42 +198,44 @@ FieldSample FieldCache::Impl::interpolate(const CellCorners& cell, const double 
 }
 
 void FieldCache::Impl::ensureLeaf(std::uint64_t key, bool forQuery) {
+  bool outside = false;
+  std::uint64_t generation = 0;
+  bool blockKnown = true, blockOutside = false;
+  const std::uint64_t block =
+      blockKeyOfVoxel(unpackKeyAxis(key, 0) * kLeafDim, unpackKeyAxis(key, 1) * kLeafDim, unpackKeyAxis(key, 2) * kLeafDim);
   if (forQuery) {
-    std::uint64_t generation;
-    bool blockKnown, blockOutside = false, leafOutside = false;
-    const std::uint64_t block =
-        blockKeyOfVoxel(unpackKeyAxis(key, 0) * kLeafDim, unpackKeyAxis(key, 1) * kLeafDim, unpackKeyAxis(key, 2) * kLeafDim);
-    {
-      // The decisions take an exact proxy sample each, under the shared lock only.
-      ShardedSharedLock lock(mutex);
-      if (leaves.find(key) || band.leafOutside(key) || band.blockOutside(block)) return;
-      generation = levelsGeneration;
-      blockKnown = band.blockDecided(block);
-      blockOutside = !blockKnown && band.blockIsOutside(exact, sculpts, block, levels);
-      leafOutside = !blockOutside && band.leafIsOutside(exact, sculpts, key, levels);
-    }
-    std::unique_lock<ShardedSharedMutex> lock(mutex);
-    if (generation != levelsGeneration || sculpts.stale()) return;  // decided for another field: ask again
-    if (!blockKnown) band.decideBlock(block, blockOutside);
-    if (blockOutside) return;
-    if (leafOutside) {
-      if (!leaves.find(key)) {
-        band.rejectLeaf(key);
-        rejected.fetch_add(1, std::memory_order_relaxed);
-      }
+    // The decisions take an exact proxy sample each, under the shared lock only.
+    ShardedSharedLock lock(mutex);
+    const CacheLeaf* leaf = leaves.find(key);
+    if (leaf ? leaf->band.load(std::memory_order_acquire) != CacheLeaf::kUndecided
+             : band.leafOutside(key) || band.blockOutside(block))
       return;
-    }
+    generation = levelsGeneration;
+    blockKnown = band.blockDecided(block);
+    blockOutside = blockKnown ? band.blockOutside(block) : band.blockIsOutside(exact, sculpts, block, levels);
+    outside = blockOutside || band.leafIsOutside(exact, sculpts, key, levels);
   }
   std::unique_lock<ShardedSharedMutex> lock(mutex);
-  if (leaves.find(key)) return;
-  CacheLeaf* leaf = leaves.insert(key);
-  sculpts.refreshLeaf(*leaf);
-  const std::uint32_t now = tick.fetch_add(1, std::memory_order_relaxed) + 1;
-  leaf->lastUse.store(now, std::memory_order_relaxed);
-  allocated.fetch_add(1, std::memory_order_relaxed);
-  if (leaves.size() > capLeaves)
-    evicted.fetch_add(leaves.evictTo(capLeaves - capLeaves / 8, now), std::memory_order_relaxed);
-  trackUse.store(2 * leaves.size() >= capLeaves, std::memory_order_relaxed);
+  if (forQuery) {
+    if (generation != levelsGeneration || sculpts.stale()) return;  // decided for another field: ask again
+    if (!blockKnown) band.decideBlock(block, blockOutside);
+  }
+  CacheLeaf* leaf = leaves.find(key);
+  if (!leaf) {
+    if (forQuery && outside) {
+      band.rejectLeaf(key);
+      rejected.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    leaf = leaves.insert(key);
+    sculpts.refreshLeaf(*leaf);
+    const std::uint32_t now = tick.fetch_add(1, std::memory_order_relaxed) + 1;
+    leaf->lastUse.store(now, std::memory_order_relaxed);
+    allocated.fetch_add(1, std::memory_order_relaxed);
+    if (leaves.size() > capLeaves)
+      evicted.fetch_add(leaves.evictTo(capLeaves - capLeaves / 8, now), std::memory_order_relaxed);
+  }
+  if (forQuery) leaf->band.store(outside ? CacheLeaf::kOutside : CacheLeaf::kInside, std::memory_order_release);
 }
 
 FieldCache::FieldCache(const ProxyField& exact, FieldCacheOptions options) : exact_(exact), options_(options) {
@@ -292,9 +308,10 @@ bool FieldCache::Impl::cellFilled(const Cell& c) const {
 }
 
 bool FieldCache::isCached(const Vec3& p) const {
-  const Impl& m = *impl_;
+  Impl& m = *impl_;
+  m.ensureFresh();
   Cell c;
-  if (m.sculpts.stale() || !m.lattice.locate(p, c)) return false;
+  if (!m.lattice.locate(p, c)) return false;
   ShardedSharedLock lock(m.mutex);
   if (!m.cellFilled(c)) return false;
   if (!m.options.exactAtFeatures) return true;
@@ -304,23 +321,25 @@ bool FieldCache::isCached(const Vec3& p) const {
 }
 
 double FieldCache::levelDistanceBound(const Vec3& p, double level, const FieldSample& s) const {
-  const Impl& m = *impl_;
-  const double gap = std::abs(s.value - level);
-  // The served field is within the tolerance-scale interpolation error of the exact one (and
-  // the interpolant's slope within sqrt(3) of it): the exact eq. 9 step for a gap shrunk by
-  // twice the tolerance, over sqrt(3), is safe for both.
-  const double shrunk = std::max(0.0, gap - 2.0 * m.options.toleranceVoxels * m.lattice.h);
-  FieldSample probe = s;
-  probe.value = level + shrunk;
-  double bound = exact_.levelDistanceBound(p, level, probe) / kSqrt3;
-  if (m.sculpts.hasNarrow()) {
-    // The narrow kernels' slope where p lies (their supports are in the exact bound too).
-    Cell c;
+  Impl& m = *impl_;
+  Cell c;
+  if (m.lattice.locate(p, c)) {
     ShardedSharedLock lock(m.mutex);
-    const CacheLeaf* leaf = m.lattice.locate(p, c) ? m.leaves.find(leafKeyOfVoxel(c.i[0], c.i[1], c.i[2])) : nullptr;
-    if (leaf && leaf->narrowLipschitz > 0.0) bound = std::min(bound, shrunk / (kSqrt3 * (1.0 + leaf->narrowLipschitz)));
+    CellCorners corners;
+    std::uint64_t missing = 0;
+    bool missingForQuery = false;
+    if (m.lookupCell(c, true, corners, nullptr, missing, missingForQuery) == CellLookup::Hit) {
+      // The interpolant's slope bound holds within the cell: the step stays in it (a
+      // thousandth of a voxel past a face, so that a ray on one moves on).
+      const double lipschitz = cellLipschitz(corners.corner, m.lattice.h, m.fixed) + corners.leaf->narrowLipschitz;
+      double wall = 1.0;
+      for (int k = 0; k < 3; ++k) wall = std::min({wall, c.t[k], 1.0 - c.t[k]});
+      const double step = std::max(wall, 1e-3) * m.lattice.h;
+      return lipschitz > 0.0 ? std::min(std::abs(s.value - level) / lipschitz, step) : step;
+    }
   }
-  return bound;
+  // Everywhere else the exact field serves the query: its own eq. 9.
+  return exact_.levelDistanceBound(p, level, s);
 }
 
 void FieldCache::setActiveLevels(std::vector<double> levels) {
@@ -332,7 +351,9 @@ void FieldCache::setActiveLevels(std::vector<double> levels) {
   std::unique_lock<ShardedSharedMutex> lock(m.mutex);
   m.levels = std::move(levels);
   ++m.levelsGeneration;
-  m.band.clear();  // decided for the old levels; filled voxels stay valid
+  // Decided for the old levels; filled voxels stay valid.
+  m.band.clear();
+  m.leaves.forEach([](std::uint64_t, CacheLeaf& leaf) { leaf.forgetBand(); });
 }
 
 std::vector<double> FieldCache::activeLevels() const {
@@ -377,7 +398,7 @@ std::size_t FieldCache::fillBands(const std::vector<Vec3>& seeds, const std::fun
     {
       ShardedSharedLock lock(m.mutex);
       for (const std::uint64_t key : frontier)
-        if (m.leaves.find(key)) kept.push_back(key);
+        if (const CacheLeaf* leaf = m.leaves.find(key); leaf && leaf->band.load() == CacheLeaf::kInside) kept.push_back(key);
     }
     tbb::this_task_arena::isolate([&] {
       tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t i) {
@@ -426,7 +447,8 @@ std::size_t FieldCache::fillBands(const std::vector<Vec3>& seeds, const std::fun
 }
 
 std::vector<CachedLeaf> FieldCache::residentLeaves(bool withValues) const {
-  const Impl& m = *impl_;
+  Impl& m = *impl_;
+  m.ensureFresh();
   ShardedSharedLock lock(m.mutex);
   std::vector<CachedLeaf> out;
   out.reserve(m.leaves.size());

@@ -47,7 +47,6 @@ struct FieldCache::Impl {
   std::uint64_t levelsGeneration = 0;  // bumped with the levels: band decisions made before are dropped
 
   std::atomic<std::uint32_t> tick{1};  // LRU clock: advances once per leaf allocation
-  std::atomic<bool> trackUse{false};   // stamp reads once the leaves fill half the cap
 
   // Per-sample counters, one cache line per lock shard so that threads do not share them.
   struct alignas(64) ShardCounters {

@@ -3,6 +3,7 @@
 #include <openvdb/openvdb.h>
 
 #include <algorithm>
+#include <cmath>
 #include <bit>
 #include <unordered_map>
 
@@ -64,6 +65,31 @@ void LeafStore::clear() {
 
 void LeafStore::forEach(const std::function<void(std::uint64_t, CacheLeaf&)>& visit) const {
   for (const auto& [key, leaf] : tree_->leaves) visit(key, *leaf);
+}
+
+void LeafStore::forEachMeeting(const VoxelLattice& lattice, const Aabb& box,
+                               const std::function<void(CacheLeaf&)>& visit) const {
+  int lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    const double a = std::clamp((box.lo[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
+    const double b = std::clamp((box.hi[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
+    lo[k] = (static_cast<int>(std::floor(a)) - 1) >> kLeafLog2;  // the cells of the leaf below reach into box
+    hi[k] = static_cast<int>(std::ceil(b)) >> kLeafLog2;
+  }
+  const auto meets = [&](const CacheLeaf& leaf) {
+    return lattice.regionBoxWorld(leaf.origin[0], leaf.origin[1], leaf.origin[2], kLeafDim).intersects(box);
+  };
+  const double span = double(hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
+  if (span > 4.0 * double(size_) + 64.0) {
+    // A box larger than the cache: walk the leaves instead of the keys.
+    for (const auto& [key, leaf] : tree_->leaves)
+      if (meets(*leaf)) visit(*leaf);
+    return;
+  }
+  for (int x = lo[0]; x <= hi[0]; ++x)
+    for (int y = lo[1]; y <= hi[1]; ++y)
+      for (int z = lo[2]; z <= hi[2]; ++z)
+        if (CacheLeaf* leaf = find(packKey(x, y, z)); leaf && meets(*leaf)) visit(*leaf);
 }
 
 std::size_t LeafStore::evictTo(std::size_t target, std::uint32_t protectedStamp) {

@@ -28,13 +28,19 @@ struct CacheLeaf {
   VoxelSample* voxels = nullptr;   // 512 samples, voxel (i,j,k) at voxelOffsetInLeaf
   std::array<std::atomic<std::uint64_t>, 7> readyLow{};   // cells 0..447 ready (see ready())
   std::atomic<std::uint64_t> readyHigh{0};                // cells 448..511
+  std::atomic<std::uint32_t> lastUse{0};                  // LRU stamp
+  // Whether queries whose cell's lower corner lies here are served from the grid: decided
+  // for the active levels and the current sculpts (BandClassifier), undecided for a leaf
+  // allocated only for the corners of its neighbours' cells. A cell is ready only in a leaf
+  // inside a band, so the answer to a query never depends on what was asked before.
+  enum Band : std::uint8_t { kUndecided = 0, kInside = 1, kOutside = 2 };
+  std::atomic<std::uint8_t> band{kUndecided};
   int origin[3] = {0, 0, 0};       // index of the first voxel (multiples of 8)
   std::array<std::uint32_t, kLeafVoxels> proxyNormals{};  // packUnitVector(grad f_P), filled voxels
   std::array<std::atomic<std::uint64_t>, 8> claimed{};    // voxel being filled (or filled)
   std::array<std::atomic<std::uint64_t>, 8> filled{};     // voxel filled bits
   std::array<std::atomic<std::uint64_t>, 8> tested{};     // cell (by lower corner) feature-tested
   std::array<std::atomic<std::uint64_t>, 8> smooth{};     // cell passed the feature test
-  std::atomic<std::uint32_t> lastUse{0};                  // LRU stamp
   double narrowLipschitz = 0.0;    // sum of |K| 3/(2R) over the kernels the grid cannot hold
                                    // (SculptGrid) that reach the leaf's cells; 0: none
   double sculptBound = 0.0;        // world units: |sum of all kernels| stays below it over the
@@ -47,6 +53,12 @@ struct CacheLeaf {
   bool ready(int offset) const {
     const std::atomic<std::uint64_t>& w = offset < 448 ? readyLow[offset >> 6] : readyHigh;
     return (w.load(std::memory_order_acquire) >> (offset & 63)) & 1u;
+  }
+  // Decisions changed (levels, sculpts nearby): no cell is ready, the band is undecided.
+  void forgetBand() {
+    for (auto& w : readyLow) w.store(0, std::memory_order_relaxed);
+    readyHigh.store(0, std::memory_order_relaxed);
+    band.store(kUndecided, std::memory_order_relaxed);
   }
   void setReady(int offset) {
     std::atomic<std::uint64_t>& w = offset < 448 ? readyLow[offset >> 6] : readyHigh;
@@ -86,6 +98,8 @@ class LeafStore {
   std::size_t size() const { return size_; }
   // Every leaf, in no particular order.
   void forEach(const std::function<void(std::uint64_t key, CacheLeaf&)>& visit) const;
+  // Every leaf whose cells' region meets boxWorld (world units, on `lattice`).
+  void forEachMeeting(const VoxelLattice& lattice, const Aabb& boxWorld, const std::function<void(CacheLeaf&)>& visit) const;
   // Evicts least recently used leaves not stamped `protectedStamp` until at most `target`
   // leaves remain. Returns how many it evicted.
   std::size_t evictTo(std::size_t target, std::uint32_t protectedStamp);

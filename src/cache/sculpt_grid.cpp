@@ -25,30 +25,6 @@ double kernelBoundOver(const SculptStroke& s, const Vec3& centre, double halfDia
   return std::abs(s.amplitude) * sculptKernel(std::max(0.0, polylineDistance(centre, s) - halfDiagonal), s.radius);
 }
 
-// Calls visit(leaf) for every allocated leaf whose voxels may lie in boxWorld.
-template <typename Visit>
-void forEachLeafIn(const LeafStore& leaves, const VoxelLattice& lattice, const Aabb& boxWorld, Visit&& visit) {
-  int lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) {
-    const double a = std::clamp((boxWorld.lo[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
-    const double b = std::clamp((boxWorld.hi[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
-    lo[k] = static_cast<int>(std::floor(a)) >> kLeafLog2;
-    hi[k] = static_cast<int>(std::ceil(b)) >> kLeafLog2;
-  }
-  const std::size_t span = std::size_t(hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
-  if (span > 4 * leaves.size() + 64) {
-    // A support larger than the cache: walk the leaves instead of the keys.
-    leaves.forEach([&](std::uint64_t, CacheLeaf& leaf) {
-      if (leafRegion(lattice, leaf).intersects(boxWorld)) visit(leaf);
-    });
-    return;
-  }
-  for (int x = lo[0]; x <= hi[0]; ++x)
-    for (int y = lo[1]; y <= hi[1]; ++y)
-      for (int z = lo[2]; z <= hi[2]; ++z)
-        if (CacheLeaf* leaf = leaves.find(packKey(x, y, z))) visit(*leaf);
-}
-
 // The segments of s whose support meets boxWorld, appended to out; returns how many.
 std::uint32_t segmentsMeeting(const SculptStroke& s, const Aabb& box, std::vector<std::uint32_t>& out) {
   const std::size_t segments = std::max<std::size_t>(1, s.pointsWorld.size() - 1);
@@ -89,8 +65,7 @@ std::uint64_t SculptGrid::applyKernel(LeafStore& leaves, const SculptStroke& s, 
   const Aabb support = s.supportBounds();
   std::uint64_t updated = 0;
   std::vector<std::uint32_t> segments;
-  forEachLeafIn(leaves, lattice_, support, [&](CacheLeaf& leaf) {
-    if (!leafRegion(lattice_, leaf).intersects(support)) return;
+  leaves.forEachMeeting(lattice_, support, [&](CacheLeaf& leaf) {
     // The segment list the leaf's fills use (refreshLeaf), so both give the same integers.
     segments.clear();
     if (segmentsMeeting(s, leafRegion(lattice_, leaf), segments) == 0) return;
@@ -154,7 +129,10 @@ SculptSyncReport SculptGrid::sync(LeafStore& leaves) {
   }
   if (narrowChanged) rebuildNarrow();
   for (const Aabb& box : report.changedSupportsWorld)
-    forEachLeafIn(leaves, lattice_, box, [&](CacheLeaf& leaf) { refreshLeaf(leaf); });
+    leaves.forEachMeeting(lattice_, box, [&](CacheLeaf& leaf) {
+      refreshLeaf(leaf);
+      leaf.forgetBand();  // its band decision depended on the kernels
+    });
   revision_.store(revision, std::memory_order_release);
   return report;
 }

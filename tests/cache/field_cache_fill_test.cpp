@@ -271,13 +271,15 @@ TEST_CASE("changing the active levels keeps the filled voxels", "[cache][fill]")
   unchanged();
   CHECK(cache.activeLevels() == std::vector<double>{0.0, 5.0 * h});  // sorted
 
-  // A level 20 voxels out: the voxels stay, and the stroke is still served from them.
+  // A level 20 voxels out: the voxels stay, but the stroke now lies outside every band and is
+  // answered by the exact field, as a fresh cache would answer it (answers never depend on
+  // what was asked before).
   const double far = 20.0 * h;
   cache.setActiveLevels({far});
   unchanged();
   std::vector<FieldSample> again;
   cache.sampleBatch(stroke, again);
-  for (std::size_t i = 0; i < stroke.size(); ++i) CHECK(again[i].value == first[i].value);
+  for (std::size_t i = 0; i < stroke.size(); ++i) CHECK(again[i].value == field->sample(stroke[i]).value);
   CHECK(cache.stats().voxelsFilled == filled);
   // The new level's band is filled on demand and accurate.
   const Vec3 onFar = onSurface + far * normal;
