@@ -53,14 +53,10 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
   if (!nearActive) return CanvasField::traceLevel(o, d, level, tMin, options);
 
   SphereTraceResult result;
-  const Aabb fieldBox = bounds();
-  const double scale = std::max(fieldBox.diagonal(), 1e-12);
-  const double tol = options.hitTolerance >= 0.0 ? options.hitTolerance : 1e-7 * scale;
-  const Aabb levelBox = fieldBox.expanded(std::max(level, 0.0) + 1e-6 * scale);
-  double boxEnter, boxExit;
-  if (!rayBoxInterval(o, d, levelBox, boxEnter, boxExit) || boxExit < tMin) return result;
-  const double tEnter = std::max(tMin, boxEnter);
-  const double tExit = options.tMax >= 0.0 ? std::min(options.tMax, boxExit) : boxExit;
+  TraceInterval span;
+  if (!traceInterval(*this, o, d, level, tMin, options, span)) return result;
+  const double tEnter = span.tEnter, tExit = span.tExit, tol = span.hitTolerance;
+  const double scale = std::max(bounds().diagonal(), 1e-12);
 
   RayInVoxels ray;
   ray.u0 = m.lattice.voxelCoordinates(o);

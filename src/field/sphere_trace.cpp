@@ -22,20 +22,27 @@ bool rayBoxInterval(const Vec3& o, const Vec3& d, const Aabb& box, double& tEnte
   return tEnter <= tExit;
 }
 
-SphereTraceResult sphereTrace(const CanvasField& field, const Vec3& o, const Vec3& d, double level, double tMin,
-                              const SphereTraceOptions& options) {
-  SphereTraceResult result;
+bool traceInterval(const CanvasField& field, const Vec3& o, const Vec3& d, double level, double tMin,
+                   const SphereTraceOptions& options, TraceInterval& out) {
   const Aabb fieldBox = field.bounds();
   const double scale = std::max(fieldBox.diagonal(), 1e-12);
-  const double tol = options.hitTolerance >= 0.0 ? options.hitTolerance : 1e-7 * scale;
-
+  out.hitTolerance = options.hitTolerance >= 0.0 ? options.hitTolerance : 1e-7 * scale;
   // The level set lies within the field's box grown by max(level, 0): outside every sculpt
   // support f = f_P, and sculpt supports are inside the box.
   const Aabb levelBox = fieldBox.expanded(std::max(level, 0.0) + 1e-6 * scale);
   double boxEnter, boxExit;
-  if (!rayBoxInterval(o, d, levelBox, boxEnter, boxExit) || boxExit < tMin) return result;
-  const double tEnter = std::max(tMin, boxEnter);
-  const double tExit = options.tMax >= 0.0 ? std::min(options.tMax, boxExit) : boxExit;
+  if (!rayBoxInterval(o, d, levelBox, boxEnter, boxExit) || boxExit < tMin) return false;
+  out.tEnter = std::max(tMin, boxEnter);
+  out.tExit = options.tMax >= 0.0 ? std::min(options.tMax, boxExit) : boxExit;
+  return true;
+}
+
+SphereTraceResult sphereTrace(const CanvasField& field, const Vec3& o, const Vec3& d, double level, double tMin,
+                              const SphereTraceOptions& options) {
+  SphereTraceResult result;
+  TraceInterval span;
+  if (!traceInterval(field, o, d, level, tMin, options, span)) return result;
+  const double tEnter = span.tEnter, tExit = span.tExit, tol = span.hitTolerance;
 
   FieldQueryHint hint;
   double t = tEnter;

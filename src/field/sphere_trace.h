@@ -12,6 +12,15 @@ namespace overcoat {
 SphereTraceResult sphereTrace(const CanvasField& field, const Vec3& originWorld, const Vec3& directionUnit,
                               double level, double tMin = 0.0, const SphereTraceOptions& options = {});
 
+// Where a ray can meet `level` of `field`: depths [tEnter, tExit] (world units) inside the
+// field's box grown by max(level, 0), clipped below at tMin and above at options.tMax, and
+// the |f - level| that counts as a hit. False when the ray cannot meet the level.
+struct TraceInterval {
+  double tEnter = 0.0, tExit = 0.0, hitTolerance = 0.0;
+};
+bool traceInterval(const CanvasField& field, const Vec3& originWorld, const Vec3& directionUnit, double level,
+                   double tMin, const SphereTraceOptions& options, TraceInterval& out);
+
 // The [tEnter, tExit] interval where the ray is inside box; false if it misses.
 bool rayBoxInterval(const Vec3& origin, const Vec3& direction, const Aabb& box, double& tEnter, double& tExit);
 
