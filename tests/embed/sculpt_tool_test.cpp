@@ -9,6 +9,20 @@
 
 using namespace overcoat;
 
+namespace {
+
+// The zero level along the unit sphere's normal through the middle of the centerline, traced
+// from 0.5 outside it: how far the surface moved there (world units).
+SphereTraceResult traceThroughMiddle(const ProxyField& field, const std::vector<Vec3>& centerline, double& raised) {
+  const Vec3 p = centerline[centerline.size() / 2];
+  const Vec3 n = p.normalized();
+  const SphereTraceResult hit = sphereTrace(field, p + 0.5 * n, -n, 0.0);
+  raised = 0.5 - hit.t;
+  return hit;
+}
+
+}  // namespace
+
 TEST_CASE("sculpting raises the surface by about the chosen height", "[embed][sculpt]") {
   const Camera camera = test::frontCamera();
   for (const double height : {0.05, 0.12, -0.06}) {
@@ -21,11 +35,9 @@ TEST_CASE("sculpting raises the surface by about the chosen height", "[embed][sc
     CHECK((sculpt.amplitude > 0.0) == (height > 0.0));
     field.addSculpt(sculpt);
     // Along the normal through the middle of the centerline, the zero level moved by ~height.
-    const Vec3 p = centerline[centerline.size() / 2];
-    const Vec3 n = p.normalized();
-    const SphereTraceResult hit = sphereTrace(field, p + 0.5 * n, -n, 0.0);
+    double raised = 0.0;
+    const SphereTraceResult hit = traceThroughMiddle(field, centerline, raised);
     REQUIRE(hit.hit());
-    const double raised = 0.5 - hit.t;
     INFO("height " << height << ": surface moved " << raised);
     CHECK(raised == Approx(height).epsilon(0.1).margin(0.003));
     // Far from the stroke the sphere is untouched.
@@ -54,11 +66,9 @@ TEST_CASE("sculpt heights near the radius: the bump still reaches its height, 0.
     const SculptStroke sculpt = makeSculptStroke(field, centerline, height, radius);
     REQUIRE(std::isfinite(sculpt.amplitude));
     field.addSculpt(sculpt);
-    const Vec3 p = centerline[centerline.size() / 2];
-    const Vec3 n = p.normalized();
-    const SphereTraceResult hit = sphereTrace(field, p + 0.5 * n, -n, 0.0);
+    double raised = 0.0;
+    const SphereTraceResult hit = traceThroughMiddle(field, centerline, raised);
     REQUIRE(hit.hit());
-    const double raised = 0.5 - hit.t;
     INFO("K " << sculpt.amplitude << ", surface moved " << raised << " in " << hit.steps << " steps");
     // Measured: within 3.1e-4 of the height at every ratio (0.9 R: 5e-5).
     CHECK(raised == Approx(height).margin(6e-4));
