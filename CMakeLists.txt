@@ -11,6 +11,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
 
 set(OVERCOAT_SANITIZE "" CACHE STRING "Sanitizers for -fsanitize= (address,undefined or thread); empty for none")
+set(OVERCOAT_NO_SANITIZE "" CACHE STRING "Checks for -fno-sanitize= taken out of OVERCOAT_SANITIZE; empty for none")
 option(OVERCOAT_BUILD_TESTS "Build the Catch2 tests" ON)
 option(OVERCOAT_BUILD_BENCH "Build the benchmarks" ON)
 option(OVERCOAT_FUZZ "Build only the libFuzzer targets (clang), instrumented" OFF)
@@ -23,14 +24,20 @@ if(OVERCOAT_FUZZ)
   # Fuzzing build: libraries instrumented for coverage and checked by ASan and UBSan.
   set(OVERCOAT_BUILD_TESTS OFF)
   set(OVERCOAT_BUILD_BENCH OFF)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1
                       -fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(OVERCOAT_SANITIZE)
   # -fno-sanitize-recover: a UBSan finding fails the test instead of scrolling past.
-  add_compile_options(-fsanitize=${OVERCOAT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # -O1 and line tables (-g1): what sanitizer reports need (file:line stacks), at a third of
+  # the compile time of -O2 -g on OpenVDB's and nlohmann's templates (docs/hardening.md).
+  add_compile_options(-fsanitize=${OVERCOAT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=${OVERCOAT_SANITIZE} -fno-sanitize-recover=all)
+  if(OVERCOAT_NO_SANITIZE)
+    add_compile_options(-fno-sanitize=${OVERCOAT_NO_SANITIZE})
+    add_link_options(-fno-sanitize=${OVERCOAT_NO_SANITIZE})
+  endif()
 endif()
 
 # OpenVDB ships its find module inside libopenvdb-dev.

@@ -273,7 +273,7 @@ BenchResults renderCases(const BenchOptions& opts) {
     SplatGeneratorOptions options;
     for (int iteration = 0; iteration < 4; ++iteration) {
       strokes = syntheticPainting(camera, row.strokes, lengthPx, diameter, row.paintBrushesOnly, 1234);
-      options.depthOffset = defaultDepthOffset(strokes);
+      options.depthOffset = kDefaultDepthOffsetWorld;
       const double count = static_cast<double>(generateSplats(strokes, camera, options).size());
       if (std::abs(count / row.splats - 1.0) < 0.01) break;
       const double perStroke = count / row.strokes, want = static_cast<double>(row.splats) / row.strokes;
@@ -300,7 +300,7 @@ BenchResults renderCases(const BenchOptions& opts) {
     view.widthPixels = width;
     view.heightPixels = height;
     SplatGeneratorOptions options;
-    options.depthOffset = defaultDepthOffset(scene.strokes);
+    options.depthOffset = scene.depthOffsetWorld;
     SceneResult r;
     r.name = std::string("demo_") + demo;
     r.paperScene = false;

@@ -30,7 +30,11 @@ release() {
 }
 
 asan() {
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DOVERCOAT_SANITIZE=address,undefined \
+  # float-cast-overflow: GCC's "undefined" leaves it out. vptr, null and alignment are left
+  # out: they tripled the stage's compile time, ASan itself reports a null dereference, and
+  # x86 loads do not fault on alignment (docs/hardening.md, "The asan stage's checks").
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DOVERCOAT_SANITIZE=address,undefined,float-cast-overflow -DOVERCOAT_NO_SANITIZE=vptr,null,alignment \
     -DOVERCOAT_BUILD_BENCH=OFF
   cmake --build build-asan -j"$jobs"
   # lsan.supp: third-party leaks only (each entry says whose and why).

@@ -11,6 +11,7 @@
 #include "app/document_loader.h"
 #include "paint/document_commands.h"
 #include "paint/script_replay.h"
+#include "paint/stroke_seed.h"
 #include "util/error.h"
 
 namespace overcoat::app {
@@ -154,7 +155,10 @@ void App::submitAction(ScriptAction action) {
       newCamera = ScriptCamera{uniqueName("view", [&](const std::string& n) { return state.findCamera(n) != nullptr; }), camera};
       action.camera = newCamera->name;
     }
-    action.tool.jitter.seed = state.actions.size() + 1;  // each stroke its own fuzz, reproducibly
+    StrokeSeeder seeder(state.seed);  // each stroke its own fuzz, whatever was deleted before it
+    for (const DocumentAction& a : state.actions)
+      if (a.input.type == ActionType::Stroke) seeder.next(a.input);
+    if (action.type == ActionType::Stroke) action.tool.jitter.seed = seeder.next(action);
     DocumentState view;  // what embedAction reads besides the canvas: proxies and cameras
     view.proxies = state.proxies;
     view.cameras = state.cameras;

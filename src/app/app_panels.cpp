@@ -189,6 +189,11 @@ void App::drawToolSection() {
     if (ImGui::DragFloat("height", &height, 0.002f, 0.0f, 100.0f, "%.3f")) height = std::max(height, 0.0f);
     ImGui::Checkbox("inward", &inward);
     settings_.sculptHeightWorld = inward ? -double(height) : double(height);
+    // One kernel's K is held so it cannot fold the field (field/sculpt_kernel.h).
+    if (height >= radius)
+      ImGui::TextDisabled("the height must be below the radius");
+    else if (height > 0.39f * radius)
+      ImGui::TextDisabled("one kernel lifts about %.3f at most", 0.39 * radius);
   }
 }
 

@@ -22,7 +22,7 @@
 namespace overcoat::cli {
 namespace {
 
-struct Options {
+struct CompareOptions {
   std::string source;
   std::string proxy;
   double voxel = 0.0;  // world units; 0: the cache's default
@@ -37,7 +37,7 @@ struct Options {
 constexpr double kMaxEagerLevelVoxels = 32.0;  // keeps the eager comparison within memory
 
 
-void validate(const Options& o, bool voxelGiven) {
+void validate(const CompareOptions& o, bool voxelGiven) {
   if (voxelGiven && !(o.voxel > 0.0 && std::isfinite(o.voxel)))
     throw ArgumentError("--voxel", "must be a positive number of world units, got " + flagNumber(o.voxel));
   if (!(o.band > 0.0 && o.band <= 64.0))
@@ -73,7 +73,7 @@ Percentiles percentiles(std::vector<double> v) {
   return {v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 99 / 100)], v.back()};
 }
 
-int run(const Options& o, bool voxelGiven) {
+int runCompare(const CompareOptions& o, bool voxelGiven) {
   validate(o, voxelGiven);
   const std::unique_ptr<CanvasSource> source = loadCanvasSource(o.source, o.proxy);
   const ProxyField& field = *source->proxy->field;
@@ -215,7 +215,7 @@ int run(const Options& o, bool voxelGiven) {
 }  // namespace
 
 CommandRegistration registerCompareCommand(CLI::App& parent) {
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<CompareOptions>();
   CLI::App* app = parent.add_subcommand(
       "compare", "Compare the sparse cache with the exact field in a band (error, speed, memory vs eager OpenVDB)");
   app->add_option("MESH_OR_PAINTING", opt->source, "Proxy mesh file (paintings: not yet)")->required();
@@ -227,7 +227,7 @@ CommandRegistration registerCompareCommand(CLI::App& parent) {
   app->add_option("--seed", opt->seed, "Random seed (default 1)");
   app->add_flag("--json", opt->json, "Print one JSON object");
   addQuietFlag(*app, opt->quiet);
-  return {app, [opt, voxel]() { return run(*opt, voxel->count() > 0); }};
+  return {app, [opt, voxel]() { return runCompare(*opt, voxel->count() > 0); }};
 }
 
 }  // namespace overcoat::cli

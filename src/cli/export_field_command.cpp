@@ -20,7 +20,7 @@
 namespace overcoat::cli {
 namespace {
 
-struct Options {
+struct ExportFieldOptions {
   std::string source;
   std::string output;
   std::string proxy;
@@ -30,7 +30,7 @@ struct Options {
 };
 
 
-int run(const Options& o, bool voxelGiven) {
+int runExportField(const ExportFieldOptions& o, bool voxelGiven) {
   std::string ext = std::filesystem::path(o.output).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext != ".vdb") throw ArgumentError("-o", "must name a .vdb file, got '" + o.output + "'");
@@ -72,7 +72,7 @@ int run(const Options& o, bool voxelGiven) {
 }  // namespace
 
 CommandRegistration registerExportFieldCommand(CLI::App& parent) {
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<ExportFieldOptions>();
   CLI::App* app = parent.add_subcommand("export-field", "Write the canvas surface as an OpenVDB level set (.vdb)");
   app->add_option("MESH_OR_PAINTING", opt->source, "Proxy mesh file, or a painting (.json)")->required();
   app->add_option("-o,--output", opt->output, "Output .vdb file (written atomically)")->required();
@@ -80,7 +80,7 @@ CommandRegistration registerExportFieldCommand(CLI::App& parent) {
   app->add_option("--band", opt->band, "Narrow band half-width, voxels (default 3)");
   CLI::Option* voxel = app->add_option("--voxel", opt->voxel, "Voxel size, world units (default: bbox diagonal / 256)");
   addQuietFlag(*app, opt->quiet);
-  return {app, [opt, voxel]() { return run(*opt, voxel->count() > 0); }};
+  return {app, [opt, voxel]() { return runExportField(*opt, voxel->count() > 0); }};
 }
 
 }  // namespace overcoat::cli

@@ -59,8 +59,12 @@ CommandRegistration registerInfoCommand(CLI::App& parent) {
   app->add_flag("--json", opt->json, "Print one JSON object instead of text");
   addQuietFlag(*app, opt->quiet);
   return {app, [opt]() {
-            TriangleMesh mesh = importMesh(opt->mesh);
-            const MeshReport report = prepareProxyMesh(mesh);
+            std::vector<std::string> importWarnings;
+            MeshImportOptions import;
+            import.warnings = &importWarnings;
+            TriangleMesh mesh = importMesh(opt->mesh, import);
+            MeshReport report = prepareProxyMesh(mesh);
+            report.warnings.insert(report.warnings.begin(), importWarnings.begin(), importWarnings.end());
             if (opt->json)
               std::cout << reportJson(opt->mesh, report).dump(2) << "\n";
             else

@@ -41,7 +41,7 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
   app->add_flag("--show-centerlines", opt->flags.showCenterlines, "Draw stroke centerlines over the painting");
   app->add_flag("--hide-strokes", opt->flags.hideStrokes, "Leave the strokes out (with --show-proxies/--show-centerlines)");
   app->add_option("--depth-offset", opt->flags.depthOffset,
-                  "C of eq. 10, world units per sequence number (default: 5% of the painting's size over its strokes)");
+                  "C of eq. 10, world units per sequence number (default: the painting's settings.depth_offset)");
   app->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   return {app, [opt]() {
             // Flags first: nothing is loaded or rendered for a bad command line.

@@ -36,7 +36,7 @@ CommandRegistration registerStatsCommand(CLI::App& parent) {
             const bool hasView = !painting.input.cameras.empty() || !opt->camera.empty();
             const Camera camera = hasView ? chooseCamera(scene, flags) : Camera{};
             SplatGeneratorOptions splatOptions;
-            splatOptions.depthOffset = defaultDepthOffset(scene.strokes);
+            splatOptions.depthOffset = scene.depthOffsetWorld;
             const std::size_t splats = hasView ? generateSplats(scene.strokes, camera, splatOptions).size() : 0;
 
             std::size_t points = 0, sculptPoints = 0, missing = 0;

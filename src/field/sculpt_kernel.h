@@ -20,4 +20,10 @@ inline double sculptKernelDerivative(double r, double R) {
 // max |dC/dr| = 3 / (2R), reached at r = R/2: the kernel's Lipschitz constant (eq. 9).
 inline double sculptKernelLipschitz(double R) { return 1.5 / R; }
 
+// The largest |K| the sculpt tool gives a kernel of radius R, per unit of R: its slope
+// |K| 3/(2R) stays at 0.9, below the proxy distance's unit slope, so one kernel cannot fold
+// the field (a second sheet of a level below a bump or above a dent) and eq. 9's steps stay
+// at least a tenth of the plain distance's. Heights up to about 0.39 R get exactly their K.
+inline constexpr double kMaxSculptAmplitudePerRadius = 0.6;
+
 }  // namespace overcoat

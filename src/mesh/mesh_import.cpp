@@ -110,7 +110,7 @@ std::string exceeds(unsigned long long count, const char* what, const TriangleLi
 // Formats with counts in a header (binary STL, PLY) are checked against the limit and the
 // file's size before any importer allocates for them: a 100-byte file claiming a billion
 // faces is refused, not read into an out-of-memory kill.
-void checkDeclaredCounts(const std::string& path, const TriangleLimit& limit) {
+void checkDeclaredCounts(const std::string& path, const TriangleLimit& limit, std::vector<std::string>* warnings) {
   std::error_code ec;
   const unsigned long long size = std::filesystem::file_size(path, ec);
   if (ec) return;
@@ -198,7 +198,9 @@ void checkDeclaredCounts(const std::string& path, const TriangleLimit& limit) {
         if (w[1] == "vertex" && n > 3ull * limit.triangles) throw FormatError(path, where, exceeds(n, "vertices", limit));
         count = n;  // ASCII: an item has at least a digit and a newline
       } else {
-        throw FormatError(path, where, "unknown PLY header keyword '" + keyword + "'");
+        // Writers put free text in the header (Blender 2.47: "Created by Blender3D 247 ...",
+        // a comment without its keyword); assimp skips it too. Control bytes were refused above.
+        if (warnings) warnings->push_back(path + ": " + where + ": unknown PLY header keyword '" + keyword + "', line skipped");
       }
     }
     if (!ended) throw FormatError(path, "header", "a PLY header must end with an end_header line within its first 64 KiB");
@@ -261,7 +263,7 @@ TriangleMesh importMesh(const std::string& path, const MeshImportOptions& option
       throw FormatError(e.file(), e.where(), e.problem() + " (" + limit.why + ")");
     }
   } else {
-    checkDeclaredCounts(path, limit);
+    checkDeclaredCounts(path, limit, options.warnings);
     // Assimp reads the whole file into memory first: refuse what cannot be a mesh within the limit.
     std::error_code ec;
     const unsigned long long size = std::filesystem::file_size(path, ec);

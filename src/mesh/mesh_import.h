@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "mesh/triangle_mesh.h"
 
@@ -29,6 +30,9 @@ struct MeshImportOptions {
   // The child process assimp runs in: null, a fresh one per file; else this long-lived one
   // (makeAssimpChild), for callers that import many files.
   std::shared_ptr<ImportChild> assimpChild;
+  // Where what was read past goes (a PLY header line no specification knows), one line per
+  // finding naming the file and the place; null: nowhere.
+  std::vector<std::string>* warnings = nullptr;
 };
 
 // A long-lived child process for the assimp formats (child_process_import.h), started on

@@ -22,6 +22,7 @@ const ScriptCamera* DocumentState::findCamera(const std::string& name) const {
 
 Document::Document(const Painting& painting) {
   state_.embedding = painting.embedding;
+  state_.seed = painting.input.seed;
   state_.proxies = painting.input.proxies;
   state_.cameras = painting.input.cameras;
   state_.brushes = painting.brushes;
@@ -43,6 +44,7 @@ Painting Document::painting() const {
 Painting paintingOf(const DocumentState& state) {
   Painting p;
   p.embedding = state.embedding;
+  p.input.seed = state.seed;
   p.input.proxies = state.proxies;
   p.input.cameras = state.cameras;
   p.brushes = state.brushes;

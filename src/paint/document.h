@@ -25,6 +25,7 @@ struct DocumentAction {
 
 struct DocumentState {
   std::string embedding = "exact";        // "exact" or "cached"
+  std::uint64_t seed = 1;                 // the painting's seed (InputScript::seed)
   std::vector<ScriptProxy> proxies;
   std::vector<ScriptCamera> cameras;
   std::vector<DocumentAction> actions;    // paint order: later strokes cover earlier ones

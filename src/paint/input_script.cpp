@@ -5,6 +5,7 @@
 #include <set>
 
 #include "paint/json_reader.h"
+#include "paint/stroke_seed.h"
 #include "util/error.h"
 
 namespace overcoat {
@@ -78,17 +79,24 @@ Brush parseBrush(const JsonReader& r) {
   return b;
 }
 
-LevelJitter parseJitter(const JsonReader& r) {
+// JSON numbers are doubles to most tools: seeds up to 2^53 survive a round trip.
+std::uint64_t parseSeed(const JsonReader& r) { return static_cast<std::uint64_t>(r.integer(0, 9007199254740992LL)); }
+
+// `seedGiven`: whether the object named its seed (else the stroke's own is derived).
+LevelJitter parseJitter(const JsonReader& r, bool& seedGiven) {
   r.allowOnly({"amount", "per", "seed"});
   LevelJitter j;
   j.amount = r.member("amount").numberIn(0.0, kMaxCoordinate);
   if (auto per = r.optionalMember("per")) j.per = per->choice({"stroke", "point"}) == "stroke" ? JitterPer::Stroke : JitterPer::Point;
-  // JSON numbers are doubles to most tools: seeds up to 2^53 survive a round trip.
-  if (auto seed = r.optionalMember("seed")) j.seed = static_cast<std::uint64_t>(seed->integer(0, 9007199254740992LL));
+  const auto seed = r.optionalMember("seed");
+  seedGiven = seed.has_value();
+  if (seed) j.seed = parseSeed(*seed);
   return j;
 }
 
-ScriptAction parseAction(const JsonReader& r, const InputScript& script, const InputScriptLimits& limits) {
+ScriptAction parseAction(const JsonReader& r, const InputScript& script, const InputScriptLimits& limits,
+                         bool& seedGiven) {
+  seedGiven = false;
   ScriptAction a;
   const std::string type = r.member("type").choice({"stroke", "sculpt"});
   a.type = type == "stroke" ? ActionType::Stroke : ActionType::Sculpt;
@@ -100,7 +108,7 @@ ScriptAction parseAction(const JsonReader& r, const InputScript& script, const I
     const JsonReader height = r.member("height");
     a.heightWorld = height.numberIn(-kMaxCoordinate, kMaxCoordinate);
     // A kernel of radius R cannot move the surface by R (embed/sculpt_tool.h).
-    if (std::abs(a.heightWorld) >= 0.95 * a.radiusWorld) height.fail("|height| must be below 0.95 x radius");
+    if (std::abs(a.heightWorld) >= a.radiusWorld) height.fail("|height| must be below the radius");
   } else {
     const JsonReader toolName = r.member("tool");
     const std::string tool = toolName.choice({"level_set", "hair", "feather"});
@@ -116,7 +124,7 @@ ScriptAction parseAction(const JsonReader& r, const InputScript& script, const I
       a.tool.endLevel = levels.element(1).numberIn(-kMaxCoordinate, kMaxCoordinate);
     }
     if (auto jitter = r.optionalMember("jitter")) {
-      a.tool.jitter = parseJitter(*jitter);
+      a.tool.jitter = parseJitter(*jitter, seedGiven);
       a.hasJitter = true;
     }
     a.brush = parseBrush(r.member("brush"));
@@ -148,7 +156,7 @@ const ScriptCamera* InputScript::findCamera(const std::string& name) const {
 InputScript parseInputScript(const nlohmann::json& json, const std::string& file, const std::string& folder,
                              bool checkFiles, const std::string& pathPrefix, const InputScriptLimits& limits) {
   const JsonReader root(json, file, pathPrefix);
-  root.allowOnly({"format", "version", "proxies", "cameras", "actions"});
+  root.allowOnly({"format", "version", "seed", "proxies", "cameras", "actions"});
   const JsonReader format = root.member("format");
   if (format.string() != "overcoat-input") format.fail("expected \"overcoat-input\", found \"" + format.string() + "\"");
   const JsonReader version = root.member("version");
@@ -157,6 +165,7 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
 
   InputScript script;
   script.file = file;
+  if (auto seed = root.optionalMember("seed")) script.seed = parseSeed(*seed);
   const JsonReader proxies = root.member("proxies");
   const std::size_t nProxies = proxies.arraySize(limits.minProxies, limits.maxProxies);
   for (std::size_t i = 0; i < nProxies; ++i) {
@@ -196,7 +205,15 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
 
   const JsonReader actions = root.member("actions");
   const std::size_t nActions = actions.arraySize(0, limits.maxActions);
-  for (std::size_t i = 0; i < nActions; ++i) script.actions.push_back(parseAction(actions.element(i), script, limits));
+  StrokeSeeder seeder(script.seed);
+  for (std::size_t i = 0; i < nActions; ++i) {
+    bool seedGiven = false;
+    script.actions.push_back(parseAction(actions.element(i), script, limits, seedGiven));
+    ScriptAction& a = script.actions.back();
+    if (a.type != ActionType::Stroke) continue;
+    const std::uint64_t derived = seeder.next(a);
+    if (!seedGiven) a.tool.jitter.seed = derived;
+  }
   return script;
 }
 
@@ -268,7 +285,12 @@ nlohmann::json inputScriptToJson(const InputScript& script,
     j["points"] = points;
     actions.push_back(std::move(j));
   }
-  return {{"format", "overcoat-input"}, {"version", 1}, {"proxies", proxies}, {"cameras", cameras}, {"actions", actions}};
+  nlohmann::json j = {{"format", "overcoat-input"}, {"version", 1}};
+  if (script.seed != kDefaultPaintingSeed) j["seed"] = script.seed;  // older files save unchanged
+  j["proxies"] = proxies;
+  j["cameras"] = cameras;
+  j["actions"] = actions;
+  return j;
 }
 
 }  // namespace overcoat

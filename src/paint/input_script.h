@@ -3,6 +3,7 @@
 // painting actions to replay (issue 4; docs/file-format.md). File paths inside it are
 // relative to the script's folder.
 
+#include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -47,6 +48,8 @@ struct ScriptAction {
 
 struct InputScript {
   std::string file;                  // where it was read from ("" when built in memory)
+  // Whence strokes without a jitter seed of their own derive theirs (paint/stroke_seed.h).
+  std::uint64_t seed = 1;
   std::vector<ScriptProxy> proxies;
   std::vector<ScriptCamera> cameras;
   std::vector<ScriptAction> actions;

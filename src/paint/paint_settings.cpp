@@ -43,7 +43,7 @@ bool PaintSettings::operator==(const PaintSettings& o) const {
          jitter.per == o.jitter.per && jitter.seed == o.jitter.seed && sculptHeightWorld == o.sculptHeightWorld &&
          sculptRadiusWorld == o.sculptRadiusWorld && brush.color == o.brush.color &&
          brush.widthPixels == o.brush.widthPixels && brush.shape == o.brush.shape &&
-         pressureFromSpeed == o.pressureFromSpeed;
+         pressureFromSpeed == o.pressureFromSpeed && depthOffsetWorld == o.depthOffsetWorld;
 }
 
 }  // namespace overcoat

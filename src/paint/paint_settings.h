@@ -26,6 +26,13 @@ struct NamedBrush {
   bool operator==(const NamedBrush&) const = default;
 };
 
+// C of eq. 10 unless a painting sets its own: world units of depth a stroke's splats come
+// forward per sequence number. A constant, so adding a stroke moves no other stroke's
+// splats in the order (the old default, a share of the painting's size over its stroke
+// count, reordered the whole painting at each stroke). With 5e-5 the 3,000th stroke comes
+// forward by 0.15 world units; a painting at another scale sets its own ("depth_offset").
+inline constexpr double kDefaultDepthOffsetWorld = 5e-5;
+
 struct PaintSettings {
   PaintTool tool = PaintTool::LevelSet;
   double level = 0.0;               // level set tool; hair/feather start level (field units)
@@ -35,6 +42,7 @@ struct PaintSettings {
   double sculptRadiusWorld = 0.2;   // R, world units
   Brush brush;
   bool pressureFromSpeed = false;   // without a tablet: pressure from drawing speed, else 1
+  double depthOffsetWorld = kDefaultDepthOffsetWorld;  // C of eq. 10 for this painting (>= 0)
 
   // The embedding settings of the tool (Sculpt and Erase embed on `level`).
   ToolSettings toolSettings() const;

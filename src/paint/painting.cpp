@@ -65,7 +65,7 @@ Brush readBrush(const JsonReader& r, std::initializer_list<const char*> keys) {
 }
 
 nlohmann::json settingsToJson(const PaintSettings& s) {
-  return {{"tool", paintToolName(s.tool)},
+  nlohmann::json j = {{"tool", paintToolName(s.tool)},
           {"level", s.level},
           {"end_level", s.endLevel},
           {"jitter", {{"amount", s.jitter.amount}, {"per", jitterPerName(s.jitter.per)}, {"seed", s.jitter.seed}}},
@@ -73,6 +73,9 @@ nlohmann::json settingsToJson(const PaintSettings& s) {
           {"sculpt_radius", s.sculptRadiusWorld},
           {"brush", brushToJson(s.brush)},
           {"pressure_from_speed", s.pressureFromSpeed}};
+  // Written only where it is not the default, so older files save unchanged.
+  if (s.depthOffsetWorld != kDefaultDepthOffsetWorld) j["depth_offset"] = s.depthOffsetWorld;
+  return j;
 }
 
 LevelJitter readJitter(const JsonReader& r) {
@@ -86,7 +89,7 @@ LevelJitter readJitter(const JsonReader& r) {
 
 PaintSettings readSettings(const JsonReader& r) {
   r.allowOnly({"tool", "level", "end_level", "jitter", "sculpt_height", "sculpt_radius", "brush",
-               "pressure_from_speed"});
+               "pressure_from_speed", "depth_offset"});
   PaintSettings s;
   parsePaintTool(r.member("tool").choice({"level_set", "hair", "feather", "sculpt", "erase"}), s.tool);
   s.level = r.member("level").number();
@@ -95,10 +98,11 @@ PaintSettings readSettings(const JsonReader& r) {
   s.sculptRadiusWorld = r.member("sculpt_radius").numberIn(1e-12, 1e12);
   const JsonReader height = r.member("sculpt_height");
   s.sculptHeightWorld = height.number();
-  if (!(std::abs(s.sculptHeightWorld) < 0.95 * s.sculptRadiusWorld))
-    height.fail("the sculpt height must be below 0.95 x the sculpt radius in magnitude");
+  if (!(std::abs(s.sculptHeightWorld) < s.sculptRadiusWorld))
+    height.fail("the sculpt height must be below the sculpt radius in magnitude");
   s.brush = readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"});
   s.pressureFromSpeed = r.member("pressure_from_speed").boolean();
+  if (auto c = r.optionalMember("depth_offset")) s.depthOffsetWorld = c->numberIn(0.0, 1e12);
   return s;
 }
 

@@ -146,7 +146,7 @@ RgbaImage PaintingRenderer::render(const Camera& camera, const RenderOptions& op
 
   if (options.showStrokes) {
     SplatGeneratorOptions generatorOptions;
-    generatorOptions.depthOffset = options.depthOffset ? *options.depthOffset : defaultDepthOffset(scene_.strokes);
+    generatorOptions.depthOffset = options.depthOffset ? *options.depthOffset : scene_.depthOffsetWorld;
     t.depthOffset = generatorOptions.depthOffset;
     auto t0 = std::chrono::steady_clock::now();
     generator_->generate(scene_.strokes, camera, generatorOptions, *frameSplats_);

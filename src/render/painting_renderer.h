@@ -35,7 +35,7 @@ struct LevelPreview {
 
 struct RenderOptions {
   Vec4 background = Vec4(1.0, 1.0, 1.0, 1.0);  // straight RGBA 0..1
-  std::optional<double> depthOffset;           // C of eq. 10, world units; empty: defaultDepthOffset
+  std::optional<double> depthOffset;           // C of eq. 10, world units; empty: the painting's
   bool showStrokes = true;
   bool showProxies = false;                    // translucent, sculpted proxy preview over the painting
   bool showCenterlines = false;                // stroke centerlines over everything

@@ -19,6 +19,7 @@ struct RenderScene {
   std::vector<RenderStroke> strokes;      // in paint order
   std::vector<ScriptProxy> proxies;       // path resolved; hidden ones (visible == false) are not previewed
   std::vector<PaintingSculpt> sculpts;
+  double depthOffsetWorld = kDefaultDepthOffsetWorld;  // the painting's C of eq. 10
 
   // The camera with this name, or nullptr.
   const ScriptCamera* findCamera(const std::string& name) const;

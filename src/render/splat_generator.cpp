@@ -15,7 +15,7 @@ namespace {
 // A stroke point ready for stamping: on the image, with everything that is interpolated.
 struct Node {
   Eigen::Vector2d sPixels;
-  double depthView = 1.0;   // > 0; perspective-correct interpolation needs it
+  double depthView = 1.0;   // view depth, world units (> 0 in a perspective view); eq. 10's key
   double width = 0.0;       // world units (projected strokes) or pixels (screen strokes)
   double pressure = 1.0;
   Vec4 color = Vec4::Zero();
@@ -207,7 +207,7 @@ void projectStroke(const RenderStroke& stroke, const CameraProjector& camera, bo
     const Vec3 p = stroke.pointsWorld[i] + t * (stroke.pointsWorld[j] - stroke.pointsWorld[i]);
     const Eigen::Vector3d s = camera.project(p);
     node.sPixels = s.head<2>();
-    node.depthView = perspective ? s.z() : 1.0;
+    node.depthView = s.z();  // orthographic views too: eq. 10 orders by depth in both
     node.width = stroke.widthWorld[i] + t * (stroke.widthWorld[j] - stroke.widthWorld[i]);
     node.pressure = stroke.pressure[i] + t * (stroke.pressure[j] - stroke.pressure[i]);
     node.color = stroke.colorAt(i) + t * (stroke.colorAt(j) - stroke.colorAt(i));
@@ -265,19 +265,6 @@ void generateInBlocks(std::size_t strokeCount, std::vector<SplatList>& blocks, S
 }
 
 }  // namespace
-
-double defaultDepthOffset(const std::vector<RenderStroke>& strokes) {
-  Aabb bounds;
-  int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
-  for (const RenderStroke& s : strokes) {
-    for (const Vec3& p : s.pointsWorld) bounds.extend(p);
-    lo = std::min(lo, s.seq);
-    hi = std::max(hi, s.seq);
-  }
-  if (bounds.empty()) return 0.0;
-  const double span = hi > lo ? static_cast<double>(hi - lo) : 1.0;
-  return 0.05 * bounds.diagonal() / span;
-}
 
 SplatList generateSplats(const std::vector<RenderStroke>& strokes, const Camera& camera,
                          const SplatGeneratorOptions& options) {

@@ -51,11 +51,6 @@ class SplatGenerator {
   std::vector<SplatList> blocks_;  // per block of strokes, reused
 };
 
-// The default C (world units) when none is given: 5% of the strokes' bounding-box diagonal
-// spread over the range of sequence numbers, so the whole painting's order shift stays
-// within 5% of its size. With one sequence number, 5% of the diagonal; 0 with no points.
-double defaultDepthOffset(const std::vector<RenderStroke>& strokes);
-
 // A stroke already on the image (pixels), e.g. the 2D input as it was painted: centre line,
 // per-point diameter in pixels, stamped exactly like a projected stroke.
 struct ScreenSplatStroke {

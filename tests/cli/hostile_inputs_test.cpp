@@ -535,7 +535,9 @@ TEST_CASE("hostile mesh: a PLY header without end_header is refused, not read fo
   // More fuzz findings, each a hang or crash inside assimp: the header is checked line by line.
   const std::string noEnd = f.write("send.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                                                 "property float y\nproperty float z\nsend_header\n0 0 0\n");
-  requireRefused("info " + quote(noEnd), noEnd, {"header line 7", "unknown PLY header keyword 'send_header'"}, "");
+  // An unknown header line is skipped (real writers put free text there), so this one is
+  // refused for what it lacks.
+  requireRefused("info " + quote(noEnd), noEnd, {"header", "must end with an end_header line"}, "");
   const std::string stray = f.write("stray.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float float y\n"
                                                  "end_header\n0\n0\n0\n");
   requireRefused("info " + quote(stray), stray, {"header line 4", "property TYPE NAME"}, "");

@@ -4,6 +4,7 @@
 #include "embed/sculpt_tool.h"
 #include "embed/stroke_embedder.h"
 #include "embed_fixtures.h"
+#include "field/sculpt_kernel.h"
 #include "field/sphere_trace.h"
 #include "util/error.h"
 
@@ -50,12 +51,14 @@ TEST_CASE("sculpting raises the surface by about the chosen height", "[embed][sc
   CHECK_THROWS_AS(makeSculptStroke(field, {Vec3::UnitZ()}, 0.3, 0.3), ArgumentError);
 }
 
-TEST_CASE("sculpt heights near the radius: the bump still reaches its height, 0.95 R is refused", "[embed][sculpt]") {
-  // C(h, R) falls to 0 at h = R, so K = f-change / C(h, R) grows without bound there; up to
-  // 0.95 R the bump must still reach its height, and the field stay traceable.
+TEST_CASE("tall sculpts: exact height where K allows it, then the bump stops rising; one sheet per level", "[embed][sculpt]") {
+  // K = f-change / C(h, R) needs an unbounded K as h -> R (36 h at 0.9 R). The tool holds
+  // |K| to 0.6 R: below about 0.39 R the surface moves by the height, above it rises no
+  // further, and the kernel's slope (0.9) cannot fold the field into a second sheet.
   const Camera camera = test::frontCamera();
   const double radius = 0.3;
-  for (const double ratio : {0.5, 0.8, 0.9, 0.94, -0.9}) {
+  double lastRaised = 0.0;
+  for (const double ratio : {0.3, 0.6, 0.9, 0.95, -0.3, -0.6, -0.9, -0.95}) {
     const double height = ratio * radius;
     INFO("height " << ratio << " R");
     ProxyField field(test::loadTestMesh("sphere.obj"));
@@ -64,19 +67,54 @@ TEST_CASE("sculpt heights near the radius: the bump still reaches its height, 0.
     REQUIRE(e.pieces.size() == 1);
     const std::vector<Vec3> centerline = e.pieces[0].pointsWorld;
     const SculptStroke sculpt = makeSculptStroke(field, centerline, height, radius);
-    REQUIRE(std::isfinite(sculpt.amplitude));
+    CHECK(std::abs(sculpt.amplitude) <= kMaxSculptAmplitudePerRadius * radius);
     field.addSculpt(sculpt);
+
+    // Brute force: f sampled every R/4000 along the normal through the middle of the
+    // centerline, from 1.2 R inside to 1.2 R outside; every crossing of each level counted.
+    const Vec3 mid = centerline[centerline.size() / 2], n = mid.normalized();
+    const int samples = 9600;
+    std::vector<double> t(samples + 1), f(samples + 1);
+    for (int i = 0; i <= samples; ++i) {
+      t[i] = -1.2 * radius + 2.4 * radius * i / samples;
+      f[i] = field.sample(mid + t[i] * n).value;
+    }
+    double maxSlope = 0.0;
+    for (int i = 0; i < samples; ++i) maxSlope = std::max(maxSlope, std::abs(f[i + 1] - f[i]) / (t[i + 1] - t[i]));
+    CHECK(maxSlope <= 1.0 + 1.5 * kMaxSculptAmplitudePerRadius + 1e-3);  // finite and bounded, measured
+    for (const double level : {0.0, -0.1 * radius, -0.3 * radius, 0.1 * radius}) {
+      std::vector<double> crossings;
+      for (int i = 0; i < samples; ++i)
+        if ((f[i] - level) * (f[i + 1] - level) <= 0.0 && f[i] != f[i + 1])
+          crossings.push_back(t[i] + (level - f[i]) / (f[i + 1] - f[i]) * (t[i + 1] - t[i]));
+      INFO("level " << level << ": " << crossings.size() << " crossings");
+      REQUIRE(crossings.size() == 1);  // no second sheet
+      // The tracer finds the same crossing, from outside, within its step cap.
+      const SphereTraceResult hit = sphereTrace(field, mid + 1.2 * radius * n, -n, level);
+      REQUIRE(hit.hit());
+      CHECK(1.2 * radius - hit.t == Approx(crossings[0]).margin(2e-4));
+      CHECK(hit.steps < 200);
+    }
     double raised = 0.0;
-    const SphereTraceResult hit = traceThroughMiddle(field, centerline, raised);
-    REQUIRE(hit.hit());
-    INFO("K " << sculpt.amplitude << ", surface moved " << raised << " in " << hit.steps << " steps");
-    // Measured: within 3.1e-4 of the height at every ratio (0.9 R: 5e-5).
-    CHECK(raised == Approx(height).margin(6e-4));
+    REQUIRE(traceThroughMiddle(field, centerline, raised).hit());
+    INFO("K " << sculpt.amplitude << ", surface moved " << raised);
+    if (std::abs(ratio) <= 0.3) {
+      CHECK(raised == Approx(height).margin(6e-4));  // K within the bound: the height exactly
+    } else {
+      // Held K: the bump rises as far as 0.6 R takes it (s = 0.6 C(s): s = 0.39 on a flat
+      // field; a little more on the unit sphere, whose distance grows slower than flat).
+      CHECK(std::abs(raised) == Approx(0.39 * radius).epsilon(0.08));
+      CHECK(std::abs(raised) < std::abs(height));
+    }
+    if (ratio > 0.0) {
+      CHECK(raised >= lastRaised - 1e-9);  // taller asks never rise less
+      lastRaised = raised;
+    }
     // Outside the support (R from every centerline point) the sphere is untouched.
     CHECK(std::abs(field.sample(Vec3(0.0, 0.0, -1.0)).value) < 1e-2);
   }
   ProxyField field(test::loadTestMesh("sphere.obj"));
-  CHECK_NOTHROW(makeSculptStroke(field, {Vec3::UnitZ()}, 0.949 * radius, radius));
-  CHECK_THROWS_WITH(makeSculptStroke(field, {Vec3::UnitZ()}, 0.95 * radius, radius), Catch::Contains("0.95"));
-  CHECK_THROWS_AS(makeSculptStroke(field, {Vec3::UnitZ()}, -0.95 * radius, radius), ArgumentError);
+  CHECK_NOTHROW(makeSculptStroke(field, {Vec3::UnitZ()}, 0.99 * radius, radius));
+  CHECK_THROWS_WITH(makeSculptStroke(field, {Vec3::UnitZ()}, radius, radius), Catch::Contains("below the radius"));
+  CHECK_THROWS_AS(makeSculptStroke(field, {Vec3::UnitZ()}, -radius, radius), ArgumentError);
 }

@@ -242,3 +242,22 @@ TEST_CASE("a small file cannot make the importer take much memory", "[mesh][chil
   REQUIRE(importMesh(dataPath("meshes/sphere.ply")).triangles.size() == 1280);
 }
 #endif
+
+TEST_CASE("a PLY header line no specification knows is skipped with a warning naming it", "[mesh]") {
+  // Blender 2.47 wrote a bare "Created by ..." line (assimp-testmodels' PLY/Wuson.ply).
+  const auto path = scratchDir() / "blender247.ply";
+  writeFile(path, "ply\nformat ascii 1.0\nCreated by Blender3D 247 - www.blender.org, source file: \n"
+                  "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                  "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
+                  "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  std::vector<std::string> warnings;
+  MeshImportOptions options;
+  options.warnings = &warnings;
+  const TriangleMesh mesh = importMesh(path.string(), options);
+  CHECK(mesh.triangles.size() == 4);
+  CHECK(mesh.vertices.size() == 4);
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Catch::Contains("blender247.ply") && Catch::Contains("header line 3") &&
+                              Catch::Contains("'Created'") && Catch::Contains("skipped"));
+  CHECK_NOTHROW(importMesh(path.string()));  // no warnings wanted: none kept
+}

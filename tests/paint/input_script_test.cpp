@@ -84,7 +84,7 @@ TEST_CASE("script errors name the file, the JSON path and the problem", "[paint]
       {"wrong version", [](nlohmann::json& j) { j["version"] = 2; }, "version", "unsupported version 2"},
       {"wrong format", [](nlohmann::json& j) { j["format"] = "overcoat-painting"; }, "format", "expected \"overcoat-input\""},
       {"level key on hair", [](nlohmann::json& j) { j["actions"][2]["level"] = 0.1; }, "actions[2].level", "unknown key 'level'"},
-      {"sculpt too high", [](nlohmann::json& j) { j["actions"][1]["height"] = 0.5; }, "actions[1].height", "below 0.95 x radius"},
+      {"sculpt too high", [](nlohmann::json& j) { j["actions"][1]["height"] = 0.5; }, "actions[1].height", "below the radius"},
       {"non-affine transform",
        [](nlohmann::json& j) { j["proxies"][0]["transform"] = {1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; },
        "proxies[0].transform", "affine"},

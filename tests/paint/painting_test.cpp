@@ -189,3 +189,22 @@ TEST_CASE("the brush's pressure settings round-trip; absent keys are the default
   test::writeJson(path, v1);
   CHECK(loadPainting(path).strokes[0].brush.pressureToWidth == 1.0);
 }
+
+TEST_CASE("the painting's depth offset C round-trips; absent, it is the default", "[paint][painting]") {
+  const test::TempFolder folder("depth-offset");
+  ReplayResult r = replayInputScript(scriptIn(folder, test::validScript()));
+  CHECK(r.painting.settings.depthOffsetWorld == kDefaultDepthOffsetWorld);
+  const std::string path = folder.file("painting.json");
+  savePainting(r.painting, path);
+  CHECK_FALSE(nlohmann::json::parse(readBytes(path))["settings"].contains("depth_offset"));
+
+  r.painting.settings.depthOffsetWorld = 0.002;
+  savePainting(r.painting, path);
+  nlohmann::json j = nlohmann::json::parse(readBytes(path));
+  CHECK(j["settings"]["depth_offset"] == 0.002);
+  CHECK(loadPainting(path).settings.depthOffsetWorld == 0.002);
+
+  j["settings"]["depth_offset"] = -1;
+  test::writeJson(path, j);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("settings.depth_offset"));
+}

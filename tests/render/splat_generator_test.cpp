@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "render/splat_generator.h"
+#include "render/splat_sorter.h"
 #include "render_fixtures.h"
 
 using namespace overcoat;
@@ -97,6 +98,32 @@ TEST_CASE("Eq. 10: a later stroke sorts nearer from its painting view, farther f
   for (std::size_t i = 0; i < c.size(); ++i) CHECK(d.depthKeys[i] > c.depthKeys[i]);
 }
 
+TEST_CASE("In an orthographic view a later stroke behind an earlier one still sorts behind it", "[render][splats]") {
+  // Eq. 10 orders by view depth in both projections: a stroke 1 unit further back, painted
+  // later, stays behind (a larger key draws first) unless C * seq outweighs the depth.
+  Camera ortho = testCamera(Vec3(0, 0, 5));
+  ortho.projection = Projection::Orthographic;
+  ortho.orthoHeight = 3.0;
+  const RenderStroke front = paintStroke(ortho, imageLine({60, 60}, {100, 60}, 3), 8.0, Vec4(1, 0, 0, 1), 1,
+                                         atViewDepth(ortho, 4.0));
+  const RenderStroke back = paintStroke(ortho, imageLine({60, 60}, {100, 60}, 3), 8.0, Vec4(0, 0, 1, 1), 2,
+                                        atViewDepth(ortho, 5.0));
+  SplatGeneratorOptions options;
+  options.depthOffset = 0.01;
+  const SplatList f = generateSplats({front}, ortho, options), b = generateSplats({back}, ortho, options);
+  REQUIRE(f.size() == b.size());
+  REQUIRE(f.size() > 0);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    CHECK(f.depthKeys[i] == Approx(4.0 - 0.01).epsilon(1e-6));
+    CHECK(b.depthKeys[i] == Approx(5.0 - 0.02).epsilon(1e-6));
+  }
+  // Drawn back to front, the blue stroke behind comes first, the red one in front last.
+  const SplatList both = generateSplats({front, back}, ortho, options);
+  const std::vector<std::uint32_t> order = backToFrontOrder(both.depthKeys);
+  CHECK(both.splats[order.front()].rgbaPremultiplied[2] > 0);
+  CHECK(both.splats[order.back()].rgbaPremultiplied[0] > 0);
+}
+
 TEST_CASE("Opacity is reached on the centre line whatever the spacing; pressure is a brush setting", "[render][splats]") {
   const Camera camera = testCamera(Vec3(0, 0, 5), 200, 100);
   RenderStroke s = paintStroke(camera, imageLine({40, 50}, {160, 50}, 4), 10.0, Vec4(0, 1, 0, 1), 1,
@@ -173,17 +200,4 @@ TEST_CASE("Generation is deterministic and in stroke order", "[render][splats]")
   CHECK(std::memcmp(a.splats.data(), b.splats.data(), a.size() * sizeof(SplatInstance)) == 0);
   CHECK(a.depthKeys == b.depthKeys);
   for (std::size_t i = 1; i < a.size(); ++i) CHECK(a.splats[i].rgbaPremultiplied[0] >= a.splats[i - 1].rgbaPremultiplied[0]);
-}
-
-TEST_CASE("The default depth offset spreads 5% of the painting's size over its sequence numbers", "[render][splats]") {
-  const Camera camera = testCamera();
-  std::vector<RenderStroke> strokes;
-  strokes.push_back(paintStroke(camera, imageLine({10, 10}, {150, 110}, 3), 4.0, Vec4(0, 0, 0, 1), 3,
-                                atViewDepth(camera, 5.0)));
-  strokes.push_back(strokes.front());
-  strokes.back().seq = 13;
-  Aabb b;
-  for (const Vec3& p : strokes.front().pointsWorld) b.extend(p);
-  CHECK(defaultDepthOffset(strokes) == Approx(0.05 * b.diagonal() / 10.0));
-  CHECK(defaultDepthOffset({}) == 0.0);
 }

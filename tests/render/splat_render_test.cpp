@@ -3,6 +3,7 @@
 // operator on premultiplied alpha.
 
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "render/egl_context.h"
 #include "render/gl_error.h"
@@ -145,6 +146,47 @@ TEST_CASE("On one surface the later stroke is on top in the painting view", "[re
     CHECK(c[verticalLater ? 2 : 0] > 250);
     CHECK(c[verticalLater ? 0 : 2] < 5);
   }
+}
+
+TEST_CASE("Adding a stroke changes no pixel outside its own footprint", "[render][gl]") {
+  // C is the painting's constant, so a new stroke's sequence number moves no other key.
+  auto context = test::testContext();
+  const Camera camera = testCamera(Vec3(0, 0, 5), 160, 120);
+  RenderScene scene;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(30, 130), y(20, 100);
+  for (int i = 1; i <= 40; ++i)  // crossing strokes on the front and the back of a sphere
+    scene.strokes.push_back(paintStroke(camera, imageLine({x(rng), y(rng)}, {x(rng), y(rng)}, 6), 6.0,
+                                        Vec4(i % 3 == 0, i % 3 == 1, i % 3 == 2, 0.8), i,
+                                        sphereHit(Vec3::Zero(), 1.5, i % 4 == 0)));
+  const RgbaImage before = renderScene(*context, scene, camera);
+  const RenderStroke added = paintStroke(camera, imageLine({50, 40}, {110, 80}, 5), 8.0, Vec4(1, 1, 0, 1), 41,
+                                         sphereHit(Vec3::Zero(), 1.5));
+  scene.strokes.push_back(added);
+  const RgbaImage after = renderScene(*context, scene, camera);
+
+  // The footprint: every pixel within a splat's radius (plus a pixel of anti-aliasing).
+  const SplatList own = generateSplats({added}, camera, {});
+  REQUIRE(own.size() > 20);
+  int outside = 0, changedOutside = 0, changedInside = 0;
+  for (int py = 0; py < after.height; ++py)
+    for (int px = 0; px < after.width; ++px) {
+      bool inside = false;
+      for (const SplatInstance& s : own.splats) {
+        const double dx = px + 0.5 - s.xPixels, dy = py + 0.5 - s.yPixels, r = s.radiusPixels + 1.5;
+        if (dx * dx + dy * dy <= r * r) inside = true;
+      }
+      const bool changed = pixel(before, px, py) != pixel(after, px, py);
+      if (inside) {
+        changedInside += changed;
+      } else {
+        ++outside;
+        changedOutside += changed;
+      }
+    }
+  CHECK(outside > 10000);
+  CHECK(changedInside > 100);  // the stroke is drawn
+  CHECK(changedOutside == 0);
 }
 
 TEST_CASE("Across surfaces the nearer one wins, from the front and from behind", "[render][gl]") {
