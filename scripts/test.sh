@@ -33,7 +33,10 @@ asan() {
   # float-cast-overflow: GCC's "undefined" leaves it out. vptr, null and alignment are left
   # out: they tripled the stage's compile time, ASan itself reports a null dereference, and
   # x86 loads do not fault on alignment (docs/hardening.md, "The asan stage's checks").
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  # A unity build (CMake joins each target's sources, 8 to a file): nlohmann's, CLI11's and
+  # OpenVDB's templates are instrumented once per batch instead of once per file. The
+  # release stage builds file by file, so a missing include still fails CI.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON \
     -DOVERCOAT_SANITIZE=address,undefined,float-cast-overflow -DOVERCOAT_NO_SANITIZE=vptr,null,alignment \
     -DOVERCOAT_BUILD_BENCH=OFF
   cmake --build build-asan -j"$jobs"

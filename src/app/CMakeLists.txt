@@ -21,6 +21,7 @@ target_link_libraries(overcoat_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBR
 # Third-party sources: their warnings are not ours. Nor are their UBSan reports in sanitized
 # builds: ImGui's GL loader indexes one past its proc array through a union on purpose.
 target_compile_options(overcoat_imgui_backends PRIVATE -w -fno-sanitize=undefined)
+set_target_properties(overcoat_imgui_backends PROPERTIES UNITY_BUILD OFF)  # their statics were not written for it
 
 add_executable(overcoat-app
   main.cpp app.cpp app_document.cpp app_files.cpp app_panels.cpp app_options.cpp app_state_dir.cpp

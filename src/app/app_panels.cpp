@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "app/app.h"
 #include "app/recent_files.h"
@@ -22,7 +23,6 @@ namespace {
 
 constexpr float kSidePanelWidth = 280.0f;  // window pixels; the viewport shows through to the right
 constexpr double kToastSeconds = 6.0;
-constexpr double kPi = 3.14159265358979323846;
 
 const char* purposeTitle(PathPurpose p) {
   switch (p) {
@@ -40,7 +40,7 @@ const char* purposeTitle(PathPurpose p) {
 }
 
 Mat4 composeTransform(const std::array<float, 3>& t, const std::array<float, 3>& rDeg, float scale) {
-  const auto rad = [](float d) { return double(d) * kPi / 180.0; };
+  const auto rad = [](float d) { return double(d) * std::numbers::pi / 180.0; };
   Eigen::Affine3d a = Eigen::Translation3d(t[0], t[1], t[2]) * Eigen::AngleAxisd(rad(rDeg[2]), Vec3::UnitZ()) *
                       Eigen::AngleAxisd(rad(rDeg[1]), Vec3::UnitY()) * Eigen::AngleAxisd(rad(rDeg[0]), Vec3::UnitX()) *
                       Eigen::Scaling(double(scale));
@@ -53,7 +53,7 @@ void decomposeTransform(const Mat4& m, std::array<float, 3>& t, std::array<float
   scale = float(s > 0.0 ? s : 1.0);
   const Eigen::Matrix3d r = m.block<3, 3>(0, 0) / (s > 0.0 ? s : 1.0);
   const Vec3 e = r.eulerAngles(2, 1, 0);  // z, y, x as composed above
-  rDeg = {float(e[2] * 180.0 / kPi), float(e[1] * 180.0 / kPi), float(e[0] * 180.0 / kPi)};
+  rDeg = {float(e[2] * 180.0 / std::numbers::pi), float(e[1] * 180.0 / std::numbers::pi), float(e[0] * 180.0 / std::numbers::pi)};
   for (float& angle : rDeg)
     if (std::abs(angle) < 1e-4f) angle = 0.0f;  // no "-0.000" in the fields
 }

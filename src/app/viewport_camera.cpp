@@ -2,16 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace overcoat::app {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegreesPerPixel = 0.4;  // orbit speed: a 450-pixel drag turns half way round
 constexpr double kZoomPerStep = 0.85;     // each wheel step moves 15% closer
 constexpr double kMaxElevationDeg = 89.9;
 
-double radians(double deg) { return deg * kPi / 180.0; }
+double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
 }  // namespace
 
@@ -20,8 +20,8 @@ void ViewportCamera::setFrom(const Camera& camera) {
   const Vec3 offset = camera.eye - camera.target;
   distance_ = std::max(offset.norm(), 1e-6);
   const Vec3 d = offset / distance_;
-  elevationDeg_ = std::clamp(std::asin(std::clamp(d.y(), -1.0, 1.0)) * 180.0 / kPi, -kMaxElevationDeg, kMaxElevationDeg);
-  azimuthDeg_ = std::atan2(d.x(), d.z()) * 180.0 / kPi;
+  elevationDeg_ = std::clamp(std::asin(std::clamp(d.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi, -kMaxElevationDeg, kMaxElevationDeg);
+  azimuthDeg_ = std::atan2(d.x(), d.z()) * 180.0 / std::numbers::pi;
   projection_ = camera.projection;
   fovYDeg_ = camera.fovYDeg;
   orthoHeight_ = camera.orthoHeight;

@@ -296,7 +296,8 @@ TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
   AppRun app("sculpt");
   REQUIRE(app.run(json::array({wait(2)}), "--screenshot '" + app.path("base.png").string() + "' --quit-after-play").exitCode == 0);
   json e = json::array();
-  e.push_back({{"type", "tool"}, {"name", "sculpt"}, {"level", 0.0}, {"height", 0.3}, {"radius", 0.35}});
+  // 0.36 R: within what one kernel lifts exactly (field/sculpt_kernel.h).
+  e.push_back({{"type", "tool"}, {"name", "sculpt"}, {"level", 0.0}, {"height", 0.18}, {"radius", 0.5}});
   // Down the sphere's right side, just inside its silhouette (x about 648).
   drag(e, "left", 625, 250, 625, 350, 10);
   e.push_back(wait(2));
@@ -307,7 +308,7 @@ TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
   const overcoat::Painting painting = loadSaved(app.path("sculpt.json"));
   REQUIRE(painting.sculpts.size() >= 1);
   CHECK(painting.strokes.empty());
-  CHECK(painting.sculpts.front().height == Approx(0.3));
+  CHECK(painting.sculpts.front().height == Approx(0.18));
   CHECK(painting.settings.tool == overcoat::PaintTool::Sculpt);
 
   // The field moved: along the normal through each centreline point the surface rose by

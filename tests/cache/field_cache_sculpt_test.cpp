@@ -24,7 +24,7 @@ std::uint32_t bitsOf(float v) {
   return b;
 }
 
-bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+bool bitwiseEqual(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
@@ -203,7 +203,7 @@ TEST_CASE("a sculpt reaches the cache by itself: kernels added over the filled v
     for (const CachedLeaf& old : before)
       if (old.serial == leaf.serial) {
         ++compared;
-        CHECK(sameBits(leaf.values, old.values));
+        CHECK(bitwiseEqual(leaf.values, old.values));
       }
   CHECK(compared == before.size());
 }

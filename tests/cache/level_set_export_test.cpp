@@ -15,7 +15,7 @@ using namespace overcoat;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path tempDir() {
+fs::path exportTempDir() {
   const fs::path d = fs::temp_directory_path() / ("overcoat_cache_test_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
@@ -27,7 +27,7 @@ TEST_CASE("export writes a level set grid whose values and signs match the field
   FieldCache cache(*field, test::optionsAcross(*field, 128));
   const double h = cache.voxelSize();
   test::fillBandsFromVertices(cache);
-  const fs::path file = tempDir() / "torus.vdb";
+  const fs::path file = exportTempDir() / "torus.vdb";
   const LevelSetExportReport report = writeLevelSetVdb(cache, file.string());
   CHECK(report.activeVoxels > 1000);
   CHECK(fs::exists(file));
@@ -68,7 +68,7 @@ TEST_CASE("export errors name the file and leave nothing behind", "[cache][expor
   CHECK_THROWS_AS(writeLevelSetVdb(cache, "/nonexistent-dir/x.vdb"), IoError);
   CHECK_THROWS_WITH(writeLevelSetVdb(cache, "/nonexistent-dir/x.vdb"), Catch::Contains("/nonexistent-dir/x.vdb"));
   CHECK_THROWS_AS(readVdbGridSummaries("/nonexistent-dir/x.vdb"), IoError);
-  const fs::path dir = tempDir();
+  const fs::path dir = exportTempDir();
   const fs::path file = dir / "s.vdb";
   writeLevelSetVdb(cache, file.string());
   CHECK_THROWS_AS(sampleVdbGrid(file.string(), "density", {Vec3::Zero()}), FormatError);

@@ -9,6 +9,7 @@
 #include "field/mesh_distance.h"
 #include "mesh/mesh_import.h"
 #include "mesh/mesh_validation.h"
+#include "sanitized_build.h"
 #include "test_meshes.h"
 #include "util/error.h"
 #include "winding_number.h"
@@ -99,7 +100,7 @@ TEST_CASE("Embree-backed distance equals an independent brute force: distance, c
     const double diag = distance.bounds().diagonal();
     double worstDistance = 0.0, worstPoint = 0.0, worstOnTriangle = 0.0;
     std::size_t ties = 0;
-    for (const Vec3& p : testPoints(mesh, 4000, 11)) {
+    for (const Vec3& p : testPoints(mesh, test::sanitizedCount(4000), 11)) {
       INFO("p = " << p.transpose());
       const ReferenceDistance ref = referenceDistance(mesh, p, 1e-9 * diag);
       // Rounding only: measured at worst 0.054 of 1e-9 |d| (torus), so 1e-10 |d|.
@@ -127,7 +128,7 @@ TEST_CASE("Embree-backed distance equals an independent brute force: distance, c
     }
     INFO("worst |d - ref| " << worstDistance << " of tol, closest point " << worstPoint << " diag, off its triangle "
                             << worstOnTriangle << " diag, medial ties " << ties);
-    CHECK(ties < 20);  // measured: 6 to 8 of the 8,000 results per mesh
+    CHECK(ties < 20);  // measured: 6 to 8 of the 8,000 results per mesh (release)
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "field/proxy_field.h"
 #include "field/sphere_trace.h"
+#include "sanitized_build.h"
 #include "sculpt_fixtures.h"
 #include "test_meshes.h"
 
@@ -39,11 +40,11 @@ double firstCrossingByBisection(const CanvasField& field, const Vec3& o, const V
 
 }  // namespace
 
-TEST_CASE("sphere tracing never steps past the level (10,000 rays, 300 sculpt strokes)", "[field][trace]") {
+TEST_CASE("sphere tracing never steps past the level (10,000 rays, 1,000 sanitized; 300 sculpt strokes)", "[field][trace]") {
   ProxyField field(test::loadTestMesh("sphere.obj"));
   for (const SculptStroke& s : test::randomSculpts(300, 42, 0.25)) field.addSculpt(s);
 
-  const int rays = 10000;
+  const int rays = test::sanitizedCount(10000);
   std::vector<Vec3> origins(rays), dirs(rays);
   std::vector<double> levels(rays);
   std::mt19937_64 rng(2024);

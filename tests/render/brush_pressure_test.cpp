@@ -42,7 +42,7 @@ RgbaImage renderRamp(GlContext& context, double pressureToWidth, double pressure
 }
 
 // Coverage of a black stroke on white summed down column x, pixels.
-double thicknessAt(const RgbaImage& image, int x) {
+double strokeThicknessAt(const RgbaImage& image, int x) {
   double n = 0.0;
   for (int y = 0; y < image.height; ++y) n += (255.0 - pixel(image, x, y)[0]) / 255.0;
   return n;
@@ -58,20 +58,20 @@ TEST_CASE("pressure_to_width 1 narrows the stroke where pressure is low; 0 keeps
   // Columns 35 and 125 lie symmetrically about the sphere's centre, at equal depth.
   const double lowP = rampPressure(35), highP = rampPressure(125);
   const RgbaImage proportional = renderRamp(*context, 1.0, 0.0);
-  const double thinP = thicknessAt(proportional, 35), thickP = thicknessAt(proportional, 125);
+  const double thinP = strokeThicknessAt(proportional, 35), thickP = strokeThicknessAt(proportional, 125);
   INFO("proportional: " << thinP << " px at pressure " << lowP << ", " << thickP << " px at " << highP);
   CHECK(thickP > 12.0);
   CHECK(thinP / thickP == Approx(lowP / highP).margin(0.08));
 
   const RgbaImage uniform = renderRamp(*context, 0.0, 0.0);
-  const double thinU = thicknessAt(uniform, 35), thickU = thicknessAt(uniform, 125);
+  const double thinU = strokeThicknessAt(uniform, 35), thickU = strokeThicknessAt(uniform, 125);
   INFO("uniform: " << thinU << " px and " << thickU << " px");
   CHECK(thinU == Approx(thickU).epsilon(0.08));
   CHECK(thickU == Approx(16.0).margin(2.0));  // width_px at full pressure everywhere
 
   // Half way: width scale 1 + 0.5 (pressure - 1).
   const RgbaImage half = renderRamp(*context, 0.5, 0.0);
-  CHECK(thicknessAt(half, 35) / thicknessAt(half, 125) ==
+  CHECK(strokeThicknessAt(half, 35) / strokeThicknessAt(half, 125) ==
         Approx((1.0 + 0.5 * (lowP - 1.0)) / (1.0 + 0.5 * (highP - 1.0))).margin(0.08));
 }
 
