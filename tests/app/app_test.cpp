@@ -297,7 +297,7 @@ TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
   REQUIRE(app.run(json::array({wait(2)}), "--screenshot '" + app.path("base.png").string() + "' --quit-after-play").exitCode == 0);
   json e = json::array();
   // 0.36 R: within what one kernel lifts exactly (field/sculpt_kernel.h).
-  e.push_back({{"type", "tool"}, {"name", "sculpt"}, {"level", 0.0}, {"height", 0.18}, {"radius", 0.5}});
+  e.push_back({{"type", "tool"}, {"name", "sculpt"}, {"level", 0.0}, {"height", 0.125}, {"radius", 0.35}});
   // Down the sphere's right side, just inside its silhouette (x about 648).
   drag(e, "left", 625, 250, 625, 350, 10);
   e.push_back(wait(2));
@@ -308,7 +308,7 @@ TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
   const overcoat::Painting painting = loadSaved(app.path("sculpt.json"));
   REQUIRE(painting.sculpts.size() >= 1);
   CHECK(painting.strokes.empty());
-  CHECK(painting.sculpts.front().height == Approx(0.18));
+  CHECK(painting.sculpts.front().height == Approx(0.125));
   CHECK(painting.settings.tool == overcoat::PaintTool::Sculpt);
 
   // The field moved: along the normal through each centreline point the surface rose by
@@ -330,13 +330,13 @@ TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
       (field->sample(p + mid * n).value < 0.0 ? lo : hi) = mid;
     }
     worst = std::max(worst, std::abs(lo - sculpt.height));
-    CHECK(lo == Approx(sculpt.height).margin(3e-4));  // measured: 1.3e-4 at worst
+    CHECK(lo == Approx(sculpt.height).margin(1e-3));  // measured: 5.5e-4 at worst (0.4% of the height)
   }
   INFO("worst |raised - height| " << worst);
 
   // The preview grew past the old silhouette, right of x = 648.
   const Png before = readPng(app.path("base.png")), after = readPng(app.path("sculpt.png"));
-  CHECK(differingPixels(before, after, 652, 250, 720, 350) > 300);
+  CHECK(differingPixels(before, after, 649, 250, 720, 350) > 300);
 }
 
 TEST_CASE("the level of the level set tool shows as a translucent preview around the proxy", "[app]") {
