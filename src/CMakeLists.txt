@@ -1,5 +1,8 @@
 # Modules point downward only (DESIGN.md §7): cli -> cache, field -> mesh -> geometry.
 
+# util: errors, checks and the one durable file writer every output goes through.
+add_library(overcoat_util STATIC util/durable_file.cpp)
+
 add_library(overcoat_geometry STATIC geometry/triangle_closest_point.cpp)
 target_link_libraries(overcoat_geometry PUBLIC Eigen3::Eigen)
 

@@ -4,18 +4,18 @@
 
 #include "cache/field_cache.h"
 #include "cache/level_set_export.h"
-#include "paint/atomic_file.h"
+#include "util/durable_file.h"
 #include "paint/curve_export.h"
 #include "util/error.h"
 
 namespace overcoat::app {
 
 void exportCurvesObj(const Painting& painting, const std::string& source, const std::string& path) {
-  writeFileAtomically(path, strokesToObj(painting, source));
+  writeFileDurably(path, strokesToObj(painting, source));
 }
 
 void exportCurvesJson(const Painting& painting, const std::string& source, const std::string& path) {
-  writeFileAtomically(path, strokesToCurvesJson(painting, source).dump(2) + "\n");
+  writeFileDurably(path, strokesToCurvesJson(painting, source).dump(2) + "\n");
 }
 
 void exportFieldVdb(const DocumentCanvas& canvas, const std::string& proxy, const std::string& path) {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "paint/atomic_file.h"
+#include "util/durable_file.h"
 
 namespace overcoat::app {
 
@@ -32,7 +32,7 @@ void RecentFiles::remove(const std::string& path) {
 }
 
 void RecentFiles::write() const {
-  writeFileAtomically(file_, nlohmann::json{{"recent", paths_}}.dump(2) + "\n");
+  writeFileDurably(file_, nlohmann::json{{"recent", paths_}}.dump(2) + "\n");
 }
 
 }  // namespace overcoat::app

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "paint/atomic_file.h"
+#include "util/durable_file.h"
 #include "util/error.h"
 
 namespace overcoat::app {
@@ -60,7 +60,7 @@ void RecoveryStore::autosave(const Painting& painting, const std::string& source
     if (fs::exists(from)) fs::rename(from, fs::path(folder_) / autosaveName(i), ec);
   }
   savePainting(painting, (fs::path(folder_) / autosaveName(0)).string());
-  writeFileAtomically((fs::path(folder_) / "source.txt").string(), sourcePath);
+  writeFileDurably((fs::path(folder_) / "source.txt").string(), sourcePath);
 }
 
 std::vector<RecoveryCandidate> RecoveryStore::crashedSessions() const {

@@ -10,4 +10,4 @@ set(OVERCOAT_CACHE_SOURCES
   level_set_export.cpp
   vdb_file.cpp)
 add_library(overcoat_cache STATIC ${OVERCOAT_CACHE_SOURCES})
-target_link_libraries(overcoat_cache PUBLIC overcoat_field PRIVATE OpenVDB::openvdb TBB::tbb)
+target_link_libraries(overcoat_cache PUBLIC overcoat_field PRIVATE overcoat_util OpenVDB::openvdb TBB::tbb)

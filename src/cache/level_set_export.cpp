@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "util/durable_file.h"
 #include "util/error.h"
 
 namespace overcoat {
@@ -52,26 +53,18 @@ LevelSetExportReport writeLevelSetVdb(const FieldCache& cache, const std::string
   report.activeVoxels = grid->activeVoxelCount();
   report.leaves = tree.leafCount();
 
-  namespace fs = std::filesystem;
-  const std::string temp = path + ".partial-" + std::to_string(::getpid());
+  DurableFile out(path);
   try {
     openvdb::initialize();  // registers the grid types for IO; idempotent
-    openvdb::io::File file(temp);
+    openvdb::io::File file(out.tempPath());
     file.write(openvdb::GridCPtrVec{grid});
     file.close();
   } catch (const openvdb::Exception& e) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
     throw IoError(path, "", std::string("cannot write the level set: ") + e.what());
   }
+  out.commit();
   std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw IoError(path, "", "cannot move the written file into place: " + ec.message());
-  }
-  report.fileBytes = static_cast<std::size_t>(fs::file_size(path, ec));
+  report.fileBytes = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
   return report;
 }
 

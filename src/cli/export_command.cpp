@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "cli/cli_command.h"
-#include "paint/atomic_file.h"
+#include "util/durable_file.h"
 #include "paint/curve_export.h"
 #include "util/error.h"
 
@@ -27,7 +27,7 @@ CommandRegistration registerExportCommand(CLI::App& parent) {
             const Painting painting = loadPainting(opt->painting);
             const std::string content = opt->format == "obj" ? strokesToObj(painting, opt->painting)
                                                              : strokesToCurvesJson(painting, opt->painting).dump(1) + "\n";
-            writeFileAtomically(opt->output, content);
+            writeFileDurably(opt->output, content);
             std::size_t points = 0;
             for (const PaintingStroke& s : painting.strokes) points += s.pointsWorld.size();
             std::cout << opt->output << ": " << painting.strokes.size() << " strokes, " << points << " points ("

@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "cli/cli_command.h"
-#include "paint/atomic_file.h"
+#include "util/durable_file.h"
 #include "paint/json_reader.h"
 #include "paint/script_replay.h"
 #include "util/error.h"
@@ -69,8 +69,8 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
             bar.finish();
 
             // Both files are complete before either replaces anything.
-            PendingFile painting(opt->output);
-            std::optional<PendingFile> report;
+            DurableFile painting(opt->output);
+            std::optional<DurableFile> report;
             const std::string folder = std::filesystem::path(opt->output).parent_path().string();
             painting.write(paintingToJson(result.painting, folder.empty() ? "." : folder).dump(1) + "\n");
             if (!opt->report.empty()) {

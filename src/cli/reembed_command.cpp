@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_command.h"
-#include "paint/atomic_file.h"
+#include "util/durable_file.h"
 #include "paint/document.h"
 #include "paint/document_commands.h"
 #include "paint/script_replay.h"

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli/cli_command.h"
+#include "util/durable_file.h"
 #include "render/painting_renderer.h"
 #include "render/png_writer.h"
 #include "render/render_flags.h"
@@ -50,14 +51,17 @@ std::string findOnPath(const std::string& program) {
 void encodeVideo(const std::string& ffmpeg, const std::filesystem::path& dir, int frames, int fps,
                  const std::string& video) {
   namespace fs = std::filesystem;
-  const fs::path target(video);
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const fs::path temp = folder / ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                                  (target.has_extension() ? target.extension().string() : std::string(".mp4")));
+  // ffmpeg picks the container by the extension, so the temporary file keeps it (MP4
+  // for a name without one).
+  DurableFile out(video, true);
+  const fs::path temp = out.tempPath();
+  const bool named = fs::path(video).has_extension();
   const std::string pattern = (dir / "frame_%04d.png").string();
   std::vector<std::string> args = {ffmpeg, "-y", "-loglevel", "error", "-framerate", std::to_string(fps),
                                    "-i", pattern, "-frames:v", std::to_string(frames), "-c:v", "libx264",
-                                   "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", temp.string()};
+                                   "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"};
+  if (!named) args.insert(args.end(), {"-f", "mp4"});
+  args.push_back(temp.string());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -67,16 +71,10 @@ void encodeVideo(const std::string& ffmpeg, const std::filesystem::path& dir, in
   int status = 0;
   waitpid(pid, &status, 0);
   std::error_code ec;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(temp, ec)) {
-    fs::remove(temp, ec);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(temp, ec))
     throw IoError(video, "", "ffmpeg failed to encode the frames (exit status " +
                                  std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw IoError(video, "", "cannot move the finished video into place (" + ec.message() + ")");
-  }
+  out.commit();
 }
 
 }  // namespace

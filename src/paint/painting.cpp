@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "paint/atomic_file.h"
+#include "util/durable_file.h"
 #include "paint/json_reader.h"
 #include "util/error.h"
 
@@ -168,7 +168,7 @@ nlohmann::json paintingToJson(const Painting& painting, const std::string& folde
 
 void savePainting(const Painting& painting, const std::string& path) {
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  writeFileAtomically(path, paintingToJson(painting, folder.empty() ? "." : folder).dump(1) + "\n");
+  writeFileDurably(path, paintingToJson(painting, folder.empty() ? "." : folder).dump(1) + "\n");
 }
 
 Painting parsePainting(const nlohmann::json& json, const std::string& file, const std::string& folder) {

@@ -31,7 +31,7 @@ add_library(overcoat_render STATIC
 target_include_directories(overcoat_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${OSMESA_INCLUDE_DIR}
                                                    ${STB_INCLUDE_DIR})
 # render -> paint (the painting model, the one camera), field (sculpted preview) -> mesh -> geometry (DESIGN.md §7).
-target_link_libraries(overcoat_render PUBLIC overcoat_paint overcoat_field TBB::tbb PRIVATE ${OSMESA_LIBRARY}
+target_link_libraries(overcoat_render PUBLIC overcoat_paint overcoat_field TBB::tbb PRIVATE overcoat_util ${OSMESA_LIBRARY}
                                              nlohmann_json::nlohmann_json)
 if(EGL_LIBRARY AND EGL_INCLUDE_DIR)
   target_compile_definitions(overcoat_render PRIVATE OVERCOAT_HAVE_EGL=1)

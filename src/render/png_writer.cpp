@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "util/durable_file.h"
 #include "util/error.h"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -35,28 +36,13 @@ RgbaImage unpremultiplied(const RgbaImage& image) {
 }
 
 void writePngAtomic(const std::string& path, const RgbaImage& image) {
-  namespace fs = std::filesystem;
   if (image.width < 1 || image.height < 1 || image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * 4)
     throw IoError(path, "", "cannot write an empty or malformed image");
-  const fs::path target(path);
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw IoError(path, "", "the folder " + folder.string() + " does not exist");
-  if (fs::is_directory(target, ec)) throw IoError(path, "", "is a directory");
-  // Same folder as the target so the rename cannot cross file systems.
-  const fs::path temp = folder / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+  DurableFile file(path);
   const RgbaImage straight = unpremultiplied(image);
-  const int ok = stbi_write_png(temp.c_str(), image.width, image.height, 4, straight.pixels.data(), image.width * 4);
-  if (!ok) {
-    const std::string why = std::strerror(errno);
-    fs::remove(temp, ec);
-    throw IoError(path, "", "cannot write the PNG (" + why + ")");
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw IoError(path, "", "cannot move the finished PNG into place (" + ec.message() + ")");
-  }
+  if (!stbi_write_png(file.tempPath().c_str(), image.width, image.height, 4, straight.pixels.data(), image.width * 4))
+    throw IoError(path, "", "cannot write the PNG (" + std::string(std::strerror(errno)) + ")");
+  file.commit();
 }
 
 }  // namespace overcoat

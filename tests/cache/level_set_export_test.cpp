@@ -33,7 +33,7 @@ TEST_CASE("export writes a level set grid whose values and signs match the field
   CHECK(fs::exists(file));
   CHECK(fs::file_size(file) == report.fileBytes);
   for (const auto& entry : fs::directory_iterator(file.parent_path()))
-    CHECK(entry.path().string().find(".partial") == std::string::npos);  // no temp left behind
+    CHECK(entry.path().string().find(".tmp.") == std::string::npos);  // no temp left behind
 
   const std::vector<VdbGridSummary> grids = readVdbGridSummaries(file.string());
   REQUIRE(grids.size() == 1);

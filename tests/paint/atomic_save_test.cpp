@@ -11,9 +11,10 @@
 #include <sstream>
 #include <thread>
 
-#include "paint/atomic_file.h"
+#include "kill_during_writes.h"
 #include "run_command.h"
 #include "script_files.h"
+#include "util/durable_file.h"
 
 using namespace overcoat;
 
@@ -28,38 +29,10 @@ TEST_CASE("a writer killed with SIGKILL mid-save leaves the previous file intact
   const test::TempFolder folder("atomic-kill");
   const std::string path = folder.file("painting.json");
   const std::string oldContent = content('a'), newContent = content('b');
-  writeFileAtomically(path, oldContent);
-
-  int killedMidWrite = 0;
-  for (int round = 0; round < 12; ++round) {
-    const pid_t child = ::fork();
-    REQUIRE(child >= 0);
-    if (child == 0) {
-      // The writer: saves the new content over and over until killed.
-      try {
-        for (;;) writeFileAtomically(path, newContent);
-      } catch (...) {
-        ::_exit(2);
-      }
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5 + 13 * round));
-    ::kill(child, SIGKILL);
-    int status = 0;
-    ::waitpid(child, &status, 0);
-    REQUIRE(WIFSIGNALED(status));
-    CHECK(WTERMSIG(status) == SIGKILL);
-
-    const std::string now = test::slurp(path);
-    const bool intact = now == oldContent || now == newContent;
-    CHECK(intact);
-    // A temporary file left by the killed writer shows the kill landed during a write.
-    const std::string temp = path + ".tmp." + std::to_string(child);
-    if (std::filesystem::exists(temp)) {
-      ++killedMidWrite;
-      std::filesystem::remove(temp);
-    }
-    writeFileAtomically(path, oldContent);
-  }
+  writeFileDurably(path, oldContent);
+  const int killedMidWrite = test::killDuringWrites(
+      path, [&] { writeFileDurably(path, newContent); }, [&] { writeFileDurably(path, oldContent); },
+      [&](const std::string& bytes) { return bytes == oldContent || bytes == newContent; }, 12, 5, 13);
   INFO("kills that landed mid-write: " << killedMidWrite);
   CHECK(killedMidWrite > 0);  // the test did exercise a torn write
 }
