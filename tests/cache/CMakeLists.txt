@@ -27,7 +27,7 @@ foreach(lib overcoat_util overcoat_geometry overcoat_mesh overcoat_field overcoa
   endforeach()
   get_target_property(libs ${lib} LINK_LIBRARIES)
   foreach(l ${libs})
-    if(NOT l MATCHES "^overcoat_")
+    if(l AND NOT l MATCHES "^overcoat_")  # a library linking nothing reads libs-NOTFOUND
       list(APPEND tsan_libraries ${l})
     endif()
   endforeach()
