@@ -74,3 +74,24 @@ TEST_CASE("export errors name the file and leave nothing behind", "[cache][expor
   CHECK_THROWS_AS(sampleVdbGrid(file.string(), "density", {Vec3::Zero()}), FormatError);
   fs::remove_all(dir);
 }
+
+TEST_CASE("a .vdb is written beside its target and renamed over it, never into it", "[cache][export][atomic]") {
+  // A hard link to the old file shares its inode: an in-place write would change it.
+  const auto field = test::loadTestField("sphere.obj");
+  FieldCache coarse(*field, test::optionsAcross(*field, 32)), fine(*field, test::optionsAcross(*field, 64));
+  test::fillBandsFromVertices(coarse);
+  test::fillBandsFromVertices(fine);
+  const fs::path dir = exportTempDir() / "durable";
+  fs::create_directories(dir);
+  const fs::path file = dir / "s.vdb", link = dir / "old.vdb";
+  const std::uint64_t oldVoxels = writeLevelSetVdb(coarse, file.string()).activeVoxels;
+  fs::create_hard_link(file, link);
+  const std::uint64_t newVoxels = writeLevelSetVdb(fine, file.string()).activeVoxels;
+  REQUIRE(oldVoxels != newVoxels);
+  CHECK(readVdbGridSummaries(link.string()).at(0).activeVoxels == oldVoxels);
+  CHECK(readVdbGridSummaries(file.string()).at(0).activeVoxels == newVoxels);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++files;
+  CHECK(files == 2);  // no temporary file left behind
+  fs::remove_all(dir);
+}

@@ -1,11 +1,11 @@
-// PNG stills and frames go through the durable writer: a kill mid-write leaves the previous
-// PNG or the new one, never a torn file.
+// PNG stills and frames go through the durable writer (util/durable_file.h): the new PNG
+// is written beside the target and renamed over it, so a kill leaves one PNG or the other.
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <random>
 
-#include "kill_during_writes.h"
+#include "run_command.h"
 #include "render/png_writer.h"
 #include "util/error.h"
 
@@ -13,7 +13,7 @@ using namespace overcoat;
 
 namespace {
 
-// Noise, so stb's encoder takes long enough (tens of ms) for kills to land mid-write.
+// Noise: a PNG of some size.
 RgbaImage noiseImage(int size, unsigned seed) {
   RgbaImage image(size, size);
   std::mt19937 rng(seed);
@@ -26,21 +26,22 @@ RgbaImage noiseImage(int size, unsigned seed) {
 
 }  // namespace
 
-TEST_CASE("a PNG writer killed with SIGKILL mid-write leaves the previous PNG intact", "[render][atomic]") {
-  const auto dir = std::filesystem::temp_directory_path() / ("overcoat_png_kill_" + std::to_string(::getpid()));
+TEST_CASE("a PNG is written beside its target and renamed over it, never into it", "[render][atomic]") {
+  // stb encodes in memory and writes at the end, so kills seldom land mid-write; instead:
+  // a hard link to the old PNG shares its inode, and an in-place write would change it.
+  const auto dir = std::filesystem::temp_directory_path() / ("overcoat_png_durable_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const std::string path = (dir / "still.png").string();
-  const RgbaImage oldImage = noiseImage(1200, 1), newImage = noiseImage(1200, 2);
-  writePngAtomic(path, newImage);
-  const std::string newBytes = test::slurp(path);
+  const std::string path = (dir / "still.png").string(), link = (dir / "old.png").string();
+  const RgbaImage oldImage = noiseImage(300, 1), newImage = noiseImage(300, 2);
   writePngAtomic(path, oldImage);
   const std::string oldBytes = test::slurp(path);
-  REQUIRE(oldBytes != newBytes);
-  const int killedMidWrite = test::killDuringWrites(
-      path, [&] { writePngAtomic(path, newImage); }, [&] { writePngAtomic(path, oldImage); },
-      [&](const std::string& bytes) { return bytes == oldBytes || bytes == newBytes; }, 10, 5, 23);
-  INFO("kills that landed mid-write: " << killedMidWrite);
-  CHECK(killedMidWrite > 0);
+  std::filesystem::create_hard_link(path, link);
+  writePngAtomic(path, newImage);
+  CHECK(test::slurp(link) == oldBytes);  // the old inode untouched
+  CHECK(test::slurp(path) != oldBytes);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
+  CHECK(files == 2);  // no temporary file left behind
   // Into a folder that does not exist: refused, naming the file, nothing written.
   CHECK_THROWS_WITH(writePngAtomic((dir / "missing" / "x.png").string(), oldImage),
                     Catch::Contains("x.png") && Catch::Contains("does not exist"));
