@@ -15,6 +15,7 @@
 #include "app/app.h"
 #include "app/recent_files.h"
 #include "app/tablet_pressure.h"
+#include "field/sculpt_kernel.h"
 #include "paint/document_commands.h"
 #include "util/error.h"
 
@@ -192,8 +193,8 @@ void App::drawToolSection() {
     // One kernel's K is held so it cannot fold the field (field/sculpt_kernel.h).
     if (height >= radius)
       ImGui::TextDisabled("the height must be below the radius");
-    else if (height > 0.39f * radius)
-      ImGui::TextDisabled("one kernel lifts about %.3f at most", 0.39 * radius);
+    else if (height > kMaxExactSculptHeightPerRadius * radius)
+      ImGui::TextDisabled("one kernel lifts about %.3f at most", kMaxExactSculptHeightPerRadius * radius);
   }
 }
 

@@ -25,5 +25,7 @@ inline double sculptKernelLipschitz(double R) { return 1.5 / R; }
 // the field (a second sheet of a level below a bump or above a dent) and eq. 9's steps stay
 // at least a tenth of the plain distance's. Heights up to about 0.39 R get exactly their K.
 inline constexpr double kMaxSculptAmplitudePerRadius = 0.6;
+// The height that K lifts a unit-slope surface to (s = 0.6 C(s): s = 0.39), per unit of R.
+inline constexpr double kMaxExactSculptHeightPerRadius = 0.39;
 
 }  // namespace overcoat

@@ -103,7 +103,7 @@ TEST_CASE("tall sculpts: exact height where K allows it, then the bump stops ris
     } else {
       // Held K: the bump rises as far as 0.6 R takes it (s = 0.6 C(s): s = 0.39 on a flat
       // field; a little more on the unit sphere, whose distance grows slower than flat).
-      CHECK(std::abs(raised) == Approx(0.39 * radius).epsilon(0.08));
+      CHECK(std::abs(raised) == Approx(kMaxExactSculptHeightPerRadius * radius).epsilon(0.08));
       CHECK(std::abs(raised) < std::abs(height));
     }
     if (ratio > 0.0) {
