@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bench_meshes.h"
+#include "heavy_sculpt_session.h"
 #include "cache/band_points.h"
 #include "cache/eager_narrow_band.h"
 #include "cache/field_cache.h"
@@ -230,6 +231,82 @@ BenchResults cacheLazyVsEagerCase(const BenchOptions& options) {
   first.extra = {{"eager_build_s", eagerFirstProxySeconds}, {"warm_stroke_s", warmFirstSeconds},
                  {"sooner", first.peerValue / lazyFirstSeconds}};
   out.push_back(first);
+  return out;
+}
+
+BenchResults cacheSculptUpdateCase(const BenchOptions& options) {
+  // The session's proxy under 1,000 of its sculpts (100 with --quick), its band filled
+  // around the strokes to time; then strokes of R = 16 voxels, each added to the field and
+  // brought into the cache by the next query (the cache's own update: the field's index
+  // update is outside the timing), then undone; three times, and then added for good.
+  const std::size_t background = options.quick ? 100 : 1000, timed = options.quick ? 8 : 40;
+  const TriangleMesh mesh = sessionProxyMesh();
+  ProxyField field(mesh);
+  const double diagonal = mesh.bounds().diagonal();
+  addSurfaceSculpts(field, mesh, background, 0.02 * diagonal, 0.06 * diagonal, 2011);
+  FieldCache cache(field);
+  const double h = cache.voxelSize(), radius = 16.0 * h;
+  cache.setActiveLevels({0.0, 0.03 * diagonal});
+
+  // The strokes to time, made on a copy of the field so the cache sees none of them yet.
+  ProxyField probe(mesh);
+  for (const SculptStroke& s : field.sculpts()) probe.addSculpt(s);
+  const std::vector<SculptStroke> strokes = addSurfaceSculpts(probe, mesh, timed, radius, radius, 16);
+  std::vector<Vec3> seeds;
+  for (const SculptStroke& s : strokes) seeds.insert(seeds.end(), s.pointsWorld.begin(), s.pointsWorld.end());
+  const std::size_t leafCap = options.quick ? 1500 : 12000;
+  const double fillStart = nowSeconds();
+  const std::size_t leaves = cache.fillBands(seeds, [&](std::size_t n) { return n < leafCap; });
+  const double fillSeconds = nowSeconds() - fillStart;
+
+  // Each stroke added and undone three times, its fastest of each kept: the VM's noise
+  // doubles single timings.
+  std::vector<double> addMs, undoMs, voxels, syncMs;
+  std::vector<double> overlap;
+  for (const SculptStroke& s : strokes) {
+    const Vec3 query = s.pointsWorld.front();
+    double add = 1e300, undo = 1e300, sync = 1e300;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      field.addSculpt(s);
+      const FieldCacheStats before = cache.stats();
+      double t0 = nowSeconds();
+      cache.sample(query);
+      add = std::min(add, (nowSeconds() - t0) * 1e3);
+      const FieldCacheStats after = cache.stats();
+      sync = std::min(sync, (after.sculptUpdateSeconds - before.sculptUpdateSeconds) * 1e3);
+      if (attempt == 0) voxels.push_back(double(after.sculptVoxelsUpdated - before.sculptVoxelsUpdated));
+      field.removeLastSculpt();
+      t0 = nowSeconds();
+      cache.sample(query);
+      undo = std::min(undo, (nowSeconds() - t0) * 1e3);
+    }
+    field.addSculpt(s);
+    cache.sample(query);
+    overlap.push_back(static_cast<double>(field.sculptIndex().evaluate(query, field.sculpts()).contributing));
+    addMs.push_back(add);
+    undoMs.push_back(undo);
+    syncMs.push_back(sync);
+  }
+  const auto summary = [](const std::vector<double>& v) {
+    return nlohmann::json{{"median", percentile(v, 0.5)}, {"p90", percentile(v, 0.9)},
+                          {"max", *std::max_element(v.begin(), v.end())}};
+  };
+  BenchResults out;
+  BenchResult r = timedResult("cache.sculpt_update", statsOf(addMs), "ms/stroke", tbb::info::default_concurrency());
+  r.extra = {{"radius_voxels", radius / h},
+             {"strokes", timed},
+             {"background_sculpts", background},
+             {"kernels_at_first_point", summary(overlap)},
+             {"voxels_updated", summary(voxels)},
+             {"add_ms", summary(addMs)},
+             {"add_sync_ms", summary(syncMs)},
+             {"undo_ms", summary(undoMs)},
+             {"band_leaves_filled", leaves},
+             {"band_fill_s", fillSeconds},
+             {"goal_ms", 2.0}};
+  out.push_back(r);
+  BenchResult u = timedResult("cache.sculpt_update.undo", statsOf(undoMs), "ms/stroke", tbb::info::default_concurrency());
+  out.push_back(u);
   return out;
 }
 

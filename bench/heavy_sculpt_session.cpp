@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 
+#include "embed/sculpt_tool.h"
 #include "util/error.h"
 
 namespace overcoat::bench {
@@ -209,6 +210,44 @@ InputScript makeHeavySculptSession(const SessionShape& shape, const std::string&
     script.actions.push_back(std::move(a));
   }
   return script;
+}
+
+std::vector<SculptStroke> addSurfaceSculpts(ProxyField& field, const TriangleMesh& mesh, std::size_t count,
+                                            double radiusLo, double radiusHi, std::uint64_t seed) {
+  const SurfaceSampler surface(mesh);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
+  std::vector<SculptStroke> out;
+  for (std::size_t n = 0; n < count; ++n) {
+    Vec3 p, normal;
+    surface.sample(rng, p, normal);
+    const double radius = uniform(radiusLo, radiusHi);
+    const int points = 8 + static_cast<int>(u(rng) * 13.0);
+    const double step = uniform(1.0, 3.0) * radius / (points - 1);
+    const Vec3 side = normal.unitOrthogonal();
+    const double angle = uniform(0.0, 2.0 * M_PI), bend = uniform(-0.8, 0.8);
+    std::vector<Vec3> centerline;
+    for (int i = 0; i < points; ++i) {
+      // Two Newton steps onto the zero level of the canvas as it is now.
+      for (int k = 0; k < 2; ++k) {
+        const FieldSample s = field.sample(p);
+        const double g2 = s.gradient.squaredNorm();
+        if (g2 > 1e-12) p -= s.value * s.gradient / g2;
+      }
+      centerline.push_back(p);
+      const FieldSample s = field.sample(p);
+      const Vec3 up = s.gradient.norm() > 1e-9 ? Vec3(s.gradient.normalized()) : normal;
+      const double a = angle + bend * (static_cast<double>(i) / (points - 1) - 0.5);
+      Vec3 along = std::cos(a) * side + std::sin(a) * up.cross(side);
+      along -= along.dot(up) * up;
+      if (along.norm() > 1e-9) p += step * along.normalized();
+    }
+    SculptStroke s = makeSculptStroke(field, std::move(centerline), uniform(-0.4, 0.4) * radius, radius);
+    field.addSculpt(s);
+    out.push_back(std::move(s));
+  }
+  return out;
 }
 
 }  // namespace overcoat::bench

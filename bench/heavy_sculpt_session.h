@@ -6,7 +6,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "field/proxy_field.h"
 #include "mesh/triangle_mesh.h"
 #include "paint/input_script.h"
 
@@ -28,5 +30,13 @@ TriangleMesh sessionProxyMesh();
 // uniform in 0-3% of the diagonal; hair and feathers from level 0 to 2-5% of the diagonal.
 // Throws IoError when the mesh cannot be written.
 InputScript makeHeavySculptSession(const SessionShape& shape, const std::string& folder);
+
+// `count` sculpt strokes shaped as the session's, made in world space on `field` (whose mesh
+// is `mesh`) and added to it one by one, so that each measures its height on the canvas the
+// earlier ones left: centre area-weighted on the mesh, 8-20 points along an arc of 1-3 R
+// tangent to the surface and pulled onto the field's zero level, height uniform in +-0.4 R,
+// radius uniform in [radiusLoWorld, radiusHiWorld]. Returns the strokes as added.
+std::vector<SculptStroke> addSurfaceSculpts(ProxyField& field, const TriangleMesh& mesh, std::size_t count,
+                                            double radiusLoWorld, double radiusHiWorld, std::uint64_t seed);
 
 }  // namespace overcoat::bench

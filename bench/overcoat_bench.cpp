@@ -44,6 +44,7 @@ std::vector<CaseEntry> allCases() {
       {{"field.sculpt_scaling"}, fieldSculptScalingCase},
       {{"cache.sample"}, cacheSampleCase},
       {{"cache.lazy_vs_eager"}, cacheLazyVsEagerCase},
+      {{"cache.sculpt_update"}, cacheSculptUpdateCase},
       {{"embed.level_set"}, embedLevelSetCase},
       {{"embed.hair"}, embedHairCase},
       {{"embed.feather"}, embedFeatherCase},

@@ -1,6 +1,7 @@
 #include "cache/band_classifier.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace overcoat {
 namespace {
@@ -45,11 +46,44 @@ bool BandClassifier::blockIsOutside(const ProxyField& exact, const SculptGrid& s
   return outside(exact, sculpts, key, kBlockLog2, levels);
 }
 
+namespace {
+
+std::uint64_t keyOf(std::uint64_t key) { return key; }
+std::uint64_t keyOf(const std::pair<const std::uint64_t, bool>& entry) { return entry.first; }
+
+// Erases from `set` (keys of regions of 2^log2 voxels) those whose region meets box: by
+// walking the keys of the box when there are fewer of them than entries, else the entries.
+template <typename Set>
+void eraseMeeting(Set& set, const VoxelLattice& lattice, const Aabb& box, int log2) {
+  if (set.empty()) return;
+  int lo[3], hi[3];
+  double span = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    const double a = std::clamp((box.lo[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
+    const double b = std::clamp((box.hi[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
+    lo[k] = (static_cast<int>(std::floor(a)) - 1) >> log2;  // the cells of the region below reach into box
+    hi[k] = static_cast<int>(std::ceil(b)) >> log2;
+    span *= double(hi[k] - lo[k] + 1);
+  }
+  if (span < double(set.size())) {
+    for (int x = lo[0]; x <= hi[0]; ++x)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int z = lo[2]; z <= hi[2]; ++z) {
+          const std::uint64_t key = packKey(x, y, z);
+          if (set.count(key) && regionBox(lattice, key, log2).intersects(box)) set.erase(key);
+        }
+    return;
+  }
+  for (auto it = set.begin(); it != set.end();) {
+    it = regionBox(lattice, keyOf(*it), log2).intersects(box) ? set.erase(it) : std::next(it);
+  }
+}
+
+}  // namespace
+
 void BandClassifier::forgetNear(const Aabb& box) {
-  for (auto it = rejectedLeaves_.begin(); it != rejectedLeaves_.end();)
-    it = regionBox(lattice_, *it, kLeafLog2).intersects(box) ? rejectedLeaves_.erase(it) : std::next(it);
-  for (auto it = blocks_.begin(); it != blocks_.end();)
-    it = regionBox(lattice_, it->first, kBlockLog2).intersects(box) ? blocks_.erase(it) : std::next(it);
+  eraseMeeting(rejectedLeaves_, lattice_, box, kLeafLog2);
+  eraseMeeting(blocks_, lattice_, box, kBlockLog2);
 }
 
 void BandClassifier::clear() {

@@ -31,9 +31,13 @@ struct FixedPoint {
   double valueQuantum = 1.0;  // world units per step
   static constexpr double kGradientQuantum = 1.0 / 65536.0;
 
+  // Round half to even, as std::nearbyint in the default rounding mode, without its call
+  // (baseline x86-64 has no rounding instruction): within +-2^51, adding and subtracting
+  // 1.5 * 2^52 leaves the nearest integer.
   static std::int32_t round(double x) {
-    const double r = std::nearbyint(x);
-    return static_cast<std::int32_t>(std::clamp(r, -2147483647.0, 2147483647.0));
+    constexpr double kShift = 6755399441055744.0;
+    const double clamped = std::clamp(x, -2147483647.0, 2147483647.0);
+    return static_cast<std::int32_t>((clamped + kShift) - kShift);
   }
   std::int32_t value(double v) const { return round(v / valueQuantum); }
   static std::int32_t gradient(double g) { return round(g / kGradientQuantum); }

@@ -2,6 +2,10 @@
 
 #include "field/sculpt_kernel.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -25,20 +29,9 @@ double kernelBoundOver(const SculptStroke& s, const Vec3& centre, double halfDia
   return std::abs(s.amplitude) * sculptKernel(std::max(0.0, polylineDistance(centre, s) - halfDiagonal), s.radius);
 }
 
-// The segments of s whose support meets boxWorld, appended to out; returns how many.
-std::uint32_t segmentsMeeting(const SculptStroke& s, const Aabb& box, std::vector<std::uint32_t>& out) {
-  const std::size_t segments = std::max<std::size_t>(1, s.pointsWorld.size() - 1);
-  std::uint32_t n = 0;
-  for (std::uint32_t k = 0; k < segments; ++k) {
-    Aabb capsule;
-    capsule.extend(s.pointsWorld[k]);
-    capsule.extend(s.pointsWorld.size() > 1 ? s.pointsWorld[k + 1] : s.pointsWorld[k]);
-    if (capsule.expanded(s.radius).intersects(box)) {
-      out.push_back(k);
-      ++n;
-    }
-  }
-  return n;
+// Squared distance from p to a box (0 inside).
+double boxDistanceSquared(const Vec3& p, const Aabb& box) {
+  return (box.lo - p).cwiseMax(p - box.hi).cwiseMax(0.0).squaredNorm();
 }
 
 }  // namespace
@@ -46,6 +39,85 @@ std::uint32_t segmentsMeeting(const SculptStroke& s, const Aabb& box, std::vecto
 SculptGrid::SculptGrid(const ProxyField& exact, const VoxelLattice& lattice, const FixedPoint& fixed,
                        double minGridRadiusVoxels)
     : exact_(exact), lattice_(lattice), fixed_(fixed), minRadiusWorld_(minGridRadiusVoxels * lattice.h) {}
+
+SculptGrid::Kernel SculptGrid::makeKernel(const SculptStroke& s, std::uint64_t serial, bool onGrid) {
+  Kernel k;
+  k.stroke = s;
+  k.serial = serial;
+  k.onGrid = onGrid;
+  k.support = s.supportBounds();
+  const std::vector<Vec3>& pts = s.pointsWorld;
+  const std::size_t segments = std::max<std::size_t>(1, pts.size() - 1);
+  for (std::size_t i = 0; i < segments; ++i) {
+    const Vec3& a = pts[i];
+    const Vec3& b = pts.size() > 1 ? pts[i + 1] : a;
+    const double len2 = (b - a).squaredNorm();
+    k.segments.push_back({a, b - a, len2 > 0.0 ? 1.0 / len2 : 0.0});
+  }
+  for (std::size_t first = 0; first < segments; first += kRunSegments) {
+    Aabb box;
+    for (std::size_t i = first; i < std::min(first + kRunSegments, segments); ++i) {
+      box.extend(k.segments[i].a);
+      box.extend(k.segments[i].a + k.segments[i].ab);
+    }
+    k.runBoxes.push_back(box);
+  }
+  return k;
+}
+
+namespace {
+
+// The running closest point of a centerline: squared distance, segment number, point.
+struct Closest {
+  double d2;
+  std::size_t k;
+  Vec3 q;
+};
+
+// Segment k tried against the closest so far; ties go to the lower number, so the result does
+// not depend on the order the segments are tried in.
+[[gnu::always_inline]] inline void tryClosest(const Vec3& p, const Vec3& a, const Vec3& ab, double invLength2,
+                                              std::size_t k, Closest& best) {
+  const double t = std::clamp((p - a).dot(ab) * invLength2, 0.0, 1.0);
+  const Vec3 q = a + t * ab;
+  const double d2 = (p - q).squaredNorm();
+  if (d2 < best.d2 || (d2 == best.d2 && k < best.k)) best = {d2, k, q};
+}
+
+}  // namespace
+
+SculptContribution SculptGrid::Kernel::at(const Vec3& p, std::size_t* hint) const {
+  // A hint (the previous voxel's closest segment) only makes the run tests prune sooner.
+  const std::size_t count = segments.size();
+  Closest best{stroke.radius * stroke.radius, count, Vec3::Zero()};
+  if (hint && *hint < count) {
+    const Segment& s = segments[*hint];
+    tryClosest(p, s.a, s.ab, s.invLength2, *hint, best);
+  }
+  for (std::size_t r = 0; r < runBoxes.size(); ++r) {
+    if (boxDistanceSquared(p, runBoxes[r]) > best.d2) continue;
+    const std::size_t end = std::min((r + 1) * kRunSegments, count);
+    for (std::size_t k = r * kRunSegments; k < end; ++k) {
+      const Segment& s = segments[k];
+      tryClosest(p, s.a, s.ab, s.invLength2, k, best);
+    }
+  }
+  SculptContribution c;
+  if (best.k == count) return c;
+  if (hint) *hint = best.k;
+  c.inside = true;
+  const double r = std::sqrt(best.d2);
+  c.value = stroke.amplitude * sculptKernel(r, stroke.radius);
+  if (r > 0.0) c.gradient = stroke.amplitude * sculptKernelDerivative(r, stroke.radius) * (p - best.q) / r;
+  return c;
+}
+
+bool SculptGrid::Kernel::reaches(const Aabb& box) const {
+  if (!support.intersects(box)) return false;
+  for (const Aabb& run : runBoxes)
+    if (run.expanded(stroke.radius).intersects(box)) return true;
+  return false;
+}
 
 bool SculptGrid::holdsOnGrid(const SculptStroke& s) const {
   // The interpolant reproduces quadratics, but C(r, R) has a jump of 6 |K| / R^2 in its second
@@ -58,34 +130,51 @@ bool SculptGrid::holdsOnGrid(const SculptStroke& s) const {
 }
 
 std::size_t SculptGrid::gridKernels() const {
-  return static_cast<std::size_t>(std::count(onGrid_.begin(), onGrid_.end(), char(1)));
+  return static_cast<std::size_t>(std::count_if(applied_.begin(), applied_.end(), [](const Kernel& k) { return k.onGrid; }));
 }
 
-std::uint64_t SculptGrid::applyKernel(LeafStore& leaves, const SculptStroke& s, int direction) const {
-  const Aabb support = s.supportBounds();
-  std::uint64_t updated = 0;
-  std::vector<std::uint32_t> segments;
-  leaves.forEachMeeting(lattice_, support, [&](CacheLeaf& leaf) {
-    // The segment list the leaf's fills use (refreshLeaf), so both give the same integers.
-    segments.clear();
-    if (segmentsMeeting(s, leafRegion(lattice_, leaf), segments) == 0) return;
-    for (int w = 0; w < 8; ++w) {
-      std::uint64_t bits = leaf.filled[w].load(std::memory_order_relaxed);
-      while (bits) {
-        const int offset = w * 64 + std::countr_zero(bits);
-        bits &= bits - 1;
-        const Vec3 p = lattice_.voxelWorld(leaf.origin[0] + (offset >> 6), leaf.origin[1] + ((offset >> 3) & 7),
-                                           leaf.origin[2] + (offset & 7));
-        const SculptContribution c = sculptStrokeContribution(p, s, segments.data(), segments.size());
-        if (!c.inside) continue;
-        VoxelSample& v = leaf.voxels[offset];
-        addWrapped(v.value, -std::int64_t(direction) * fixed_.value(c.value));
-        for (int k = 0; k < 3; ++k) addWrapped(v.gradient[k], -std::int64_t(direction) * FixedPoint::gradient(c.gradient[k]));
-        ++updated;
-      }
-    }
+std::uint64_t SculptGrid::applyKernel(LeafStore& leaves, const Kernel& kernel, int direction) const {
+  std::vector<CacheLeaf*> reached;
+  leaves.forEachMeeting(lattice_, kernel.support, [&](CacheLeaf& leaf) {
+    if (kernel.reaches(leafRegion(lattice_, leaf))) reached.push_back(&leaf);
   });
-  return updated;
+  std::atomic<std::uint64_t> updated{0};
+  // Leaves are independent; isolated so that a worker waiting here runs none of the
+  // caller's other tasks (which could wait for the lock the caller holds).
+  tbb::this_task_arena::isolate([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, reached.size()), [&](const tbb::blocked_range<std::size_t>& range) {
+      std::uint64_t local = 0;
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        CacheLeaf& leaf = *reached[i];
+        // Only the leaf's voxels inside the support's box, in z-fastest order so that each
+        // voxel's closest segment is its neighbour's.
+        int lo[3], hi[3];
+        for (int a = 0; a < 3; ++a) {
+          const double from = (kernel.support.lo[a] - lattice_.originWorld[a]) * lattice_.invH - leaf.origin[a];
+          const double to = (kernel.support.hi[a] - lattice_.originWorld[a]) * lattice_.invH - leaf.origin[a];
+          lo[a] = std::max(0, static_cast<int>(std::floor(std::max(from, -1.0))));
+          hi[a] = std::min(kLeafDim - 1, static_cast<int>(std::ceil(std::min(to, double(kLeafDim)))));
+        }
+        std::size_t hint = ~std::size_t(0);
+        for (int x = lo[0]; x <= hi[0]; ++x)
+          for (int y = lo[1]; y <= hi[1]; ++y)
+            for (int z = lo[2]; z <= hi[2]; ++z) {
+              const int offset = (x << 6) | (y << 3) | z;
+              if (!CacheLeaf::bit(leaf.filled, offset)) continue;
+              const Vec3 p = lattice_.voxelWorld(leaf.origin[0] + x, leaf.origin[1] + y, leaf.origin[2] + z);
+              const SculptContribution c = kernel.at(p, &hint);
+              if (!c.inside) continue;
+              VoxelSample& v = leaf.voxels[offset];
+              addWrapped(v.value, -std::int64_t(direction) * fixed_.value(c.value));
+              for (int k = 0; k < 3; ++k)
+                addWrapped(v.gradient[k], -std::int64_t(direction) * FixedPoint::gradient(c.gradient[k]));
+              ++local;
+            }
+      }
+      updated.fetch_add(local, std::memory_order_relaxed);
+    });
+  });
+  return updated.load();
 }
 
 SculptSyncReport SculptGrid::sync(LeafStore& leaves) {
@@ -95,44 +184,55 @@ SculptSyncReport SculptGrid::sync(LeafStore& leaves) {
   const std::vector<std::uint64_t>& serials = exact_.sculptSerials();
   const std::vector<SculptStroke>& strokes = exact_.sculpts();
   std::size_t common = 0;
-  while (common < applied_.size() && common < serials.size() && appliedSerials_[common] == serials[common]) ++common;
+  while (common < applied_.size() && common < serials.size() && applied_[common].serial == serials[common]) ++common;
 
   bool narrowChanged = false;
+  const bool removedAny = applied_.size() > common;
   while (applied_.size() > common) {
-    const SculptStroke& s = applied_.back();
-    report.changedSupportsWorld.push_back(s.supportBounds());
-    if (onGrid_.back()) {
-      report.voxelsUpdated += applyKernel(leaves, s, -1);
+    const Kernel& k = applied_.back();
+    report.changedSupportsWorld.push_back(k.support);
+    if (k.onGrid) {
+      report.voxelsUpdated += applyKernel(leaves, k, -1);
       ++report.kernelsApplied;
     } else {
       narrowChanged = true;
     }
     applied_.pop_back();
-    appliedSerials_.pop_back();
-    onGrid_.pop_back();
-    supports_.pop_back();
   }
   for (std::size_t i = common; i < strokes.size(); ++i) {
-    const SculptStroke& s = strokes[i];
-    const bool grid = holdsOnGrid(s);
-    report.changedSupportsWorld.push_back(s.supportBounds());
-    if (grid) {
-      report.voxelsUpdated += applyKernel(leaves, s, +1);
+    applied_.push_back(makeKernel(strokes[i], serials[i], holdsOnGrid(strokes[i])));
+    const Kernel& k = applied_.back();
+    report.changedSupportsWorld.push_back(k.support);
+    if (k.onGrid) {
+      report.voxelsUpdated += applyKernel(leaves, k, +1);
       ++report.kernelsApplied;
     } else {
       narrowChanged = true;
     }
-    applied_.push_back(s);
-    appliedSerials_.push_back(serials[i]);
-    onGrid_.push_back(grid ? 1 : 0);
-    supports_.push_back(s.supportBounds());
   }
   if (narrowChanged) rebuildNarrow();
-  for (const Aabb& box : report.changedSupportsWorld)
-    leaves.forEachMeeting(lattice_, box, [&](CacheLeaf& leaf) {
-      refreshLeaf(leaf);
-      leaf.forgetBand();  // its band decision depended on the kernels
-    });
+  // The leaves under the changed supports: what they keep of the kernels, and their band
+  // decisions, which depended on the kernels. Kernels only added: each is noted where it
+  // reaches; any taken back: those leaves are refreshed from the index.
+  const auto forLeavesMeeting = [&](const Aabb& box, const auto& visit) {
+    std::vector<CacheLeaf*> found;
+    leaves.forEachMeeting(lattice_, box, [&](CacheLeaf& leaf) { found.push_back(&leaf); });
+    tbb::this_task_arena::isolate(
+        [&] { tbb::parallel_for(std::size_t(0), found.size(), [&](std::size_t i) { visit(*found[i]); }); });
+  };
+  if (!removedAny) {
+    for (std::size_t i = common; i < applied_.size(); ++i)
+      forLeavesMeeting(applied_[i].support, [&](CacheLeaf& leaf) {
+        noteKernel(leaf, leafRegion(lattice_, leaf), static_cast<std::uint32_t>(i));
+        leaf.forgetBand();
+      });
+  } else {
+    for (const Aabb& box : report.changedSupportsWorld)
+      forLeavesMeeting(box, [&](CacheLeaf& leaf) {
+        refreshLeaf(leaf);
+        leaf.forgetBand();
+      });
+  }
   revision_.store(revision, std::memory_order_release);
   return report;
 }
@@ -140,10 +240,10 @@ SculptSyncReport SculptGrid::sync(LeafStore& leaves) {
 void SculptGrid::rebuildNarrow() {
   narrow_.clear();
   double radiusSum = 0.0;
-  for (std::size_t i = 0; i < applied_.size(); ++i)
-    if (!onGrid_[i]) {
-      narrow_.push_back(applied_[i]);
-      radiusSum += applied_[i].radius;
+  for (const Kernel& k : applied_)
+    if (!k.onGrid) {
+      narrow_.push_back(k.stroke);
+      radiusSum += k.stroke.radius;
     }
   narrowIndex_ = SculptIndex(narrow_.empty() ? 1.0 : std::max(2.0 * radiusSum / double(narrow_.size()), 1e-9));
   for (std::size_t i = 0; i < narrow_.size(); ++i) narrowIndex_.add(static_cast<std::uint32_t>(i), narrow_[i]);
@@ -152,33 +252,30 @@ void SculptGrid::rebuildNarrow() {
 double SculptGrid::regionBound(const Vec3& centre, double halfDiagonal, const Aabb& box) const {
   double bound = 0.0;
   exact_.sculptIndex().forEachCandidateIn(box, [&](std::uint32_t id) {
-    if (!supports_[id].intersects(box)) return;
-    bound += kernelBoundOver(applied_[id], centre, halfDiagonal);
+    if (!applied_[id].support.intersects(box)) return;
+    bound += kernelBoundOver(applied_[id].stroke, centre, halfDiagonal);
   });
   return bound;
 }
 
+void SculptGrid::noteKernel(CacheLeaf& leaf, const Aabb& box, std::uint32_t id) const {
+  const Kernel& k = applied_[id];
+  if (!k.support.intersects(box)) return;
+  const Vec3 centre = lattice_.regionCentreWorld(leaf.origin[0], leaf.origin[1], leaf.origin[2], kLeafDim);
+  leaf.sculptBound += kernelBoundOver(k.stroke, centre, lattice_.regionHalfDiagonalWorld(kLeafDim));
+  if (!k.onGrid) {
+    leaf.narrowLipschitz += std::abs(k.stroke.amplitude) * sculptKernelLipschitz(k.stroke.radius);
+    return;
+  }
+  if (k.reaches(box)) leaf.gridKernels.push_back(id);
+}
+
 void SculptGrid::refreshLeaf(CacheLeaf& leaf) const {
   const Aabb box = leafRegion(lattice_, leaf);
-  const Vec3 centre = lattice_.regionCentreWorld(leaf.origin[0], leaf.origin[1], leaf.origin[2], kLeafDim);
-  const double halfDiagonal = lattice_.regionHalfDiagonalWorld(kLeafDim);
   leaf.sculptBound = 0.0;
   leaf.narrowLipschitz = 0.0;
   leaf.gridKernels.clear();
-  exact_.sculptIndex().forEachCandidateIn(box, [&](std::uint32_t id) {
-    if (!supports_[id].intersects(box)) return;
-    const SculptStroke& s = applied_[id];
-    leaf.sculptBound += kernelBoundOver(s, centre, halfDiagonal);
-    if (!onGrid_[id]) {
-      leaf.narrowLipschitz += std::abs(s.amplitude) * sculptKernelLipschitz(s.radius);
-      return;
-    }
-    const std::size_t at = leaf.gridKernels.size();
-    leaf.gridKernels.push_back(id);
-    leaf.gridKernels.push_back(0);
-    leaf.gridKernels[at + 1] = segmentsMeeting(s, box, leaf.gridKernels);
-    if (leaf.gridKernels[at + 1] == 0) leaf.gridKernels.resize(at);
-  });
+  exact_.sculptIndex().forEachCandidateIn(box, [&](std::uint32_t id) { noteKernel(leaf, box, id); });
 }
 
 double SculptGrid::narrowLipschitzIn(const Aabb& box) const {
@@ -192,9 +289,8 @@ double SculptGrid::narrowLipschitzIn(const Aabb& box) const {
 }
 
 void SculptGrid::subtractGridKernels(const Vec3& p, const CacheLeaf& leaf, VoxelSample& v) const {
-  const std::vector<std::uint32_t>& list = leaf.gridKernels;
-  for (std::size_t i = 0; i < list.size(); i += 2 + list[i + 1]) {
-    const SculptContribution c = sculptStrokeContribution(p, applied_[list[i]], &list[i + 2], list[i + 1]);
+  for (const std::uint32_t id : leaf.gridKernels) {
+    const SculptContribution c = applied_[id].at(p);
     if (!c.inside) continue;
     addWrapped(v.value, -std::int64_t(fixed_.value(c.value)));
     for (int k = 0; k < 3; ++k) addWrapped(v.gradient[k], -std::int64_t(FixedPoint::gradient(c.gradient[k])));

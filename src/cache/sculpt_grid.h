@@ -56,9 +56,35 @@ class SculptGrid {
   std::size_t narrowKernels() const { return narrow_.size(); }
 
  private:
+  // A kernel as the grid holds it: a copy of its stroke (removal needs the stroke the field
+  // no longer has), and its centerline cut into runs of a few segments with their boxes, so a
+  // voxel far from a run skips its segments with one box test.
+  struct Kernel {
+    SculptStroke stroke;
+    std::uint64_t serial = 0;
+    bool onGrid = false;
+    struct Segment {
+      Vec3 a, ab;         // from a to a + ab, world units
+      double invLength2;  // 1 / |ab|^2 (0 for a dab)
+    };
+    Aabb support;                   // everything within R of the centerline
+    std::vector<Segment> segments;  // at least one
+    std::vector<Aabb> runBoxes;     // run r: segments [r kRunSegments, (r + 1) kRunSegments)
+    // K C and K grad C at pWorld, C of the distance to the whole centerline. Fills and
+    // updates both evaluate this one function, so they add and take back the same integers.
+    // hint: the segment to try first, updated to the closest (nullptr: none).
+    SculptContribution at(const Vec3& pWorld, std::size_t* hint = nullptr) const;
+    // Whether the support can meet boxWorld (the runs' boxes grown by R).
+    bool reaches(const Aabb& boxWorld) const;
+  };
+  static constexpr std::size_t kRunSegments = 4;
+  static Kernel makeKernel(const SculptStroke& s, std::uint64_t serial, bool onGrid);
+
   bool holdsOnGrid(const SculptStroke& s) const;
-  // Adds (sign -1: subtracts) stroke s's kernel over the filled voxels in reach of it.
-  std::uint64_t applyKernel(LeafStore& leaves, const SculptStroke& s, int sign) const;
+  // Adds kernel `id` to what the leaf (its cells' region: box) keeps of the kernels.
+  void noteKernel(CacheLeaf& leaf, const Aabb& boxWorld, std::uint32_t id) const;
+  // Adds (sign -1: subtracts) kernel k over the filled voxels in reach of it, leaves in parallel.
+  std::uint64_t applyKernel(LeafStore& leaves, const Kernel& k, int sign) const;
   void rebuildNarrow();
 
   const ProxyField& exact_;
@@ -66,10 +92,7 @@ class SculptGrid {
   FixedPoint fixed_;
   double minRadiusWorld_;
   std::atomic<std::uint64_t> revision_{0};
-  std::vector<std::uint64_t> appliedSerials_;
-  std::vector<SculptStroke> applied_;  // copies: removal needs the stroke the field no longer has
-  std::vector<char> onGrid_;           // per applied stroke (same positions as the exact field's)
-  std::vector<Aabb> supports_;         // per applied stroke: its support's box
+  std::vector<Kernel> applied_;  // same positions as the exact field's sculpts once synced
   std::vector<SculptStroke> narrow_;
   SculptIndex narrowIndex_{1.0};
 };

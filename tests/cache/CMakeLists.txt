@@ -3,7 +3,7 @@
 overcoat_add_test(test_cache
   SOURCES field_cache_fill_test.cpp field_cache_accuracy_test.cpp field_cache_sculpt_test.cpp
           field_cache_eviction_test.cpp field_cache_concurrency_test.cpp leaf_store_test.cpp
-          level_set_export_test.cpp cache_cli_test.cpp
+          level_set_export_test.cpp cache_cli_test.cpp sculpt_grid_test.cpp
   LIBS overcoat_cache TBB::tbb LABEL cache)
 add_dependencies(test_cache overcoat)
 
