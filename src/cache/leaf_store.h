@@ -45,7 +45,8 @@ struct CacheLeaf {
                                    // (SculptGrid) that reach the leaf's cells; 0: none
   double sculptBound = 0.0;        // world units: |sum of all kernels| stays below it over the
                                    // leaf's cells (SculptGrid::regionBound)
-  // The grid kernels whose support can meet the leaf's cells, by stroke number.
+  // The grid kernels whose support meets the leaf's cells, each as its stroke number, a count
+  // and the numbers of its segments that reach the leaf: [id, n, seg_1 .. seg_n, id, ...].
   std::vector<std::uint32_t> gridKernels;
   std::uint64_t serial = 0;        // unique per allocation
 

@@ -86,6 +86,15 @@ struct Closest {
 
 }  // namespace
 
+SculptContribution SculptGrid::Kernel::contribution(const Vec3& p, double d2, const Vec3& q) const {
+  SculptContribution c;
+  c.inside = true;
+  const double r = std::sqrt(d2);
+  c.value = stroke.amplitude * sculptKernel(r, stroke.radius);
+  if (r > 0.0) c.gradient = stroke.amplitude * sculptKernelDerivative(r, stroke.radius) * (p - q) / r;
+  return c;
+}
+
 SculptContribution SculptGrid::Kernel::at(const Vec3& p, std::size_t* hint) const {
   // A hint (the previous voxel's closest segment) only makes the run tests prune sooner.
   const std::size_t count = segments.size();
@@ -102,14 +111,19 @@ SculptContribution SculptGrid::Kernel::at(const Vec3& p, std::size_t* hint) cons
       tryClosest(p, s.a, s.ab, s.invLength2, k, best);
     }
   }
-  SculptContribution c;
-  if (best.k == count) return c;
+  if (best.k == count) return {};
   if (hint) *hint = best.k;
-  c.inside = true;
-  const double r = std::sqrt(best.d2);
-  c.value = stroke.amplitude * sculptKernel(r, stroke.radius);
-  if (r > 0.0) c.gradient = stroke.amplitude * sculptKernelDerivative(r, stroke.radius) * (p - best.q) / r;
-  return c;
+  return contribution(p, best.d2, best.q);
+}
+
+SculptContribution SculptGrid::Kernel::at(const Vec3& p, const std::uint32_t* list, std::size_t n) const {
+  Closest best{stroke.radius * stroke.radius, segments.size(), Vec3::Zero()};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment& s = segments[list[i]];
+    tryClosest(p, s.a, s.ab, s.invLength2, list[i], best);
+  }
+  if (best.k == segments.size()) return {};
+  return contribution(p, best.d2, best.q);
 }
 
 bool SculptGrid::Kernel::reaches(const Aabb& box) const {
@@ -267,7 +281,18 @@ void SculptGrid::noteKernel(CacheLeaf& leaf, const Aabb& box, std::uint32_t id) 
     leaf.narrowLipschitz += std::abs(k.stroke.amplitude) * sculptKernelLipschitz(k.stroke.radius);
     return;
   }
-  if (k.reaches(box)) leaf.gridKernels.push_back(id);
+  // The segments whose support meets the box: every segment within R of a voxel there.
+  const std::size_t at = leaf.gridKernels.size();
+  leaf.gridKernels.push_back(id);
+  leaf.gridKernels.push_back(0);
+  for (std::size_t s = 0; s < k.segments.size(); ++s) {
+    Aabb capsule;
+    capsule.extend(k.segments[s].a);
+    capsule.extend(k.segments[s].a + k.segments[s].ab);
+    if (capsule.expanded(k.stroke.radius).intersects(box)) leaf.gridKernels.push_back(static_cast<std::uint32_t>(s));
+  }
+  leaf.gridKernels[at + 1] = static_cast<std::uint32_t>(leaf.gridKernels.size() - at - 2);
+  if (leaf.gridKernels[at + 1] == 0) leaf.gridKernels.resize(at);
 }
 
 void SculptGrid::refreshLeaf(CacheLeaf& leaf) const {
@@ -289,8 +314,9 @@ double SculptGrid::narrowLipschitzIn(const Aabb& box) const {
 }
 
 void SculptGrid::subtractGridKernels(const Vec3& p, const CacheLeaf& leaf, VoxelSample& v) const {
-  for (const std::uint32_t id : leaf.gridKernels) {
-    const SculptContribution c = applied_[id].at(p);
+  const std::vector<std::uint32_t>& list = leaf.gridKernels;
+  for (std::size_t i = 0; i < list.size(); i += 2 + list[i + 1]) {
+    const SculptContribution c = applied_[list[i]].at(p, &list[i + 2], list[i + 1]);
     if (!c.inside) continue;
     addWrapped(v.value, -std::int64_t(fixed_.value(c.value)));
     for (int k = 0; k < 3; ++k) addWrapped(v.gradient[k], -std::int64_t(FixedPoint::gradient(c.gradient[k])));

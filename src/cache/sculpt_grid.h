@@ -74,6 +74,11 @@ class SculptGrid {
     // updates both evaluate this one function, so they add and take back the same integers.
     // hint: the segment to try first, updated to the closest (nullptr: none).
     SculptContribution at(const Vec3& pWorld, std::size_t* hint = nullptr) const;
+    // The same from the n segments of `list`, which must hold every segment within R of
+    // pWorld (a leaf's list, for the voxels of that leaf): the same closest segment, so the
+    // same integers.
+    SculptContribution at(const Vec3& pWorld, const std::uint32_t* list, std::size_t n) const;
+    SculptContribution contribution(const Vec3& pWorld, double d2, const Vec3& q) const;
     // Whether the support can meet boxWorld (the runs' boxes grown by R).
     bool reaches(const Aabb& boxWorld) const;
   };
