@@ -141,10 +141,13 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
           Cell c{{ci[0], ci[1], ci[2]}, {0.0, 0.0, 0.0}};
           if (t >= probeAfter && !m.cellFilled(c)) {
             // Far from the level, one exact proxy distance skips cells that filling would cost
-            // several exact samples each: in the leaf |F - l| >= |f_P(p) - l| - |y - p| - the
-            // leaf's sculpt bound. Near the level the grid walk takes over.
-            const double proxy = m.exact.sampleProxy(o + t * d, &hint).value;
-            const double step = std::abs(proxy - level) - leaf->sculptBound;
+            // several exact samples each: along the step |F - l| stays above 0 by f_P's unit
+            // slope and the kernels' reach from p (SculptGrid::safeApproach). Near the level
+            // the grid walk takes over.
+            const Vec3 p = o + t * d;
+            const double proxy = m.exact.sampleProxy(p, &hint).value;
+            const double step = std::max(std::abs(proxy - level) - leaf->sculptBound,
+                                         m.sculpts.safeApproach(*leaf, p, proxy - level));
             if (step >= kApproachVoxels * m.lattice.h) {
               const int leafLo[3] = {leafIndex[0] * kLeafDim, leafIndex[1] * kLeafDim, leafIndex[2] * kLeafDim};
               t = std::max(nudge(t), std::min(t + step, nudge(regionExit(ray, leafLo, kLeafDim))));

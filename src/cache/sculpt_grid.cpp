@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 
 namespace overcoat {
 namespace {
@@ -261,6 +262,43 @@ void SculptGrid::rebuildNarrow() {
     }
   narrowIndex_ = SculptIndex(narrow_.empty() ? 1.0 : std::max(2.0 * radiusSum / double(narrow_.size()), 1e-9));
   for (std::size_t i = 0; i < narrow_.size(); ++i) narrowIndex_.add(static_cast<std::uint32_t>(i), narrow_[i]);
+}
+
+double SculptGrid::safeApproach(const CacheLeaf& leaf, const Vec3& p, double proxyGap) const {
+  if (leaf.narrowLipschitz > 0.0) return 0.0;
+  const double gap = std::abs(proxyGap);
+  // The kernels that can close the gap, with their distance from p (over the leaf's
+  // segments: the others are beyond R of every point of the region).
+  struct Near {
+    double k, radius, distance;
+  };
+  constexpr std::size_t kMaxNear = 64;
+  Near near[kMaxNear];
+  std::size_t count = 0;
+  const std::vector<std::uint32_t>& list = leaf.gridKernels;
+  for (std::size_t i = 0; i < list.size(); i += 2 + list[i + 1]) {
+    const Kernel& kernel = applied_[list[i]];
+    const double k = kernel.stroke.amplitude;
+    if (!(proxyGap > 0.0 ? k > 0.0 : k < 0.0)) continue;
+    if (count == kMaxNear) return std::max(0.0, gap - leaf.sculptBound);
+    Closest best{std::numeric_limits<double>::infinity(), kernel.segments.size(), Vec3::Zero()};
+    for (std::size_t n = 0; n < list[i + 1]; ++n) {
+      const Kernel::Segment& s = kernel.segments[list[i + 2 + n]];
+      tryClosest(p, s.a, s.ab, s.invLength2, list[i + 2 + n], best);
+    }
+    near[count++] = {std::abs(k), kernel.stroke.radius, std::sqrt(best.d2)};
+  }
+  // Within distance delta of p the kernels close the gap by at most B(delta), f_P by delta.
+  const auto kernelsWithin = [&](double delta) {
+    double b = 0.0;
+    for (std::size_t i = 0; i < count; ++i) b += near[i].k * sculptKernel(std::max(0.0, near[i].distance - delta), near[i].radius);
+    return b;
+  };
+  // B grows with delta, so gap - B(gap) is safe; so is any delta with delta + B(delta) <= gap.
+  double best = gap - kernelsWithin(gap);
+  for (const double delta : {0.5 * gap, 0.25 * gap})
+    if (delta > best && delta + kernelsWithin(delta) <= gap) best = delta;
+  return std::max(0.0, best);
 }
 
 double SculptGrid::regionBound(const Vec3& centre, double halfDiagonal, const Aabb& box) const {

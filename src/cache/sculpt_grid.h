@@ -42,6 +42,13 @@ class SculptGrid {
   // lattice (VoxelLattice::region*): each kernel's |K| C at the region's nearest approach to
   // its centerline. Valid once synced.
   double regionBound(const Vec3& centreWorld, double halfDiagonalWorld, const Aabb& boxWorld) const;
+  // A safe distance to move from pWorld (in `leaf`) along any path that stays in the leaf's
+  // region, knowing that F - level = proxyGap - S with proxyGap = f_P(pWorld) - level: one
+  // over which F - level keeps its sign. f_P moves by at most the distance; the kernels that
+  // could close the gap (those raising F where proxyGap < 0, lowering it where > 0) by at most
+  // |K| C(distance to their centerline less the distance moved). 0 when none is known (narrow
+  // kernels in the leaf).
+  double safeApproach(const CacheLeaf& leaf, const Vec3& pWorld, double proxyGap) const;
   // Sets what the leaf keeps of the kernels: sculptBound, narrowLipschitz, gridKernels.
   void refreshLeaf(CacheLeaf& leaf) const;
 

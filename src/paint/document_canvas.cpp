@@ -11,39 +11,41 @@
 namespace overcoat {
 namespace {
 
-bool sameSculpt(const SculptStroke& a, const SculptStroke& b) {
+bool sameSculpt(const PaintingSculpt& a, const SculptStroke& b) {
   return a.radius == b.radius && a.amplitude == b.amplitude && a.pointsWorld == b.pointsWorld;
 }
 
-// The sculpts the document puts on `proxy`, in paint order.
-std::vector<SculptStroke> documentSculpts(const DocumentState& state, const std::string& proxy) {
-  std::vector<SculptStroke> out;
+// The sculpts the document puts on `proxy`, in paint order (pointers: a sync runs after every
+// action, and copying every stroke each time made long sessions quadratic).
+std::vector<const PaintingSculpt*> documentSculpts(const DocumentState& state, const std::string& proxy) {
+  std::vector<const PaintingSculpt*> out;
   for (const DocumentAction& a : state.actions)
     if (a.input.proxy == proxy)
-      for (const PaintingSculpt& s : a.sculpts) out.push_back({s.pointsWorld, s.radius, s.amplitude});
+      for (const PaintingSculpt& s : a.sculpts) out.push_back(&s);
   return out;
+}
+
+void insertActionLevels(std::set<double>& levels, const ScriptAction& a, const std::string& proxy) {
+  if (a.proxy != proxy) return;
+  levels.insert(a.tool.level);
+  if (a.type == ActionType::Stroke && a.tool.crossesLevels()) levels.insert(a.tool.endLevel);
 }
 
 // The levels the document paints `proxy` on, and those the tool settings would paint next.
 std::vector<double> documentLevels(const DocumentState& state, const std::string& proxy) {
-  std::vector<ScriptAction> actions;
-  for (const DocumentAction& a : state.actions) actions.push_back(a.input);
-  std::vector<double> levels = actionLevels(actions, proxy);
-  levels.push_back(state.settings.level);
+  std::set<double> levels = {0.0};
+  for (const DocumentAction& a : state.actions) insertActionLevels(levels, a.input, proxy);
+  levels.insert(state.settings.level);
   if (state.settings.tool == PaintTool::Hair || state.settings.tool == PaintTool::Feather)
-    levels.push_back(state.settings.endLevel);
-  return levels;  // addLevels ignores the repeats
+    levels.insert(state.settings.endLevel);
+  return {levels.begin(), levels.end()};
 }
 
 }  // namespace
 
 std::vector<double> actionLevels(const std::vector<ScriptAction>& actions, const std::string& proxy) {
   std::set<double> levels = {0.0};
-  for (const ScriptAction& a : actions) {
-    if (a.proxy != proxy) continue;
-    levels.insert(a.tool.level);
-    if (a.type == ActionType::Stroke && a.tool.crossesLevels()) levels.insert(a.tool.endLevel);
-  }
+  for (const ScriptAction& a : actions) insertActionLevels(levels, a, proxy);
   return {levels.begin(), levels.end()};
 }
 
@@ -84,9 +86,9 @@ void DocumentCanvas::sync(const DocumentState& state) {
     if (!proxy) continue;
 
     // Take back sculpts beyond the common prefix, then add the document's.
-    const std::vector<SculptStroke> wanted = documentSculpts(state, p.name);
+    const std::vector<const PaintingSculpt*> wanted = documentSculpts(state, p.name);
     std::size_t common = 0;
-    while (common < wanted.size() && common < entry.sculpts.size() && sameSculpt(wanted[common], entry.sculpts[common]))
+    while (common < wanted.size() && common < entry.sculpts.size() && sameSculpt(*wanted[common], entry.sculpts[common]))
       ++common;
     // The cache sees the field's sculpt revision change and catches up on its next query.
     while (entry.sculpts.size() > common) {
@@ -94,8 +96,9 @@ void DocumentCanvas::sync(const DocumentState& state) {
       entry.sculpts.pop_back();
     }
     for (std::size_t i = common; i < wanted.size(); ++i) {
-      proxy->field->addSculpt(wanted[i]);
-      entry.sculpts.push_back(wanted[i]);
+      const SculptStroke s{wanted[i]->pointsWorld, wanted[i]->radius, wanted[i]->amplitude};
+      proxy->field->addSculpt(s);
+      entry.sculpts.push_back(s);
     }
     if (entry.cache) addLevels(p.name, documentLevels(state, p.name));
   }

@@ -449,3 +449,43 @@ TEST_CASE("levelDistanceBound is a safe step for the cached field, sculpted or n
   CHECK(checked > 200);
   CHECK(cache.stats().exactSculpts == 1);
 }
+
+TEST_CASE("traceLevel on a heavily sculpted cache finds the cached field's first crossing", "[cache][sculpt][trace]") {
+  auto field = test::loadTestField("sphere.obj");
+  const Vec3 c = field->bounds().center();
+  const double h = field->meshDistance().bounds().diagonal() / 128.0;
+  // 150 strokes of radius 4-16 voxels, raised and dug by up to 0.4 R (K up to the tool's
+  // limit), crowded on one cap so that each point lies under many of them.
+  const std::vector<SculptStroke> strokes = addRandomSculpts(*field, c, 150, 4.0 * h, 16.0 * h, 0.4, 0.6, 95);
+  FieldCache cache(*field, test::optionsAcross(*field, 128));
+  const std::vector<double> levels = {0.0, 2.0 * h};
+  cache.setActiveLevels(levels);
+  std::mt19937_64 rng(96);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int hits = 0;
+  for (int r = 0; r < 60; ++r) {
+    // Towards a point of the sculpted cap from outside, obliquely.
+    const Vec3 target = strokes[std::size_t(r * 7) % strokes.size()].pointsWorld.front() + 0.05 * Vec3(u(rng), u(rng), u(rng));
+    const Vec3 dir = ((target - c).normalized() * -1.0 + 0.6 * Vec3(u(rng), u(rng), u(rng))).normalized();
+    const Vec3 origin = target - 1.5 * dir;
+    for (const double level : levels) {
+      const SphereTraceResult t = cache.traceLevel(origin, dir, level, 0.0, {});
+      // The cached field along the ray every 0.1 voxel: its first sign change of F - level.
+      const double g0 = cache.sample(origin).value - level;
+      double first = -1.0;
+      for (double s = 0.1 * h; s < 3.0; s += 0.1 * h)
+        if ((cache.sample(origin + s * dir).value - level < 0.0) != (g0 < 0.0)) {
+          first = s;
+          break;
+        }
+      INFO("ray " << r << " level " << level / h << " voxels: traced " << (t.hit() ? t.t : -1.0) << ", first crossing "
+                  << first);
+      REQUIRE(t.hit() == (first >= 0.0));
+      if (!t.hit()) continue;
+      ++hits;
+      CHECK(t.t <= first + 0.01 * h);
+      CHECK(t.t >= first - 0.11 * h);
+    }
+  }
+  CHECK(hits > 80);
+}
