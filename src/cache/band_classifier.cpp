@@ -26,14 +26,17 @@ bool BandClassifier::outside(const ProxyField& exact, const SculptGrid& sculpts,
   const Vec3 centre = lattice_.regionCentreWorld(x, y, z, dim);
   const double halfDiagonal = lattice_.regionHalfDiagonalWorld(dim);
   const double proxy = exact.sampleProxy(centre).value;
-  const auto above = std::lower_bound(levels.begin(), levels.end(), proxy);
-  double gap = above == levels.end() ? proxy - levels.back() : *above - proxy;
-  if (above != levels.begin()) gap = std::min(std::abs(gap), proxy - *std::prev(above));
-  gap = std::abs(gap);
-  // Everywhere in the region |F - l| >= |f_P(c) - l| - half diagonal - sculpt bound.
+  // F = f_P - S over the region lies in [f_P(c) - hd - S+, f_P(c) + hd + S-], S+ and S- the
+  // bounds on the raising and the digging kernels there: outside when no active level lies
+  // within the margin of that range.
   const double margin = (bandVoxels_ + kSqrt3) * lattice_.h;
-  if (gap - halfDiagonal <= margin) return false;
-  return gap - halfDiagonal - sculpts.regionBound(centre, halfDiagonal, lattice_.regionBoxWorld(x, y, z, dim)) > margin;
+  const auto noLevelIn = [&](double lo, double hi) {
+    const auto it = std::lower_bound(levels.begin(), levels.end(), lo);
+    return it == levels.end() || *it > hi;
+  };
+  if (!noLevelIn(proxy - halfDiagonal - margin, proxy + halfDiagonal + margin)) return false;
+  const SculptBounds s = sculpts.regionBound(centre, halfDiagonal, lattice_.regionBoxWorld(x, y, z, dim));
+  return noLevelIn(proxy - halfDiagonal - s.raising - margin, proxy + halfDiagonal + s.digging + margin);
 }
 
 bool BandClassifier::leafIsOutside(const ProxyField& exact, const SculptGrid& sculpts, std::uint64_t key,

@@ -301,11 +301,12 @@ double SculptGrid::safeApproach(const CacheLeaf& leaf, const Vec3& p, double pro
   return std::max(0.0, best);
 }
 
-double SculptGrid::regionBound(const Vec3& centre, double halfDiagonal, const Aabb& box) const {
-  double bound = 0.0;
+SculptBounds SculptGrid::regionBound(const Vec3& centre, double halfDiagonal, const Aabb& box) const {
+  SculptBounds bound;
   exact_.sculptIndex().forEachCandidateIn(box, [&](std::uint32_t id) {
-    if (!applied_[id].support.intersects(box)) return;
-    bound += kernelBoundOver(applied_[id].stroke, centre, halfDiagonal);
+    const Kernel& k = applied_[id];
+    if (!k.support.intersects(box)) return;
+    (k.stroke.amplitude > 0.0 ? bound.raising : bound.digging) += kernelBoundOver(k.stroke, centre, halfDiagonal);
   });
   return bound;
 }

@@ -24,6 +24,11 @@ struct SculptSyncReport {
   std::uint64_t voxelsUpdated = 0;          // filled voxels those changed
 };
 
+struct SculptBounds {
+  double raising = 0.0;  // world units, >= 0
+  double digging = 0.0;  // world units, >= 0
+};
+
 class SculptGrid {
  public:
   // exact must outlive the grid. minGridRadiusVoxels: the narrowest kernel the grid holds.
@@ -38,10 +43,11 @@ class SculptGrid {
   // from s.
   void subtractGridKernels(const Vec3& pWorld, const CacheLeaf& leaf, VoxelSample& s) const;
 
-  // An upper bound (world units) on |sum of all kernels|, grid and narrow, over a region of the
-  // lattice (VoxelLattice::region*): each kernel's |K| C at the region's nearest approach to
-  // its centerline. Valid once synced.
-  double regionBound(const Vec3& centreWorld, double halfDiagonalWorld, const Aabb& boxWorld) const;
+  // Upper bounds (world units) on how far the kernels, grid and narrow, raise and dig the
+  // surface over a region of the lattice (VoxelLattice::region*): over the kernels with K > 0
+  // and K < 0 apart, each one's |K| C at the region's nearest approach to its centerline, so
+  // that -digging <= S <= raising there. Valid once synced.
+  SculptBounds regionBound(const Vec3& centreWorld, double halfDiagonalWorld, const Aabb& boxWorld) const;
   // A safe distance to move from pWorld (in `leaf`) along any path that stays in the leaf's
   // region, knowing that F - level = proxyGap - S with proxyGap = f_P(pWorld) - level: one
   // over which F - level keeps its sign. f_P moves by at most the distance; the kernels that
