@@ -146,8 +146,8 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
             // the grid walk takes over.
             const Vec3 p = o + t * d;
             const double proxy = m.exact.sampleProxy(p, &hint).value;
-            const double step = std::max(std::abs(proxy - level) - leaf->sculptBound,
-                                         m.sculpts.safeApproach(*leaf, p, proxy - level));
+            double step = std::abs(proxy - level) - leaf->sculptBound;
+            if (step < kApproachVoxels * m.lattice.h) step = std::max(step, m.sculpts.safeApproach(*leaf, p, proxy - level));
             if (step >= kApproachVoxels * m.lattice.h) {
               const int leafLo[3] = {leafIndex[0] * kLeafDim, leafIndex[1] * kLeafDim, leafIndex[2] * kLeafDim};
               t = std::max(nudge(t), std::min(t + step, nudge(regionExit(ray, leafLo, kLeafDim))));
