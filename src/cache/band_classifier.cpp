@@ -1,7 +1,6 @@
 #include "cache/band_classifier.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace overcoat {
 namespace {
@@ -60,15 +59,7 @@ template <typename Set>
 void eraseMeeting(Set& set, const VoxelLattice& lattice, const Aabb& box, int log2) {
   if (set.empty()) return;
   int lo[3], hi[3];
-  double span = 1.0;
-  for (int k = 0; k < 3; ++k) {
-    const double a = std::clamp((box.lo[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
-    const double b = std::clamp((box.hi[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
-    lo[k] = (static_cast<int>(std::floor(a)) - 1) >> log2;  // the cells of the region below reach into box
-    hi[k] = static_cast<int>(std::ceil(b)) >> log2;
-    span *= double(hi[k] - lo[k] + 1);
-  }
-  if (span < double(set.size())) {
+  if (lattice.regionKeyRange(box, log2, lo, hi) < double(set.size())) {
     for (int x = lo[0]; x <= hi[0]; ++x)
       for (int y = lo[1]; y <= hi[1]; ++y)
         for (int z = lo[2]; z <= hi[2]; ++z) {

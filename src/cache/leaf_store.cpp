@@ -70,16 +70,10 @@ void LeafStore::forEach(const std::function<void(std::uint64_t, CacheLeaf&)>& vi
 void LeafStore::forEachMeeting(const VoxelLattice& lattice, const Aabb& box,
                                const std::function<void(CacheLeaf&)>& visit) const {
   int lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) {
-    const double a = std::clamp((box.lo[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
-    const double b = std::clamp((box.hi[k] - lattice.originWorld[k]) * lattice.invH, -kMaxVoxelIndex, kMaxVoxelIndex);
-    lo[k] = (static_cast<int>(std::floor(a)) - 1) >> kLeafLog2;  // the cells of the leaf below reach into box
-    hi[k] = static_cast<int>(std::ceil(b)) >> kLeafLog2;
-  }
+  const double span = lattice.regionKeyRange(box, kLeafLog2, lo, hi);
   const auto meets = [&](const CacheLeaf& leaf) {
     return lattice.regionBoxWorld(leaf.origin[0], leaf.origin[1], leaf.origin[2], kLeafDim).intersects(box);
   };
-  const double span = double(hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
   if (span > 4.0 * double(size_) + 64.0) {
     // A box larger than the cache: walk the leaves instead of the keys.
     for (const auto& [key, leaf] : tree_->leaves)

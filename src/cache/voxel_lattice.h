@@ -3,6 +3,7 @@
 // in leaves of 8^3 (OpenVDB's leaf size) and leaves in blocks of 4^3 leaves (32^3 voxels), each
 // named by a 64-bit key. A query point lies in one trilinear cell, named by its lower corner.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -71,6 +72,20 @@ struct VoxelLattice {
     return originWorld + h * Vec3(x + half, y + half, z + half);
   }
   double regionHalfDiagonalWorld(int dim) const { return 0.8660254037844387 * dim * h; }
+  // The keys (packKey of region indices) of the regions of 2^log2 voxels whose cells may meet
+  // boxWorld, as an index range per axis: one region more on the - side, whose cells reach
+  // into the next. Returns how many keys the range holds.
+  double regionKeyRange(const Aabb& boxWorld, int log2, int lo[3], int hi[3]) const {
+    double span = 1.0;
+    for (int k = 0; k < 3; ++k) {
+      const double a = std::clamp((boxWorld.lo[k] - originWorld[k]) * invH, -kMaxVoxelIndex, kMaxVoxelIndex);
+      const double b = std::clamp((boxWorld.hi[k] - originWorld[k]) * invH, -kMaxVoxelIndex, kMaxVoxelIndex);
+      lo[k] = (static_cast<int>(std::floor(a)) - 1) >> log2;
+      hi[k] = static_cast<int>(std::ceil(b)) >> log2;
+      span *= double(hi[k] - lo[k] + 1);
+    }
+    return span;
+  }
   Aabb regionBoxWorld(int x, int y, int z, int dim) const {
     Aabb box;
     box.extend(voxelWorld(x, y, z));

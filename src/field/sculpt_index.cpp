@@ -44,14 +44,12 @@ void accumulate(SculptEvaluation& e, const Vec3& p, std::uint32_t id, const Scul
 
 }  // namespace
 
-SculptContribution sculptStrokeContribution(const Vec3& p, const SculptStroke& s, const std::uint32_t* list,
-                                            std::size_t count) {
+SculptContribution sculptStrokeContribution(const Vec3& p, const SculptStroke& s) {
   SculptContribution c;
-  const double r2Max = s.radius * s.radius;
-  double best2 = r2Max;
+  double best2 = s.radius * s.radius;
   Vec3 bestQ = Vec3::Zero();
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::uint32_t k = list ? list[i] : static_cast<std::uint32_t>(i);
+  const std::size_t segments = std::max<std::size_t>(1, s.pointsWorld.size() - 1);
+  for (std::uint32_t k = 0; k < segments; ++k) {
     // The segment's box grown by R rejects most segments without a closest-point search.
     const Vec3& a = s.pointsWorld[k];
     const Vec3& b = s.pointsWorld.size() > 1 ? s.pointsWorld[k + 1] : a;
@@ -70,10 +68,6 @@ SculptContribution sculptStrokeContribution(const Vec3& p, const SculptStroke& s
   c.value = s.amplitude * sculptKernel(r, s.radius);
   if (r > 0.0) c.gradient = s.amplitude * sculptKernelDerivative(r, s.radius) * (p - bestQ) / r;
   return c;
-}
-
-SculptContribution sculptStrokeContribution(const Vec3& p, const SculptStroke& s) {
-  return sculptStrokeContribution(p, s, nullptr, std::max<std::size_t>(1, s.pointsWorld.size() - 1));
 }
 
 double polylineDistance(const Vec3& p, const SculptStroke& s) {

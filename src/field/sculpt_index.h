@@ -28,13 +28,9 @@ struct SculptContribution {
   Vec3 gradient = Vec3::Zero();
 };
 
-// Stroke s's contribution at pWorld, r the distance to its whole polyline. The one
-// definition the exact brute force and the cache's grid both evaluate.
+// Stroke s's contribution at pWorld, r the distance to its whole polyline, by brute force
+// over its segments: what the cache's own evaluation (cache/sculpt_grid.h) is tested against.
 SculptContribution sculptStrokeContribution(const Vec3& pWorld, const SculptStroke& s);
-// The same over the segments listed (segment k joins points k and k+1): equal to the above
-// wherever the list holds every segment whose support reaches pWorld.
-SculptContribution sculptStrokeContribution(const Vec3& pWorld, const SculptStroke& s, const std::uint32_t* segments,
-                                            std::size_t segmentCount);
 
 // Distance (world units) from pWorld to the stroke's polyline.
 double polylineDistance(const Vec3& pWorld, const SculptStroke& s);
