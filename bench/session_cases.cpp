@@ -89,9 +89,11 @@ nlohmann::json cacheJson(const FieldCacheStats& s) {
 BenchResults sessionHeavySculptCase(const BenchOptions& options) {
   struct Size {
     std::size_t sculpts, strokes;
+    bool exact;  // replay the exact field too (at 10,000 sculpts that takes hours, so it is not run)
   };
-  const std::vector<Size> sizes = options.quick ? std::vector<Size>{{0, 20}, {100, 30}}
-                                                : std::vector<Size>{{0, 300}, {100, 300}, {1000, 3000}, {10000, 3000}};
+  const std::vector<Size> sizes = options.quick
+                                      ? std::vector<Size>{{0, 20, true}, {100, 30, true}}
+                                      : std::vector<Size>{{0, 300, true}, {100, 300, true}, {1000, 3000, true}, {10000, 3000, false}};
   const std::filesystem::path folder =
       std::filesystem::temp_directory_path() / ("overcoat-bench-session-" + std::to_string(::getpid()));
   std::filesystem::create_directories(folder);
@@ -105,10 +107,11 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
     const bool headline = options.quick ? &size == &sizes.back() : size.sculpts == 1000;
     const std::string name = headline ? std::string("session.heavy_sculpt")
                                       : "session.heavy_sculpt." + std::to_string(size.sculpts) + "_sculpts";
-    std::printf("  %s: %zu sculpts, %zu strokes: exact ...\n", name.c_str(), size.sculpts, size.strokes);
+    std::printf("  %s: %zu sculpts, %zu strokes: %s ...\n", name.c_str(), size.sculpts, size.strokes,
+                size.exact ? "exact" : "cached only");
     std::fflush(stdout);
-    const Replayed exact = replay(script, FieldMode::Exact);
-    std::printf("    exact %.1f s; cached ...\n", exact.seconds);
+    const Replayed exact = size.exact ? replay(script, FieldMode::Exact) : Replayed{};
+    if (size.exact) std::printf("    exact %.1f s; cached ...\n", exact.seconds);
     std::fflush(stdout);
     const Replayed cached = replay(script, FieldMode::Cached);
     std::printf("    cached %.1f s\n", cached.seconds);
@@ -161,21 +164,28 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
                                                        hi / h + reach, -lo / h + reach);
 
     BenchResult total = plainResult(name, cached.seconds, "s");
-    total.peer = "exact field, same session, same run";
-    total.peerValue = exact.seconds;
+    if (size.exact) {
+      total.peer = "exact field, same session, same run";
+      total.peerValue = exact.seconds;
+    }
     total.threads = tbb::info::default_concurrency();
     total.extra = {
         {"sculpts", size.sculpts},
         {"strokes", size.strokes},
         {"proxy_triangles", sessionProxyMesh().triangles.size()},
-        {"speedup", exact.seconds / cached.seconds},
-        {"exact", {{"seconds", exact.seconds}, {"stroke_ms", toJson(exact.strokeMs)}, {"sculpt_ms", toJson(exact.sculptMs)},
-                   {"pieces", pe.strokes.size()}}},
+        {"speedup", size.exact ? nlohmann::json(exact.seconds / cached.seconds) : nlohmann::json()},
+        {"exact", size.exact ? nlohmann::json{{"seconds", exact.seconds},
+                                              {"stroke_ms", toJson(exact.strokeMs)},
+                                              {"sculpt_ms", toJson(exact.sculptMs)},
+                                              {"pieces", pe.strokes.size()}}
+                             : nlohmann::json()},
         {"cached", {{"seconds", cached.seconds}, {"stroke_ms", toJson(cached.strokeMs)}, {"sculpt_ms", toJson(cached.sculptMs)},
                     {"pieces", pc.strokes.size()}, {"polished", polished}, {"cache", cacheJson(cacheReport.stats)}}},
-        {"same_pieces", pe.strokes.size() == pc.strokes.size() && matched == pc.strokes.size()},
-        {"pieces_matched", matched},
-        {"pieces_within_1_voxel", matched ? double(within) / double(matched) : 0.0},
+        {"same_pieces", size.exact ? nlohmann::json(pe.strokes.size() == pc.strokes.size() && matched == pc.strokes.size())
+                                   : nlohmann::json()},
+        {"pieces_matched", size.exact ? nlohmann::json(matched) : nlohmann::json()},
+        {"pieces_within_1_voxel",
+         size.exact && matched ? nlohmann::json(double(within) / double(matched)) : nlohmann::json()},
         {"band_error_voxels", toJson(err)},
         {"band_sign_flips_beyond_tolerance", flipsBeyond},
         {"band_points", probe.size()},
@@ -186,9 +196,12 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
     out.push_back(total);
     BenchResult median = plainResult(
         "session.heavy_sculpt." + std::to_string(size.sculpts) + "_sculpts.stroke_median", cached.strokeMs.median, "ms/stroke");
-    median.peer = "exact field, same strokes";
-    median.peerValue = exact.strokeMs.median;
-    median.extra = {{"cached_p99", cached.strokeMs.p99}, {"exact_p99", exact.strokeMs.p99}};
+    if (size.exact) {
+      median.peer = "exact field, same strokes";
+      median.peerValue = exact.strokeMs.median;
+    }
+    median.extra = {{"cached_p99", cached.strokeMs.p99},
+                    {"exact_p99", size.exact ? nlohmann::json(exact.strokeMs.p99) : nlohmann::json()}};
     out.push_back(median);
   }
   std::error_code ignored;
