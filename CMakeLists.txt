@@ -15,6 +15,7 @@ set(OVERCOAT_NO_SANITIZE "" CACHE STRING "Checks for -fno-sanitize= taken out of
 option(OVERCOAT_BUILD_TESTS "Build the Catch2 tests" ON)
 option(OVERCOAT_BUILD_BENCH "Build the benchmarks" ON)
 option(OVERCOAT_FUZZ "Build only the libFuzzer targets (clang), instrumented" OFF)
+option(OVERCOAT_BUILD_PYTHON "Build the `overcoat` Python module (pybind11) and its tests" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -50,6 +51,19 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenVDB REQUIRED)
+if(OVERCOAT_BUILD_PYTHON AND NOT OVERCOAT_FUZZ)
+  # Debian's interpreter, whose python3-numpy and python3-pytest the tests use, even when
+  # another python3 (pyenv, a venv) comes first on PATH.
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  # The module is a shared object that links our static libraries: they must be
+  # position-independent. -fno-semantic-interposition keeps GCC inlining our own functions
+  # as it does under the default -fPIE.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 include_directories(${PROJECT_SOURCE_DIR}/src)
 

@@ -15,6 +15,7 @@
 #include "cache/field_cache.h"
 #include "field/canvas_scene.h"
 #include "heavy_sculpt_session.h"
+#include "paint/paint_report.h"
 #include "paint/script_replay.h"
 
 namespace overcoat::bench {
@@ -67,21 +68,6 @@ double symmetricHausdorff(const std::vector<Vec3>& a, const std::vector<Vec3>& b
     return std::sqrt(worst);
   };
   return std::max(oneWay(a, b), oneWay(b, a));
-}
-
-nlohmann::json cacheJson(const FieldCacheStats& s) {
-  return {{"voxels_filled", s.voxelsFilled},
-          {"leaves_allocated", s.leavesAllocated},
-          {"leaves_invalidated", s.leavesInvalidated},
-          {"leaves_evicted", s.leavesEvicted},
-          {"leaves_resident", s.leavesResident},
-          {"sculpt_kernels_applied", s.sculptKernelsApplied},
-          {"sculpt_voxels_updated", s.sculptVoxelsUpdated},
-          {"sculpt_update_s", s.sculptUpdateSeconds},
-          {"fill_s", s.fillSeconds},
-          {"hit_rate", s.hitRate()},
-          {"bytes", s.bytes},
-          {"exact_sculpts", s.exactSculpts}};
 }
 
 }  // namespace
@@ -180,7 +166,7 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
                                               {"pieces", pe.strokes.size()}}
                              : nlohmann::json()},
         {"cached", {{"seconds", cached.seconds}, {"stroke_ms", toJson(cached.strokeMs)}, {"sculpt_ms", toJson(cached.sculptMs)},
-                    {"pieces", pc.strokes.size()}, {"polished", polished}, {"cache", cacheJson(cacheReport.stats)}}},
+                    {"pieces", pc.strokes.size()}, {"polished", polished}, {"cache", fieldCacheStatsToJson(cacheReport.stats)}}},
         {"same_pieces", size.exact ? nlohmann::json(pe.strokes.size() == pc.strokes.size() && matched == pc.strokes.size())
                                    : nlohmann::json()},
         {"pieces_matched", size.exact ? nlohmann::json(matched) : nlohmann::json()},

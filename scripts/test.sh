@@ -2,7 +2,9 @@
 # Sets up, builds and runs the whole test suite (the README's test command; .ci/run runs it):
 #   1. build/       the release build and every test;
 #   2. build-asan/  the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer
-#                   (the render and app tests in a second pass without leak checking: below);
+#                   (the render and app tests in a second pass without leak checking: below),
+#                   but for the Python module's tests: an instrumented extension cannot load
+#                   into the uninstrumented interpreter;
 #   3. build-fuzz/  the libFuzzer targets (clang), each run briefly over its corpus (label fuzz).
 # Any failing stage fails the script (set -e). OVERCOAT_TEST_STAGES="release asan fuzz" picks
 # stages; each fuzz target replays a fixed seed and mutation count (tests/fuzz/CMakeLists.txt),
@@ -38,7 +40,7 @@ asan() {
   # release stage builds file by file, so a missing include still fails CI.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON \
     -DOVERCOAT_SANITIZE=address,undefined,float-cast-overflow -DOVERCOAT_NO_SANITIZE=vptr,null,alignment \
-    -DOVERCOAT_BUILD_BENCH=OFF
+    -DOVERCOAT_BUILD_BENCH=OFF -DOVERCOAT_BUILD_PYTHON=OFF
   cmake --build build-asan -j"$jobs"
   # lsan.supp: third-party leaks only (each entry says whose and why).
   ASAN_OPTIONS="detect_leaks=1" \

@@ -22,4 +22,7 @@ if(NOT OVERCOAT_FUZZ)  # the fuzz build needs no GL
   add_subdirectory(render)
   add_subdirectory(cli)
   add_subdirectory(app)  # the painting app (issue 7)
+  if(OVERCOAT_BUILD_PYTHON)
+    add_subdirectory(python)  # the `overcoat` Python module
+  endif()
 endif()

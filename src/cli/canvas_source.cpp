@@ -50,13 +50,17 @@ std::unique_ptr<CanvasSource> loadCanvasSource(const std::string& path, const st
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".json") return loadPaintingCanvas(path, proxyName);
   auto source = std::make_unique<CanvasSource>();
-  const std::string stem = p.stem().string().empty() ? "proxy" : p.stem().string();
-  const Proxy& proxy = source->scene.addProxy(stem, path);
+  const Proxy& proxy = source->scene.addProxy(proxyNameOfMeshFile(path), path);
   if (!proxyName.empty() && proxyName != proxy.name)
     throw ArgumentError("--proxy", "no proxy named '" + proxyName + "' in " + path + " (a mesh file holds one proxy, '" +
                                        proxy.name + "')");
   source->proxy = &proxy;
   return source;
+}
+
+std::string proxyNameOfMeshFile(const std::string& path) {
+  const std::string stem = std::filesystem::path(path).stem().string();
+  return stem.empty() ? "proxy" : stem;
 }
 
 std::string flagNumber(double v) {

@@ -22,6 +22,9 @@ struct CanvasSource {
 // none given for a painting of several proxies).
 std::unique_ptr<CanvasSource> loadCanvasSource(const std::string& path, const std::string& proxyName);
 
+// The name a mesh file's proxy gets: the file's stem ("proxy" when it has none).
+std::string proxyNameOfMeshFile(const std::string& path);
+
 // A flag value as the person typed it, more or less ("-1", "0.02", "nan"), for messages.
 std::string flagNumber(double v);
 

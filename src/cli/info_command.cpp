@@ -4,30 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_command.h"
-#include "mesh/mesh_import.h"
-#include "mesh/mesh_validation.h"
+#include "cli/mesh_inspection.h"
 
 namespace overcoat::cli {
 namespace {
-
-nlohmann::json reportJson(const std::string& file, const MeshReport& r) {
-  return {{"file", file},
-          {"vertices", r.vertices},
-          {"triangles", r.triangles},
-          {"closed", r.closed},
-          {"manifold", r.manifold},
-          {"oriented", r.oriented},
-          {"outward", r.outward},
-          {"flipped", r.flipped},
-          {"signed_volume", r.signedVolume},
-          {"boundary_edges", r.boundaryEdges},
-          {"non_manifold_edges", r.nonManifoldEdges},
-          {"misoriented_edges", r.misorientedEdges},
-          {"degenerate", r.degenerate},
-          {"components", r.components},
-          {"bbox", {{r.bbox.lo.x(), r.bbox.lo.y(), r.bbox.lo.z()}, {r.bbox.hi.x(), r.bbox.hi.y(), r.bbox.hi.z()}}},
-          {"warnings", r.warnings}};
-}
 
 void printText(const std::string& file, const MeshReport& r) {
   const auto yes = [](bool b) { return b ? "yes" : "no"; };
@@ -59,14 +39,9 @@ CommandRegistration registerInfoCommand(CLI::App& parent) {
   app->add_flag("--json", opt->json, "Print one JSON object instead of text");
   addQuietFlag(*app, opt->quiet);
   return {app, [opt]() {
-            std::vector<std::string> importWarnings;
-            MeshImportOptions import;
-            import.warnings = &importWarnings;
-            TriangleMesh mesh = importMesh(opt->mesh, import);
-            MeshReport report = prepareProxyMesh(mesh);
-            report.warnings.insert(report.warnings.begin(), importWarnings.begin(), importWarnings.end());
+            const MeshReport report = inspectMesh(opt->mesh).report;
             if (opt->json)
-              std::cout << reportJson(opt->mesh, report).dump(2) << "\n";
+              std::cout << meshReportJson(opt->mesh, report).dump(2) << "\n";
             else
               printText(opt->mesh, report);
             return 0;

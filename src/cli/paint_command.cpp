@@ -8,33 +8,12 @@
 #include <optional>
 
 #include "cli/cli_command.h"
-#include "util/durable_file.h"
-#include "paint/json_reader.h"
+#include "cli/script_source.h"
 #include "paint/script_replay.h"
-#include "util/error.h"
+#include "util/durable_file.h"
 #include "util/progress_bar.h"
 
 namespace overcoat::cli {
-namespace {
-
-// The script in `path`: an input script, or the input stored in a painting (whose proxy
-// files must then exist, as a script's must).
-InputScript loadScriptOrPaintingInput(const std::string& path) {
-  const nlohmann::json json = readJsonFile(path);
-  if (!json.is_object() || !json.contains("format") || json["format"] != "overcoat-painting")
-    return loadInputScript(path);
-  const std::string folder = std::filesystem::path(path).parent_path().string();
-  Painting painting = parsePainting(json, path, folder.empty() ? "." : folder);
-  for (std::size_t i = 0; i < painting.input.proxies.size(); ++i) {
-    const ScriptProxy& p = painting.input.proxies[i];
-    if (p.missing)
-      throw IoError(path, "input.proxies[" + std::to_string(i) + "].file",
-                    "mesh file '" + p.file + "' not found (looked for " + p.path + ")");
-  }
-  return painting.input;
-}
-
-}  // namespace
 
 CommandRegistration registerPaintCommand(CLI::App& parent) {
   struct Options {

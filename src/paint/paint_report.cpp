@@ -9,6 +9,27 @@ nlohmann::json termsJson(const EnergyTerms& t) {
 
 }  // namespace
 
+nlohmann::json fieldCacheStatsToJson(const FieldCacheStats& s) {
+  return {{"voxels_filled", s.voxelsFilled},
+          {"leaves_allocated", s.leavesAllocated},
+          {"leaves_resident", s.leavesResident},
+          {"leaves_evicted", s.leavesEvicted},
+          {"leaves_invalidated", s.leavesInvalidated},
+          {"sculpt_kernels_applied", s.sculptKernelsApplied},
+          {"sculpt_voxels_updated", s.sculptVoxelsUpdated},
+          {"sculpt_update_seconds", s.sculptUpdateSeconds},
+          {"grid_sculpts", s.gridSculpts},
+          {"exact_sculpts", s.exactSculpts},
+          {"traces", s.traces},
+          {"trace_cells", s.traceCells},
+          {"exact_fallbacks", s.exactFallbacks},
+          {"feature_fallbacks", s.featureFallbacks},
+          {"hit_rate", s.hitRate()},
+          {"bytes", s.bytes},
+          {"fill_seconds", s.fillSeconds},
+          {"max_error_voxels", s.maxErrorVoxels}};
+}
+
 nlohmann::json paintReportToJson(const PaintReport& report) {
   nlohmann::json strokes = nlohmann::json::array();
   std::size_t fallbackCount = 0, polishedCount = 0, splitCount = 0;
@@ -48,28 +69,11 @@ nlohmann::json paintReportToJson(const PaintReport& report) {
     strokes.push_back(std::move(j));
   }
   nlohmann::json caches = nlohmann::json::array();
-  for (const ProxyCacheReport& c : report.caches)
-    caches.push_back({{"proxy", c.proxy},
-                      {"voxel_size", c.voxelSize},
-                      {"tolerance_voxels", c.toleranceVoxels},
-                      {"voxels_filled", c.stats.voxelsFilled},
-                      {"leaves_allocated", c.stats.leavesAllocated},
-                      {"leaves_resident", c.stats.leavesResident},
-                      {"leaves_evicted", c.stats.leavesEvicted},
-                      {"leaves_invalidated", c.stats.leavesInvalidated},
-                      {"sculpt_kernels_applied", c.stats.sculptKernelsApplied},
-                      {"sculpt_voxels_updated", c.stats.sculptVoxelsUpdated},
-                      {"sculpt_update_seconds", c.stats.sculptUpdateSeconds},
-                      {"grid_sculpts", c.stats.gridSculpts},
-                      {"exact_sculpts", c.stats.exactSculpts},
-                      {"traces", c.stats.traces},
-                      {"trace_cells", c.stats.traceCells},
-                      {"exact_fallbacks", c.stats.exactFallbacks},
-                      {"feature_fallbacks", c.stats.featureFallbacks},
-                      {"hit_rate", c.stats.hitRate()},
-                      {"bytes", c.stats.bytes},
-                      {"fill_seconds", c.stats.fillSeconds},
-                      {"max_error_voxels", c.stats.maxErrorVoxels}});
+  for (const ProxyCacheReport& c : report.caches) {
+    nlohmann::json j = {{"proxy", c.proxy}, {"voxel_size", c.voxelSize}, {"tolerance_voxels", c.toleranceVoxels}};
+    j.update(fieldCacheStatsToJson(c.stats));
+    caches.push_back(std::move(j));
+  }
   return {{"format", "overcoat-paint-report"},
           {"version", 1},
           {"input", report.input},

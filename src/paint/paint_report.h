@@ -48,4 +48,7 @@ struct PaintReport {
 
 nlohmann::json paintReportToJson(const PaintReport& report);
 
+// A cache's statistics under the keys the report's "caches" entries use.
+nlohmann::json fieldCacheStatsToJson(const FieldCacheStats& stats);
+
 }  // namespace overcoat
