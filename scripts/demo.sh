@@ -6,7 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+# Only what the main job runs: the `overcoat` command (with the renderer it links), not the
+# tests, the app, the bench or the Python module; scripts/test.sh builds the rest in the
+# same folder.
+cmake --build build -j"$(nproc)" --target overcoat
 
 OUT=${1:-out}
 mkdir -p "$OUT"
