@@ -1,4 +1,6 @@
-# Modules point downward only (DESIGN.md §7): cli -> cache, field -> mesh -> geometry.
+# Modules point downward only, as docs/design.md's "Modules" graph says (the CTest test
+# layers.includes checks every include against it): python -> cli -> render -> paint ->
+# embed -> cache -> field -> mesh -> geometry, app beside cli, and all -> util.
 
 # util: errors, checks and the one durable file writer every output goes through.
 add_library(overcoat_util STATIC util/durable_file.cpp)

@@ -19,6 +19,12 @@ function(overcoat_add_test name)
   catch_discover_tests(${name} PROPERTIES LABELS "${T_LABEL}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The module graph of docs/design.md, checked against every include in src/ (stdlib Python).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers.includes
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.includes PROPERTIES LABELS layers)
+
 add_subdirectory(geometry)
 add_subdirectory(mesh)
 add_subdirectory(field)
