@@ -54,13 +54,13 @@ py::tuple sample(const CanvasField& field, const FieldHost& host, const py::obje
 
 // (hit (N,) bool, t (N,), points (N, 3)): the frontmost crossing of `level` along each ray.
 py::tuple trace(const CanvasField& field, const FieldHost& host, const py::object& origins,
-                const py::object& directions, double level, std::optional<double> tMax) {
+                const py::object& dirs, double level, std::optional<double> tMax) {
   const PointsView o(origins, "origins");
-  const PointsView d(directions, "directions");
+  const PointsView d(dirs, "dirs");
   if (d.size() != o.size())
-    throwValueError("directions", "has " + std::to_string(d.size()) + " rows, origins " + std::to_string(o.size()));
+    throwValueError("dirs", "has " + std::to_string(d.size()) + " rows, origins " + std::to_string(o.size()));
   for (std::size_t i = 0; i < d.size(); ++i)
-    if (!(d[i].norm() > 0.0)) throwValueError("directions", "row " + std::to_string(i) + " has zero length");
+    if (!(d[i].norm() > 0.0)) throwValueError("dirs", "row " + std::to_string(i) + " has zero length");
   if (!std::isfinite(level)) throwValueError("level", "must be finite");
   if (tMax && !(*tMax > 0.0 && std::isfinite(*tMax))) throwValueError("t_max", "must be positive and finite");
   const auto n = static_cast<py::ssize_t>(o.size());
@@ -120,9 +120,9 @@ const char* kSampleDoc = R"doc(Value and gradient at each point.
 
 points: (N, 3) float64 array, world units (any strides; read in place).
 Returns (values (N,), gradients (N, 3)), both float64. Runs on every core without the GIL.)doc";
-const char* kTraceDoc = R"doc(The frontmost crossing of f = level along each ray origin + t * direction, t >= 0.
+const char* kTraceDoc = R"doc(The frontmost crossing of f = level along each ray origin + t * dir, t >= 0.
 
-origins, directions: (N, 3) float64 arrays (directions need not be unit length).
+origins, dirs: (N, 3) float64 arrays (dirs need not be unit length).
 t_max: furthest depth, world units (default: where the ray leaves the field's box).
 Returns (hit (N,) bool, t (N,) float64 along the unit direction, points (N, 3)); NaN where
 nothing was hit.)doc";
@@ -154,7 +154,7 @@ evaluated analytically on every query: the truth the cache is checked against.)d
           [](const FieldHost& h, const py::object& o, const py::object& d, double level, std::optional<double> tMax) {
             return trace(*h.proxy->field, h, o, d, level, tMax);
           },
-          py::arg("origins"), py::arg("directions"), py::arg("level") = 0.0, py::arg("t_max") = py::none(), kTraceDoc)
+          py::arg("origins"), py::arg("dirs"), py::arg("level") = 0.0, py::arg("t_max") = py::none(), kTraceDoc)
       .def("add_sculpt", &addSculpt, py::arg("points"), py::arg("radius"), py::arg("height"), kAddSculptDoc)
       .def("undo_sculpt", &undoSculpt, "Removes the last sculpt stroke. Raises ArgumentError when there is none.")
       .def_property_readonly("sculpts", &sculptList,
@@ -200,7 +200,7 @@ Raises ArgumentError for values out of range.)doc")
           "trace",
           [](const CachedFieldObject& c, const py::object& o, const py::object& d, double level,
              std::optional<double> tMax) { return trace(*c.cache, *c.host, o, d, level, tMax); },
-          py::arg("origins"), py::arg("directions"), py::arg("level") = 0.0, py::arg("t_max") = py::none(), kTraceDoc)
+          py::arg("origins"), py::arg("dirs"), py::arg("level") = 0.0, py::arg("t_max") = py::none(), kTraceDoc)
       .def(
           "add_sculpt",
           [](CachedFieldObject& c, const py::object& p, double radius, double height) {

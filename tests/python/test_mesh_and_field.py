@@ -210,7 +210,7 @@ def test_bad_arrays_raise_value_error_naming_the_argument(data_dir, array, messa
         ("points", lambda: cache.cross_check(array)),
         ("points", lambda: field.add_sculpt(array, 0.3, 0.1)),
         ("origins", lambda: field.trace(array, good)),
-        ("directions", lambda: cache.trace(good, array)),
+        ("dirs", lambda: cache.trace(good, array)),
     ]
     for argument, call in calls:
         with pytest.raises(ValueError, match=f"^{argument}: .*{message}"):
@@ -221,9 +221,9 @@ def test_bad_arrays_raise_value_error_naming_the_argument(data_dir, array, messa
 def test_bad_values_raise_value_error(data_dir):
     field = overcoat.Field(overcoat.Mesh.load(data_dir / "meshes" / "sphere.obj"))
     o = np.array([[0.0, 0.0, 3.0]])
-    with pytest.raises(ValueError, match="^directions: row 0 has zero length"):
+    with pytest.raises(ValueError, match="^dirs: row 0 has zero length"):
         field.trace(o, np.zeros((1, 3)))
-    with pytest.raises(ValueError, match="^directions: has 2 rows, origins 1"):
+    with pytest.raises(ValueError, match="^dirs: has 2 rows, origins 1"):
         field.trace(o, np.ones((2, 3)))
     with pytest.raises(ValueError, match="^t_max"):
         field.trace(o, -o, t_max=-1.0)
