@@ -17,8 +17,9 @@ namespace overcoat {
 namespace {
 
 // A cell's corners may lie in eight leaves, each allocated in a round of its own, after its
-// own leaf's band decision; past that a point whose leaves keep vanishing (evicted by other
-// threads) goes to the exact field.
+// own leaf's band decision. A point whose leaves keep vanishing (evicted by other threads)
+// past that is looked up once more under the exclusive lock, where nothing is evicted until
+// its corners are read: so a capped cache answers exactly as an uncapped one.
 constexpr int kLookupRounds = 12;
 
 std::uint64_t nanosSince(std::chrono::steady_clock::time_point since) {
@@ -201,15 +202,11 @@ void FieldCache::Impl::ensureLeaf(std::uint64_t key, bool forQuery) {
   bool outside = false;
   std::uint64_t generation = 0;
   bool blockKnown = true, blockOutside = false;
-  const std::uint64_t block =
-      blockKeyOfVoxel(unpackKeyAxis(key, 0) * kLeafDim, unpackKeyAxis(key, 1) * kLeafDim, unpackKeyAxis(key, 2) * kLeafDim);
+  const std::uint64_t block = blockOfLeaf(key);
   if (forQuery) {
     // The decisions take an exact proxy sample each, under the shared lock only.
     ShardedSharedLock lock(mutex);
-    const CacheLeaf* leaf = leaves.find(key);
-    if (leaf ? leaf->band.load(std::memory_order_acquire) != CacheLeaf::kUndecided
-             : band.leafOutside(key) || band.blockOutside(block))
-      return;
+    if (leafDecided(key)) return;
     generation = levelsGeneration;
     blockKnown = band.blockDecided(block);
     blockOutside = blockKnown ? band.blockOutside(block) : band.blockIsOutside(exact, sculpts, block, levels);
@@ -220,6 +217,32 @@ void FieldCache::Impl::ensureLeaf(std::uint64_t key, bool forQuery) {
     if (generation != levelsGeneration || sculpts.stale()) return;  // decided for another field: ask again
     if (!blockKnown) band.decideBlock(block, blockOutside);
   }
+  placeLeaf(key, forQuery, outside, true);
+}
+
+void FieldCache::Impl::ensureLeafLocked(std::uint64_t key, bool forQuery) {
+  bool outside = false;
+  if (forQuery) {
+    if (leafDecided(key)) return;
+    const std::uint64_t block = blockOfLeaf(key);
+    if (!band.blockDecided(block)) band.decideBlock(block, band.blockIsOutside(exact, sculpts, block, levels));
+    outside = band.blockOutside(block) || band.leafIsOutside(exact, sculpts, key, levels);
+  }
+  placeLeaf(key, forQuery, outside, false);
+}
+
+std::uint64_t FieldCache::Impl::blockOfLeaf(std::uint64_t key) {
+  return blockKeyOfVoxel(unpackKeyAxis(key, 0) * kLeafDim, unpackKeyAxis(key, 1) * kLeafDim,
+                         unpackKeyAxis(key, 2) * kLeafDim);
+}
+
+bool FieldCache::Impl::leafDecided(std::uint64_t key) const {
+  const CacheLeaf* leaf = leaves.find(key);
+  return leaf ? leaf->band.load(std::memory_order_acquire) != CacheLeaf::kUndecided
+              : band.leafOutside(key) || band.blockOutside(blockOfLeaf(key));
+}
+
+void FieldCache::Impl::placeLeaf(std::uint64_t key, bool forQuery, bool outside, bool evict) {
   CacheLeaf* leaf = leaves.find(key);
   if (!leaf) {
     if (forQuery && outside) {
@@ -232,10 +255,45 @@ void FieldCache::Impl::ensureLeaf(std::uint64_t key, bool forQuery) {
     const std::uint32_t now = tick.fetch_add(1, std::memory_order_relaxed) + 1;
     leaf->lastUse.store(now, std::memory_order_relaxed);
     allocated.fetch_add(1, std::memory_order_relaxed);
-    if (leaves.size() > capLeaves)
-      evicted.fetch_add(leaves.evictTo(capLeaves - capLeaves / 8, now), std::memory_order_relaxed);
+    if (evict) evictOverCap(now);
   }
   if (forQuery) leaf->band.store(outside ? CacheLeaf::kOutside : CacheLeaf::kInside, std::memory_order_release);
+}
+
+void FieldCache::Impl::evictOverCap(std::uint32_t protectedStamp) {
+  if (leaves.size() > capLeaves)
+    evicted.fetch_add(leaves.evictTo(capLeaves - capLeaves / 8, protectedStamp), std::memory_order_relaxed);
+}
+
+FieldSample FieldCache::Impl::sampleExclusively(const Cell& cell, const Vec3& p, FieldQueryHint* hint) {
+  // Leaves are stamped from 1 on; once the corners are read no leaf needs sparing.
+  constexpr std::uint32_t kNoStamp = 0;
+  std::unique_lock<ShardedSharedMutex> lock(mutex);
+  ShardCounters& n = counters[shardOf()];
+  // Each round allocates a leaf or decides one: a cell's corners lie in at most eight.
+  for (int round = 0; round < 2 * 8 + 1 && !sculpts.stale(); ++round) {
+    std::uint64_t missing = 0;
+    bool missingForQuery = false;
+    CellCorners corners;
+    const CellLookup found = lookupCell(cell, true, corners, hint, missing, missingForQuery);
+    if (found == CellLookup::Hit) {
+      (corners.filledAny ? n.misses : n.hits).fetch_add(1, std::memory_order_relaxed);
+      const FieldSample s = interpolate(corners, cell.t, p);
+      evictOverCap(kNoStamp);
+      return s;
+    }
+    if (found != CellLookup::MissingLeaf) {
+      (found == CellLookup::Feature ? n.features : n.fallbacks).fetch_add(1, std::memory_order_relaxed);
+      evictOverCap(kNoStamp);
+      lock.unlock();
+      return exact.sample(p, hint);
+    }
+    ensureLeafLocked(missing, missingForQuery);
+  }
+  n.fallbacks.fetch_add(1, std::memory_order_relaxed);  // the sculpts changed meanwhile
+  evictOverCap(kNoStamp);
+  lock.unlock();
+  return exact.sample(p, hint);
 }
 
 FieldCache::FieldCache(const ProxyField& exact, FieldCacheOptions options) : exact_(exact), options_(options) {
@@ -270,7 +328,8 @@ FieldSample FieldCache::sample(const Vec3& p, FieldQueryHint* hint) const {
   m.ensureFresh();
   Cell cell;
   if (m.lattice.locate(p, cell)) {
-    for (int round = 0; round < kLookupRounds; ++round) {
+    bool outside = false;
+    for (int round = 0; round < kLookupRounds && !outside; ++round) {
       std::uint64_t missing = 0;
       bool missingForQuery = false;
       CellCorners corners;
@@ -286,10 +345,11 @@ FieldSample FieldCache::sample(const Vec3& p, FieldQueryHint* hint) const {
           n.features.fetch_add(1, std::memory_order_relaxed);
           return exact_.sample(p, hint);
         }
-        if (found == CellLookup::Outside) break;
+        outside = found == CellLookup::Outside;
       }
-      m.ensureLeaf(missing, missingForQuery);
+      if (!outside) m.ensureLeaf(missing, missingForQuery);
     }
+    if (!outside) return m.sampleExclusively(cell, p, hint);
   }
   m.counters[m.shardOf()].fallbacks.fetch_add(1, std::memory_order_relaxed);
   return exact_.sample(p, hint);

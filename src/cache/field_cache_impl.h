@@ -70,10 +70,22 @@ struct FieldCache::Impl {
   // Makes sure the leaf exists: classified first when forQuery (it may be rejected instead).
   // No lock held by the caller.
   void ensureLeaf(std::uint64_t leafKey, bool forQuery);
+  // The same with the exclusive lock already held, and nothing evicted.
+  void ensureLeafLocked(std::uint64_t leafKey, bool forQuery);
+  // A query's lookup under the exclusive lock (after its leaves kept being evicted between
+  // rounds): allocates what the cell needs, reads it, then evicts over the cap.
+  FieldSample sampleExclusively(const Cell& cell, const Vec3& pWorld, FieldQueryHint* hint);
   // Fills one voxel from the exact field (shared lock held).
   void fillVoxel(CacheLeaf& leaf, int offset, FieldQueryHint* hint) const;
   // The interpolant at fractions t of the looked-up cell, with the narrow kernels (shared lock held).
   FieldSample interpolate(const CellCorners& cell, const double t[3], const Vec3& pWorld) const;
+  // Exclusive lock held: inserts the leaf of `key` (or rejects it: forQuery and outside) and
+  // records its band; evict: trims the cache to its cap, sparing leaves stamped this round.
+  void placeLeaf(std::uint64_t leafKey, bool forQuery, bool outside, bool evict);
+  void evictOverCap(std::uint32_t protectedStamp);
+  // The leaf has a band decision, or is known to lie outside (lock held).
+  bool leafDecided(std::uint64_t leafKey) const;
+  static std::uint64_t blockOfLeaf(std::uint64_t leafKey);
   std::size_t shardOf() const { return ShardedSharedMutex::threadShard(); }
 };
 

@@ -145,8 +145,7 @@ TEST_CASE("sampleBatch and level changes from many threads give the serial answe
   CHECK(s.leavesEvicted == 0);
 }
 
-TEST_CASE("sampling from many threads under a small memory cap gives the serial answers or the exact ones",
-          "[cache][concurrency]") {
+TEST_CASE("sampling from many threads under a small memory cap gives the serial answers", "[cache][concurrency]") {
   const auto limit = tbbLimitForTsan();
   const auto field = test::loadTestField("sphere.obj");
   FieldCacheOptions options = test::optionsAcross(*field, 96);
@@ -154,30 +153,30 @@ TEST_CASE("sampling from many threads under a small memory cap gives the serial 
   const std::vector<Vec3> points = mixedPoints(*field, reference.voxelSize(), 44);
   std::vector<FieldSample> expected(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) expected[i] = reference.sample(points[i]);
-  options.memoryCapBytes = std::max<std::size_t>(reference.stats().leafBytes / 4, 64 * (reference.stats().leafBytes /
-                                                                                          reference.stats().leavesResident));
+  const std::size_t leafBytes = reference.stats().leafBytes / reference.stats().leavesResident;
+  // A quarter of what the points need, and a single leaf: there every cell whose corners
+  // span leaves is looked up with eviction held off (the exclusive round).
+  const std::size_t quarter = std::max<std::size_t>(reference.stats().leafBytes / 4, 64 * leafBytes);
+  const std::size_t cap = GENERATE_COPY(quarter, leafBytes);
+  options.memoryCapBytes = cap;
   FieldCache capped(*field, options);
-  std::atomic<std::size_t> mismatches{0}, exactAnswers{0};
+  std::atomic<std::size_t> mismatches{0};
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
       for (std::size_t n = 0; n < points.size(); ++n) {
         const std::size_t i = (n * 7 + t * points.size() / kThreads) % points.size();
         const FieldSample got = capped.sample(points[i]);
-        if (got.value == expected[i].value && got.gradient == expected[i].gradient) continue;
-        // A point whose leaves other threads kept evicting before it could read them is
-        // answered by the exact field.
-        const FieldSample exact = field->sample(points[i]);
-        if (got.value == exact.value && got.gradient == exact.gradient) ++exactAnswers;
-        else ++mismatches;
+        if (got.value != expected[i].value || got.gradient != expected[i].gradient) ++mismatches;
       }
     });
   for (std::thread& th : threads) th.join();
-  INFO(exactAnswers << " exact answers in place of cached ones");
+  INFO("cap " << cap / leafBytes << " leaves");
   CHECK(mismatches == 0);
   const FieldCacheStats s = capped.stats();
   CHECK(s.leavesEvicted > 0);
-  CHECK(s.leafBytes <= options.memoryCapBytes + 8 * kThreads * (s.leafBytes / std::max<std::uint64_t>(s.leavesResident, 1)));
+  CHECK(s.exactFallbacks == kThreads * reference.stats().exactFallbacks);  // each thread asks every point
+  CHECK(s.leafBytes <= options.memoryCapBytes + 8 * kThreads * leafBytes);
 }
 
 TEST_CASE("crossCheck and levelDistanceBound are safe to call from many threads", "[cache][concurrency]") {

@@ -170,3 +170,39 @@ TEST_CASE("a hot cell spanning several leaves keeps all of them", "[cache][evict
   CHECK(hotRefills == 0);
   CHECK(cache.isCached(hot));
 }
+
+TEST_CASE("a cache capped at one leaf answers cells whose corners span leaves from the grid", "[cache][eviction]") {
+  // Each leaf such a cell allocates evicts the one before it: the lookup can only finish
+  // with eviction held off until its corners are read. The answers stay the uncapped ones.
+  const auto field = test::loadTestField("torus.obj");
+  FieldCacheOptions tiny = test::optionsAcross(*field, 128);
+  tiny.memoryCapBytes = bytesPerLeaf(*field, tiny);
+  FieldCache capped(*field, tiny);
+  FieldCacheOptions roomy = tiny;
+  roomy.memoryCapBytes = std::size_t(1) << 30;
+  FieldCache reference(*field, roomy);
+  const double h = capped.voxelSize();
+
+  const BandPoints band = sampleBandPoints(*field, 0.0, 1.0 * h, 600, 17);
+  std::size_t spanning = 0, fromGrid = 0;
+  for (const Vec3& p : band.pointsWorld) {
+    const Vec3 u = (p - capped.voxelOriginWorld()) / h;
+    bool onLeafFace = false;
+    for (int k = 0; k < 3; ++k) onLeafFace = onLeafFace || (int(std::floor(u[k])) & 7) == 7;
+    if (!onLeafFace) continue;
+    ++spanning;
+    const FieldSample expected = reference.sample(p), got = capped.sample(p);
+    INFO("point " << p.transpose() << ": exact " << field->sample(p).value);
+    REQUIRE(got.value == expected.value);
+    REQUIRE(got.gradient == expected.gradient);
+    if (expected.value != field->sample(p).value) ++fromGrid;
+  }
+  const FieldCacheStats s = capped.stats();
+  INFO(spanning << " cells span leaves, " << fromGrid << " answered from the grid; capped: "
+                << s.leavesAllocated << " allocated, " << s.leavesEvicted << " evicted");
+  CHECK(spanning > 100);
+  CHECK(fromGrid > spanning / 2);
+  CHECK(s.leavesEvicted > 0);
+  CHECK(s.leavesResident == 1);
+  CHECK(s.exactFallbacks == reference.stats().exactFallbacks);
+}
