@@ -21,6 +21,8 @@ target_link_libraries(overcoat-bench PRIVATE
   overcoat_field overcoat_cache overcoat_embed overcoat_paint overcoat_render overcoat_cgal_peer
   TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(overcoat-bench PRIVATE OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# Unity batches, as the tests (tests/CMakeLists.txt): CLI11's and nlohmann's headers parsed once.
+set_target_properties(overcoat-bench PROPERTIES UNITY_BUILD ON)
 
 # CI smoke test: --quick, then the JSON must hold every case with finite values. No timing
 # is asserted.

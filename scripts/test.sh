@@ -57,10 +57,12 @@ asan() {
 }
 
 fuzz() {
-  cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DOVERCOAT_FUZZ=ON \
+  # Unity batches here too (as the asan stage): the instrumented libraries build faster, and
+  # the targets, one process each on a fixed seed and mutation count, run side by side.
+  cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DOVERCOAT_FUZZ=ON -DCMAKE_UNITY_BUILD=ON \
     -DOVERCOAT_FUZZ_SECONDS="${OVERCOAT_FUZZ_SECONDS:-120}"
   cmake --build build-fuzz -j"$jobs"
-  ctest --test-dir build-fuzz --output-on-failure -L fuzz
+  ctest --test-dir build-fuzz --output-on-failure -j"$jobs" -L fuzz
 }
 
 for s in $stages; do

@@ -8,9 +8,13 @@ target_link_libraries(overcoat_catch_main PUBLIC Catch2::Catch2)
 
 # overcoat_add_test(NAME SOURCES... LIBS libs...): a test executable whose Catch2 test cases
 # each become one CTest test, labelled with the module name.
+# Test sources build as unity batches (8 files to one): Catch2's header and ours are parsed
+# once per batch, which cut the release stage's CI time. The libraries and commands still
+# build file by file, so a header missing an include still fails there.
 function(overcoat_add_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:overcoat_catch_main>)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE

@@ -39,8 +39,10 @@ target_link_options(cache_tsan_test PRIVATE -fsanitize=thread)
 target_include_directories(cache_tsan_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(cache_tsan_test PRIVATE OVERCOAT_TSAN_BUILD OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(cache_tsan_test PRIVATE Catch2::Catch2 ${tsan_libraries})
-# catch_main.cpp defines CATCH_CONFIG_MAIN before its one include: it needs a file of its own.
-set_target_properties(cache_tsan_test PROPERTIES UNITY_BUILD OFF)
+# In unity batches like the tests (tests/CMakeLists.txt); catch_main.cpp defines
+# CATCH_CONFIG_MAIN before its one include, so it keeps a file of its own.
+set_target_properties(cache_tsan_test PROPERTIES UNITY_BUILD ON)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/catch_main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # setarch -R: TSan's shadow memory layout wants the address space without randomisation.
 add_test(NAME cache.concurrency.tsan COMMAND setarch x86_64 -R $<TARGET_FILE:cache_tsan_test>)
 set_tests_properties(cache.concurrency.tsan PROPERTIES
