@@ -85,6 +85,23 @@ void BandClassifier::clear() {
   blocks_.clear();
 }
 
+void BandClassifier::forgetOutside() {
+  rejectedLeaves_.clear();
+  for (auto it = blocks_.begin(); it != blocks_.end();) it = it->second ? blocks_.erase(it) : std::next(it);
+}
+
+bool BandClassifier::decisionsHoldWhenAdding(const std::vector<double>& before, const std::vector<double>& after) const {
+  // The narrowest span a test checks for a level (outside()): a leaf's, with no sculpt bound.
+  const double span = 2.0 * (lattice_.regionHalfDiagonalWorld(1 << kLeafLog2) + (bandVoxels_ + kSqrt3) * lattice_.h);
+  for (const double level : after) {
+    const auto above = std::lower_bound(before.begin(), before.end(), level);
+    if (above != before.end() && *above == level) continue;  // not added
+    if (above == before.begin() || above == before.end()) return false;
+    if (*above - *std::prev(above) >= 0.999 * span) return false;
+  }
+  return true;
+}
+
 std::size_t BandClassifier::memoryBytes() const {
   // Hash containers: about a key, a pointer and a bucket slot per entry.
   return (rejectedLeaves_.size() + blocks_.size()) * 3 * sizeof(void*);

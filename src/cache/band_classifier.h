@@ -43,8 +43,16 @@ class BandClassifier {
   // Forgets the decisions a change of the field inside boxWorld (a sculpt support) could
   // overturn: those of the regions that meet it.
   void forgetNear(const Aabb& boxWorld);
-  // Forgets everything (the active levels changed).
+  // Forgets everything (active levels were removed).
   void clear();
+  // Forgets the outside decisions only: levels were added, and a region within a band of
+  // the old levels is within one of the new.
+  void forgetOutside();
+  // True when no decision made for the levels `before` changes for `after`, which holds them
+  // all: each added level lies between two of `before` closer together than the span of any
+  // region's test (a leaf's: its diagonal plus twice the margin), so every span holding it
+  // holds one of them too. Both sorted.
+  bool decisionsHoldWhenAdding(const std::vector<double>& before, const std::vector<double>& after) const;
 
   std::size_t rejectedLeafCount() const { return rejectedLeaves_.size(); }
   std::size_t memoryBytes() const;

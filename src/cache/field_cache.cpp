@@ -409,9 +409,23 @@ void FieldCache::setActiveLevels(std::vector<double> levels) {
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
   Impl& m = *impl_;
   std::unique_lock<ShardedSharedMutex> lock(m.mutex);
+  // Painting adds a level per stroke (jittered levels): most fall between levels in use,
+  // where no band decision changes, and adding levels never moves a leaf out of a band.
+  // Filled voxels stay valid in every case.
+  const bool added = std::includes(levels.begin(), levels.end(), m.levels.begin(), m.levels.end());
+  if (added && m.band.decisionsHoldWhenAdding(m.levels, levels)) {
+    m.levels = std::move(levels);
+    return;
+  }
   m.levels = std::move(levels);
   ++m.levelsGeneration;
-  // Decided for the old levels; filled voxels stay valid.
+  if (added) {
+    m.band.forgetOutside();
+    m.leaves.forEach([](std::uint64_t, CacheLeaf& leaf) {
+      if (leaf.band.load(std::memory_order_relaxed) == CacheLeaf::kOutside) leaf.forgetBand();
+    });
+    return;
+  }
   m.band.clear();
   m.leaves.forEach([](std::uint64_t, CacheLeaf& leaf) { leaf.forgetBand(); });
 }

@@ -395,3 +395,46 @@ TEST_CASE("bad cache options and levels are rejected with a message", "[cache][f
   CHECK_THROWS_WITH(cache.setActiveLevels({inf}), Catch::Contains("finite"));
   CHECK(cache.activeLevels() == std::vector<double>{0.0});
 }
+
+TEST_CASE("after any change of levels a cache answers as a fresh one made with the new levels", "[cache][fill]") {
+  // Painting adds a level per stroke; the cache keeps the band decisions that still hold
+  // (most added levels lie between levels in use). The reference is a fresh cache that never
+  // saw the old levels, sampled on the same points, bit for bit.
+  const auto field = test::loadTestField("torus.obj");
+  const FieldCacheOptions options = test::optionsAcross(*field, 96);
+  FieldCache cache(*field, options);
+  const double h = cache.voxelSize();
+  std::vector<Vec3> points;
+  for (const double offset : {-5.0, -3.0, 0.0, 2.0, 4.0, 7.0, 12.0, 20.0, 25.0, 40.0}) {
+    const BandPoints band = sampleBandPoints(*field, offset * h, 2.0 * h, 150, 5 + int(offset));
+    points.insert(points.end(), band.pointsWorld.begin(), band.pointsWorld.end());
+  }
+  const auto check = [&](const std::vector<double>& levels, const char* what) {
+    cache.setActiveLevels(levels);
+    FieldCache fresh(*field, options);
+    fresh.setActiveLevels(levels);
+    std::vector<FieldSample> got, expected;
+    cache.sampleBatch(points, got);
+    fresh.sampleBatch(points, expected);
+    std::size_t fromGrid = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      INFO(what << ", point " << i);
+      REQUIRE(got[i].value == expected[i].value);
+      REQUIRE(got[i].gradient == expected[i].gradient);
+      if (expected[i].value != field->sample(points[i]).value) ++fromGrid;
+    }
+    INFO(what);
+    CHECK(fromGrid > 100);
+    CHECK(cache.activeLevels() == fresh.activeLevels());
+  };
+  check({0.0, 6.0 * h}, "two levels");
+  check({0.0, 3.0 * h, 6.0 * h}, "a level between two (no decision changes)");
+  check({0.0, 3.0 * h, 4.5 * h, 6.0 * h}, "another between");
+  check({0.0, 3.0 * h, 4.5 * h, 6.0 * h, 25.0 * h}, "a level beyond every band (outside decisions dropped)");
+  check({-5.0 * h, 0.0, 3.0 * h, 4.5 * h, 6.0 * h, 25.0 * h}, "a level below every band");
+  check({0.0, 6.0 * h, 25.0 * h}, "levels removed (every decision dropped)");
+  check({0.0, 6.0 * h, 12.0 * h, 25.0 * h}, "a level in the gap between bands");
+  check({0.0, 40.0 * h}, "two levels far apart");
+  check({0.0, 20.0 * h, 40.0 * h}, "a level in a gap wider than a leaf's test span");
+  check({40.0 * h}, "one far level alone");
+}
