@@ -1,6 +1,7 @@
 # The sparse OpenVDB cache of the canvas field (issue 3). Only these sources see OpenVDB.
 set(OVERCOAT_CACHE_SOURCES
   field_cache.cpp
+  band_prefill.cpp
   grid_ray_tracer.cpp
   leaf_store.cpp
   band_classifier.cpp

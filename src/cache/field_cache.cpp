@@ -10,6 +10,7 @@
 #include <thread>
 #include <unordered_set>
 
+#include "cache/band_prefill.h"
 #include "cache/field_cache_impl.h"
 #include "util/error.h"
 
@@ -76,6 +77,31 @@ void FieldCache::Impl::ensureFresh() {
   kernelsApplied.fetch_add(report.kernelsApplied, std::memory_order_relaxed);
   voxelsUpdated.fetch_add(report.voxelsUpdated, std::memory_order_relaxed);
   atomicAdd(sculptSeconds, double(nanosSince(start)) * 1e-9);
+}
+
+bool FieldCache::Impl::storeProxySamples(std::uint64_t key, const FieldSample* proxy) {
+  ShardedSharedLock lock(mutex);
+  CacheLeaf* leaf = leaves.find(key);
+  if (!leaf || sculpts.stale()) return false;
+  std::uint64_t stored = 0;
+  for (int offset = 0; offset < kLeafVoxels; ++offset) {
+    const int word = offset >> 6;
+    const std::uint64_t bit = std::uint64_t(1) << (offset & 63);
+    if (leaf->claimed[word].fetch_or(bit, std::memory_order_acq_rel) & bit) continue;  // filled, or being filled
+    const Vec3 p = lattice.voxelWorld(leaf->origin[0] + (offset >> 6), leaf->origin[1] + ((offset >> 3) & 7),
+                                      leaf->origin[2] + (offset & 7));
+    const FieldSample& f = proxy[offset];
+    VoxelSample s{fixed.value(f.value),
+                  {FixedPoint::gradient(f.gradient.x()), FixedPoint::gradient(f.gradient.y()),
+                   FixedPoint::gradient(f.gradient.z())}};
+    sculpts.subtractGridKernels(p, *leaf, s);
+    leaf->voxels[offset] = s;
+    leaf->proxyNormals[offset] = packUnitVector(f.gradient);
+    leaf->filled[word].fetch_or(bit, std::memory_order_release);
+    ++stored;
+  }
+  counters[lock.shard()].voxels.fetch_add(stored, std::memory_order_relaxed);
+  return true;
 }
 
 void FieldCache::Impl::fillVoxel(CacheLeaf& leaf, int offset, FieldQueryHint* hint) const {
@@ -419,6 +445,7 @@ void FieldCache::setActiveLevels(std::vector<double> levels) {
   }
   m.levels = std::move(levels);
   ++m.levelsGeneration;
+  if (m.prefill) m.prefill->levelsChanged();
   if (added) {
     m.band.forgetOutside();
     m.leaves.forEach([](std::uint64_t, CacheLeaf& leaf) {
@@ -476,27 +503,8 @@ std::size_t FieldCache::fillBands(const std::vector<Vec3>& seeds, const std::fun
     }
     tbb::this_task_arena::isolate([&] {
       tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t i) {
-        const int ox = unpackKeyAxis(kept[i], 0) * kLeafDim, oy = unpackKeyAxis(kept[i], 1) * kLeafDim,
-                  oz = unpackKeyAxis(kept[i], 2) * kLeafDim;
         FieldQueryHint hint;
-        for (int x = 0; x < kLeafDim; ++x)
-          for (int y = 0; y < kLeafDim; ++y)
-            for (int step = 0; step < kLeafDim; ++step) {
-              const int z = (y & 1) ? kLeafDim - 1 - step : step;  // serpentine: each query near the last
-              Cell c{{ox + x, oy + y, oz + z}, {0.0, 0.0, 0.0}};
-              for (int round = 0; round < kLookupRounds; ++round) {
-                std::uint64_t missing = 0;
-                bool missingForQuery = false;
-                CellCorners corners;
-                CellLookup found;
-                {
-                  ShardedSharedLock lock(m.mutex);
-                  found = m.lookupCell(c, false, corners, &hint, missing, missingForQuery);
-                }
-                if (found != CellLookup::MissingLeaf) break;
-                m.ensureLeaf(missing, false);
-              }
-            }
+        m.fillLeafCells(kept[i], hint, nullptr);
       });
     });
     total += kept.size();
@@ -518,6 +526,43 @@ std::size_t FieldCache::fillBands(const std::vector<Vec3>& seeds, const std::fun
     frontier = std::move(next);
   }
   return total;
+}
+
+bool FieldCache::Impl::fillLeafCells(std::uint64_t key, FieldQueryHint& hint, const std::atomic<bool>* interrupt) {
+  const int ox = unpackKeyAxis(key, 0) * kLeafDim, oy = unpackKeyAxis(key, 1) * kLeafDim,
+            oz = unpackKeyAxis(key, 2) * kLeafDim;
+  for (int x = 0; x < kLeafDim; ++x)
+    for (int y = 0; y < kLeafDim; ++y) {
+      if (interrupt && interrupt->load(std::memory_order_relaxed)) return false;
+      for (int step = 0; step < kLeafDim; ++step) {
+        const int z = (y & 1) ? kLeafDim - 1 - step : step;  // serpentine: each query near the last
+        Cell c{{ox + x, oy + y, oz + z}, {0.0, 0.0, 0.0}};
+        for (int round = 0; round < kLookupRounds; ++round) {
+          std::uint64_t missing = 0;
+          bool missingForQuery = false;
+          CellCorners corners;
+          CellLookup found;
+          {
+            ShardedSharedLock lock(mutex);
+            found = lookupCell(c, false, corners, &hint, missing, missingForQuery);
+          }
+          if (found != CellLookup::MissingLeaf) break;
+          ensureLeaf(missing, false);
+        }
+      }
+    }
+  return true;
+}
+
+void FieldCache::startPrefill() {
+  if (!impl_->prefill) impl_->prefill = std::make_unique<BandPrefill>(*impl_);
+}
+
+FieldCache::PrefillPause::PrefillPause(const FieldCache& cache) : prefill_(cache.impl_->prefill.get()) {
+  if (prefill_) prefill_->pause();
+}
+FieldCache::PrefillPause::~PrefillPause() {
+  if (prefill_) prefill_->resume();
 }
 
 std::vector<CachedLeaf> FieldCache::residentLeaves(bool withValues) const {
@@ -565,6 +610,11 @@ FieldCacheStats FieldCache::stats() const {
   s.sculptVoxelsUpdated = m.voxelsUpdated.load();
   s.sculptUpdateSeconds = m.sculptSeconds.load();
   s.maxErrorVoxels = m.maxErrorVoxels.load();
+  if (m.prefill) {
+    s.prefillLeaves = m.prefill->leavesFilled();
+    s.prefillSeconds = m.prefill->seconds();
+    s.prefillRunning = !m.prefill->idle();
+  }
   s.crossChecked = m.crossChecked.load();
   ShardedSharedLock lock(m.mutex);
   s.leavesResident = m.leaves.size();

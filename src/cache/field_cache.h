@@ -13,7 +13,8 @@
 // with the one it applied and catches up, so a query on a stale cache cannot happen.
 //
 // Threading: every const member function may be called from any number of threads at once.
-// The exact ProxyField is not: addSculpt()/removeLastSculpt() must not overlap any query.
+// The exact ProxyField is not: addSculpt()/removeLastSculpt() must not overlap any query, nor
+// the background fill (startPrefill) unless it is paused (PrefillPause).
 // setActiveLevels() may run concurrently with queries.
 
 #include <array>
@@ -26,6 +27,8 @@
 #include "field/proxy_field.h"
 
 namespace overcoat {
+
+class BandPrefill;
 
 struct FieldCacheOptions {
   double voxelSize = 0.0;            // world units; <= 0: derived, proxy bbox diagonal / 256
@@ -62,6 +65,9 @@ struct FieldCacheStats {
   std::size_t leafBytes = 0;            // the part the memory cap applies to
   double fillSeconds = 0.0;             // wall-clock seconds spent filling voxels, summed over threads
   double sculptUpdateSeconds = 0.0;     // wall-clock seconds spent applying kernels
+  std::uint64_t prefillLeaves = 0;      // leaves the background fill completed (startPrefill)
+  double prefillSeconds = 0.0;          // its thread's wall-clock seconds in those (on an idle core)
+  bool prefillRunning = false;          // it has leaves left to visit
   double maxErrorVoxels = 0.0;          // largest |cached - exact| seen by crossCheck, voxels
   std::uint64_t crossChecked = 0;       // points crossCheck compared
 
@@ -123,6 +129,24 @@ class FieldCache final : public CanvasField {
   // when `keepGoing` (called after each wave with the leaves completed so far) returns false.
   std::size_t fillBands(const std::vector<Vec3>& seedsWorld,
                         const std::function<bool(std::size_t leavesFilled)>& keepGoing = {});
+
+  // Starts filling the active bands ahead of need on a thread of its own that runs only on an
+  // idle core: a flood over the band's leaves from seeds on the proxy at each active level,
+  // taken up again when levels change, until the bands are full or 3/4 of the memory cap is
+  // used. Answers do not depend on it. A second call does nothing. While it runs, the exact
+  // field's sculpts may change only under a PrefillPause.
+  void startPrefill();
+  // Holds the background fill between two steps for its lifetime (none started: does nothing).
+  class PrefillPause {
+   public:
+    explicit PrefillPause(const FieldCache& cache);
+    ~PrefillPause();
+    PrefillPause(const PrefillPause&) = delete;
+    PrefillPause& operator=(const PrefillPause&) = delete;
+
+   private:
+    BandPrefill* prefill_;
+  };
 
   // Copies of the resident leaves (values only when withValues), in no particular order.
   std::vector<CachedLeaf> residentLeaves(bool withValues = true) const;

@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "cache/band_classifier.h"
@@ -16,6 +17,8 @@
 #include "cache/voxel_lattice.h"
 
 namespace overcoat {
+
+class BandPrefill;
 
 // What a cell lookup found. Hit: the corners are filled and the cell interpolates. Feature: the
 // corners are filled but the proxy turns sharply in the cell (the exact field answers).
@@ -75,6 +78,13 @@ struct FieldCache::Impl {
   // A query's lookup under the exclusive lock (after its leaves kept being evicted between
   // rounds): allocates what the cell needs, reads it, then evicts over the cap.
   FieldSample sampleExclusively(const Cell& cell, const Vec3& pWorld, FieldQueryHint* hint);
+  // Fills the corners of every cell of the leaf (and so the voxels of the next leaves its
+  // cells reach). No lock held by the caller. False when `interrupt` turned true first.
+  bool fillLeafCells(std::uint64_t leafKey, FieldQueryHint& hint, const std::atomic<bool>* interrupt);
+  // Stores the leaf's voxels not filled yet from proxy samples taken at their centres
+  // (voxelOffsetInLeaf order), the grid kernels subtracted, as fillVoxel would. Takes the
+  // shared lock. False when the leaf is gone or the sculpts changed since (nothing stored).
+  bool storeProxySamples(std::uint64_t leafKey, const FieldSample* proxy);
   // Fills one voxel from the exact field (shared lock held).
   void fillVoxel(CacheLeaf& leaf, int offset, FieldQueryHint* hint) const;
   // The interpolant at fractions t of the looked-up cell, with the narrow kernels (shared lock held).
@@ -87,6 +97,9 @@ struct FieldCache::Impl {
   bool leafDecided(std::uint64_t leafKey) const;
   static std::uint64_t blockOfLeaf(std::uint64_t leafKey);
   std::size_t shardOf() const { return ShardedSharedMutex::threadShard(); }
+
+  // The background fill (startPrefill), if started. Last: it stops before the rest goes.
+  std::unique_ptr<BandPrefill> prefill;
 };
 
 }  // namespace overcoat

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <set>
 
 #include "embed/cached_embedding.h"
@@ -56,15 +57,16 @@ void DocumentCanvas::sync(const DocumentState& state) {
       ++it;
       continue;
     }
-    scene_.remove(it->first);
-    it = entries_.erase(it);
+    const std::string name = it->first;
+    it = entries_.erase(it);  // the cache (and its background fill) first, then its field
+    scene_.remove(name);
   }
 
   for (const ScriptProxy& p : state.proxies) {
     auto found = entries_.find(p.name);
     if (found != entries_.end() && (found->second.path != p.path || found->second.worldFromMesh != p.worldFromMesh)) {
-      scene_.remove(p.name);
       entries_.erase(found);
+      scene_.remove(p.name);
       found = entries_.end();
     }
     if (found == entries_.end()) {
@@ -91,6 +93,9 @@ void DocumentCanvas::sync(const DocumentState& state) {
     while (common < wanted.size() && common < entry.sculpts.size() && sameSculpt(*wanted[common], entry.sculpts[common]))
       ++common;
     // The cache sees the field's sculpt revision change and catches up on its next query.
+    // Its background fill reads the field: held while the sculpts change.
+    std::optional<FieldCache::PrefillPause> pause;
+    if (entry.cache && (entry.sculpts.size() > common || wanted.size() > common)) pause.emplace(*entry.cache);
     while (entry.sculpts.size() > common) {
       proxy->field->removeLastSculpt();
       entry.sculpts.pop_back();
@@ -100,7 +105,11 @@ void DocumentCanvas::sync(const DocumentState& state) {
       proxy->field->addSculpt(s);
       entry.sculpts.push_back(s);
     }
-    if (entry.cache) addLevels(p.name, documentLevels(state, p.name));
+    pause.reset();
+    if (entry.cache) {
+      addLevels(p.name, documentLevels(state, p.name));
+      if (options_.prefillBands) entry.cache->startPrefill();  // once; it follows later levels itself
+    }
   }
 }
 

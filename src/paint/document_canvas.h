@@ -26,6 +26,8 @@ struct CanvasOptions {
   FieldCacheOptions cache;
   StrokeEmbedderOptions embedder;   // lengthScaleWorld <= 0: each proxy mesh's largest half extent
   int polishIterations = 30;        // cached mode: exact-field iterations for a stroke over tolerance
+  bool prefillBands = true;         // cached mode: fill each cache's bands ahead of need on an idle
+                                    // core (FieldCache::startPrefill); answers are the same either way
 };
 
 class DocumentCanvas {

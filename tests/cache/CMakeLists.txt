@@ -3,17 +3,17 @@
 overcoat_add_test(test_cache
   SOURCES field_cache_fill_test.cpp field_cache_accuracy_test.cpp field_cache_sculpt_test.cpp
           field_cache_eviction_test.cpp field_cache_concurrency_test.cpp leaf_store_test.cpp
-          level_set_export_test.cpp cache_cli_test.cpp sculpt_grid_test.cpp
+          level_set_export_test.cpp cache_cli_test.cpp sculpt_grid_test.cpp band_prefill_test.cpp
   LIBS overcoat_cache TBB::tbb LABEL cache)
 add_dependencies(test_cache overcoat)
 
-# The concurrency test again, with everything it runs (cache, field, mesh, geometry)
+# The concurrency and background fill tests again, with everything they run (cache, field, mesh, geometry)
 # compiled under ThreadSanitizer: a second executable from the libraries' own source lists.
 # Embree, assimp, OpenVDB's and TBB's shared libraries stay uninstrumented; tsan.supp names
 # what of theirs TSan would otherwise misread.
 # Not in a build that is already sanitized (TSan cannot be combined with ASan).
 if(NOT OVERCOAT_SANITIZE)
-set(tsan_sources field_cache_concurrency_test.cpp ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
+set(tsan_sources field_cache_concurrency_test.cpp band_prefill_test.cpp ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
 set(tsan_libraries "")
 foreach(lib overcoat_util overcoat_geometry overcoat_mesh overcoat_field overcoat_cache)
   get_target_property(dir ${lib} SOURCE_DIR)
