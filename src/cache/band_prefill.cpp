@@ -12,8 +12,10 @@
 namespace overcoat {
 namespace {
 
-// Seeds per level: triangle centroids, every n-th, moved along the proxy's gradient.
+// Seeds per level: triangle centroids, every n-th, moved along the proxy's gradient; taken
+// a batch per step, so a pause waits for one batch at most.
 constexpr std::size_t kSeedsPerLevel = 4096;
+constexpr std::size_t kSeedBatch = 64;
 
 // A low priority, but not SCHED_IDLE or nice 19: the worker holds the cache's locks for
 // short spells, and a thread that busy cores never schedule would hold up the painting
@@ -65,7 +67,7 @@ void BandPrefill::levelsChanged() {
 
 bool BandPrefill::idle() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return queue_.empty() && !reseed_ && !busy_;
+  return queue_.empty() && !reseed_ && !seeding_ && !busy_;
 }
 
 void BandPrefill::enqueue(std::uint64_t key) {
@@ -76,26 +78,34 @@ void BandPrefill::run() {
   lowerThisThreadsPriority();
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    changed_.wait(lock, [this] { return stop_ || (pauses_ == 0 && (reseed_ || !queue_.empty())); });
+    changed_.wait(lock, [this] { return stop_ || (pauses_ == 0 && (reseed_ || seeding_ || !queue_.empty())); });
     if (stop_) return;
+    if (reseed_) {  // from the first triangle, for the levels active now
+      reseed_ = false;
+      seeding_ = true;
+      seedCursor_ = 0;
+    }
     busy_ = true;
-    const bool seed = reseed_;
-    reseed_ = false;
+    const bool seed = seeding_;
     const std::uint64_t key = seed ? 0 : queue_.front();
     if (!seed) queue_.pop_front();
     lock.unlock();
 
     const auto start = std::chrono::steady_clock::now();
-    const Step step = seed ? Step::Inside : fillLeaf(key);
+    std::vector<std::uint64_t> seeds;
+    const Step step = seed ? seedBatch(seeds) : fillLeaf(key);
     nanos_.fetch_add(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                                     std::chrono::steady_clock::now() - start)
                                                     .count()),
                      std::memory_order_relaxed);
-    if (seed) seedLevels();
 
     lock.lock();
     busy_ = false;
-    if (!seed) switch (step) {
+    if (seed) {
+      for (const std::uint64_t k : seeds) enqueue(k);
+      if (step == Step::Inside) seeding_ = false;  // every triangle seeded
+    } else {
+      switch (step) {
         case Step::Interrupted:
         case Step::Later:
           queue_.push_front(key);
@@ -113,28 +123,32 @@ void BandPrefill::run() {
           break;
         }
       }
+    }
     changed_.notify_all();
-    if (step == Step::Later) {
-      // The cache is near its cap: the painting's own leaves come first. Look again later.
+    if (!seed && step == Step::Later) {
+      // Near the cap (the painting's own leaves come first) or stale (the painting's next
+      // query updates the cache): look again later.
       lock.unlock();
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
       lock.lock();
     }
   }
 }
 
-void BandPrefill::seedLevels() {
+BandPrefill::Step BandPrefill::seedBatch(std::vector<std::uint64_t>& keys) {
+  // Levels closer than half a leaf share their seeds' leaves: one seed level per cluster
+  // (painting with jittered levels uses thousands of them).
   std::vector<double> levels;
   {
     ShardedSharedLock lock(cache_.mutex);
-    levels = cache_.levels;
+    for (const double level : cache_.levels)
+      if (levels.empty() || level > levels.back() + 0.5 * kLeafDim * cache_.lattice.h) levels.push_back(level);
   }
   const TriangleMesh& mesh = cache_.exact.meshDistance().mesh();
   const std::size_t stride = std::max<std::size_t>(1, mesh.triangles.size() / kSeedsPerLevel);
-  std::vector<std::uint64_t> keys;
+  const std::size_t end = std::min(mesh.triangles.size(), seedCursor_ + kSeedBatch * stride);
   FieldQueryHint hint;
-  for (std::size_t t = 0; t < mesh.triangles.size(); t += stride) {
-    if (interrupt_.load(std::memory_order_relaxed)) break;
+  for (std::size_t t = seedCursor_; t < end; t += stride) {
     const auto& tri = mesh.triangles[t];
     const Vec3 centroid = (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
     const Vec3 up = cache_.exact.sampleProxy(centroid, &hint).gradient.normalized();
@@ -143,9 +157,8 @@ void BandPrefill::seedLevels() {
       if (cache_.lattice.locate(centroid + level * up, c)) keys.push_back(leafKeyOfVoxel(c.i[0], c.i[1], c.i[2]));
     }
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (interrupt_.load(std::memory_order_relaxed)) reseed_ = true;  // cut short: seed again after the pause
-  for (const std::uint64_t key : keys) enqueue(key);
+  seedCursor_ = end;
+  return end >= mesh.triangles.size() ? Step::Inside : Step::Later;
 }
 
 BandPrefill::Step BandPrefill::fillLeaf(std::uint64_t key) {

@@ -47,7 +47,8 @@ class BandPrefill {
   enum class Step { Inside, Outside, Interrupted, Later };
 
   void run();
-  void seedLevels();                  // worker, lock not held
+  // Worker, lock not held: the next batch of seeds into keys (Inside: the last batch).
+  Step seedBatch(std::vector<std::uint64_t>& keys);
   Step fillLeaf(std::uint64_t leafKey);  // worker, lock not held
   void enqueue(std::uint64_t leafKey);   // lock held
 
@@ -57,7 +58,9 @@ class BandPrefill {
   std::deque<std::uint64_t> queue_;                  // leaf keys to visit, in flood order
   std::unordered_map<std::uint64_t, Visit> visited_;
   bool stop_ = false;
-  bool reseed_ = true;  // seeds for the active levels wanted
+  bool reseed_ = true;   // seed again from the first triangle, for the levels active now
+  bool seeding_ = false; // seed batches remain
+  std::size_t seedCursor_ = 0;  // the next triangle to seed from (worker only)
   bool busy_ = false;   // the worker is in a step
   int pauses_ = 0;
   std::atomic<bool> interrupt_{false};  // a pause or stop is waiting: leave the leaf

@@ -27,6 +27,8 @@ nlohmann::json fieldCacheStatsToJson(const FieldCacheStats& s) {
           {"hit_rate", s.hitRate()},
           {"bytes", s.bytes},
           {"fill_seconds", s.fillSeconds},
+          {"prefill_leaves", s.prefillLeaves},
+          {"prefill_seconds", s.prefillSeconds},
           {"max_error_voxels", s.maxErrorVoxels}};
 }
 
