@@ -1,4 +1,4 @@
-// `overcoat paint INPUT.json -o PAINTING.json [--exact | --cached [--no-prefill]]
+// `overcoat paint INPUT.json -o PAINTING.json [--exact | --cached [--prefill]]
 // [--report REPORT.json] [--quiet]`: replays an input script, or the input a painting was made from, and writes
 // the painting (and the report). Nothing is written unless the whole replay succeeded; both
 // files are written atomically.
@@ -22,7 +22,7 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
     std::string report;
     bool exact = false;
     bool cached = false;
-    bool noPrefill = false;
+    bool prefill = false;
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
@@ -36,9 +36,9 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
   CLI::Option* cached =
       app->add_flag("--cached", opt->cached, "Embed on the sparse cache, cross-checked against the exact field");
   exact->excludes(cached);
-  app->add_flag("--no-prefill", opt->noPrefill,
-                "--cached: do not fill the bands ahead of need on an idle core (the painting is the same; only "
-                "where the fill time goes changes)")
+  app->add_flag("--prefill", opt->prefill,
+                "--cached: fill the bands ahead of need on an idle core (faster; the painting then varies slightly "
+                "from run to run, see docs/cache.md)")
       ->needs(cached);
   app->add_option("--report", opt->report, "Per-stroke report to write (JSON): iterations, energies, fallbacks, "
                                            "splits, cache errors and polishes");
@@ -47,7 +47,7 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
             const InputScript script = loadScriptOrPaintingInput(opt->input);
             ReplayOptions options;
             options.mode = opt->cached ? FieldMode::Cached : FieldMode::Exact;
-            options.prefillBands = !opt->noPrefill;
+            options.prefillBands = opt->prefill;
             ProgressBar bar("painting", script.actions.size(), opt->quiet);
             const ReplayResult result =
                 replayInputScript(script, options, [&](std::size_t done, std::size_t) { bar.update(done); });

@@ -26,8 +26,10 @@ struct CanvasOptions {
   FieldCacheOptions cache;
   StrokeEmbedderOptions embedder;   // lengthScaleWorld <= 0: each proxy mesh's largest half extent
   int polishIterations = 30;        // cached mode: exact-field iterations for a stroke over tolerance
-  bool prefillBands = true;         // cached mode: fill each cache's bands ahead of need on an idle
-                                    // core (FieldCache::startPrefill); answers are the same either way
+  bool prefillBands = false;        // cached mode: fill each cache's bands ahead of need on an idle
+                                    // core (FieldCache::startPrefill). Samples are the same either
+                                    // way, but ray walks skip unfilled cells, so the painting then
+                                    // varies slightly from run to run: off unless asked for
 };
 
 class DocumentCanvas {
