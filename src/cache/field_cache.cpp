@@ -79,6 +79,21 @@ void FieldCache::Impl::ensureFresh() {
   atomicAdd(sculptSeconds, double(nanosSince(start)) * 1e-9);
 }
 
+Vec3 FieldCache::Impl::voxelCentreWorld(const CacheLeaf& leaf, int offset) const {
+  return lattice.voxelWorld(leaf.origin[0] + (offset >> 6), leaf.origin[1] + ((offset >> 3) & 7),
+                            leaf.origin[2] + (offset & 7));
+}
+
+void FieldCache::Impl::writeVoxel(CacheLeaf& leaf, int offset, const FieldSample& proxy) const {
+  VoxelSample s{fixed.value(proxy.value),
+                {FixedPoint::gradient(proxy.gradient.x()), FixedPoint::gradient(proxy.gradient.y()),
+                 FixedPoint::gradient(proxy.gradient.z())}};
+  sculpts.subtractGridKernels(voxelCentreWorld(leaf, offset), leaf, s);
+  leaf.voxels[offset] = s;
+  leaf.proxyNormals[offset] = packUnitVector(proxy.gradient);
+  leaf.filled[offset >> 6].fetch_or(std::uint64_t(1) << (offset & 63), std::memory_order_release);
+}
+
 bool FieldCache::Impl::storeProxySamples(std::uint64_t key, const FieldSample* proxy) {
   ShardedSharedLock lock(mutex);
   CacheLeaf* leaf = leaves.find(key);
@@ -88,16 +103,7 @@ bool FieldCache::Impl::storeProxySamples(std::uint64_t key, const FieldSample* p
     const int word = offset >> 6;
     const std::uint64_t bit = std::uint64_t(1) << (offset & 63);
     if (leaf->claimed[word].fetch_or(bit, std::memory_order_acq_rel) & bit) continue;  // filled, or being filled
-    const Vec3 p = lattice.voxelWorld(leaf->origin[0] + (offset >> 6), leaf->origin[1] + ((offset >> 3) & 7),
-                                      leaf->origin[2] + (offset & 7));
-    const FieldSample& f = proxy[offset];
-    VoxelSample s{fixed.value(f.value),
-                  {FixedPoint::gradient(f.gradient.x()), FixedPoint::gradient(f.gradient.y()),
-                   FixedPoint::gradient(f.gradient.z())}};
-    sculpts.subtractGridKernels(p, *leaf, s);
-    leaf->voxels[offset] = s;
-    leaf->proxyNormals[offset] = packUnitVector(f.gradient);
-    leaf->filled[word].fetch_or(bit, std::memory_order_release);
+    writeVoxel(*leaf, offset, proxy[offset]);
     ++stored;
   }
   counters[lock.shard()].voxels.fetch_add(stored, std::memory_order_relaxed);
@@ -113,16 +119,7 @@ void FieldCache::Impl::fillVoxel(CacheLeaf& leaf, int offset, FieldQueryHint* hi
     return;
   }
   const auto start = std::chrono::steady_clock::now();
-  const Vec3 p = lattice.voxelWorld(leaf.origin[0] + (offset >> 6), leaf.origin[1] + ((offset >> 3) & 7),
-                                    leaf.origin[2] + (offset & 7));
-  const FieldSample proxy = exact.sampleProxy(p, hint);
-  VoxelSample s{fixed.value(proxy.value),
-                {FixedPoint::gradient(proxy.gradient.x()), FixedPoint::gradient(proxy.gradient.y()),
-                 FixedPoint::gradient(proxy.gradient.z())}};
-  sculpts.subtractGridKernels(p, leaf, s);
-  leaf.voxels[offset] = s;
-  leaf.proxyNormals[offset] = packUnitVector(proxy.gradient);
-  leaf.filled[word].fetch_or(bit, std::memory_order_release);
+  writeVoxel(leaf, offset, exact.sampleProxy(voxelCentreWorld(leaf, offset), hint));
   ShardCounters& n = counters[shardOf()];
   n.voxels.fetch_add(1, std::memory_order_relaxed);
   n.fillNanos.fetch_add(nanosSince(start), std::memory_order_relaxed);
@@ -503,8 +500,27 @@ std::size_t FieldCache::fillBands(const std::vector<Vec3>& seeds, const std::fun
     }
     tbb::this_task_arena::isolate([&] {
       tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t i) {
+        const int ox = unpackKeyAxis(kept[i], 0) * kLeafDim, oy = unpackKeyAxis(kept[i], 1) * kLeafDim,
+                  oz = unpackKeyAxis(kept[i], 2) * kLeafDim;
         FieldQueryHint hint;
-        m.fillLeafCells(kept[i], hint, nullptr);
+        for (int x = 0; x < kLeafDim; ++x)
+          for (int y = 0; y < kLeafDim; ++y)
+            for (int step = 0; step < kLeafDim; ++step) {
+              const int z = (y & 1) ? kLeafDim - 1 - step : step;  // serpentine: each query near the last
+              Cell c{{ox + x, oy + y, oz + z}, {0.0, 0.0, 0.0}};
+              for (int round = 0; round < kLookupRounds; ++round) {
+                std::uint64_t missing = 0;
+                bool missingForQuery = false;
+                CellCorners corners;
+                CellLookup found;
+                {
+                  ShardedSharedLock lock(m.mutex);
+                  found = m.lookupCell(c, false, corners, &hint, missing, missingForQuery);
+                }
+                if (found != CellLookup::MissingLeaf) break;
+                m.ensureLeaf(missing, false);
+              }
+            }
       });
     });
     total += kept.size();
@@ -526,32 +542,6 @@ std::size_t FieldCache::fillBands(const std::vector<Vec3>& seeds, const std::fun
     frontier = std::move(next);
   }
   return total;
-}
-
-bool FieldCache::Impl::fillLeafCells(std::uint64_t key, FieldQueryHint& hint, const std::atomic<bool>* interrupt) {
-  const int ox = unpackKeyAxis(key, 0) * kLeafDim, oy = unpackKeyAxis(key, 1) * kLeafDim,
-            oz = unpackKeyAxis(key, 2) * kLeafDim;
-  for (int x = 0; x < kLeafDim; ++x)
-    for (int y = 0; y < kLeafDim; ++y) {
-      if (interrupt && interrupt->load(std::memory_order_relaxed)) return false;
-      for (int step = 0; step < kLeafDim; ++step) {
-        const int z = (y & 1) ? kLeafDim - 1 - step : step;  // serpentine: each query near the last
-        Cell c{{ox + x, oy + y, oz + z}, {0.0, 0.0, 0.0}};
-        for (int round = 0; round < kLookupRounds; ++round) {
-          std::uint64_t missing = 0;
-          bool missingForQuery = false;
-          CellCorners corners;
-          CellLookup found;
-          {
-            ShardedSharedLock lock(mutex);
-            found = lookupCell(c, false, corners, &hint, missing, missingForQuery);
-          }
-          if (found != CellLookup::MissingLeaf) break;
-          ensureLeaf(missing, false);
-        }
-      }
-    }
-  return true;
 }
 
 void FieldCache::startPrefill() {

@@ -66,7 +66,7 @@ struct FieldCacheStats {
   double fillSeconds = 0.0;             // wall-clock seconds spent filling voxels, summed over threads
   double sculptUpdateSeconds = 0.0;     // wall-clock seconds spent applying kernels
   std::uint64_t prefillLeaves = 0;      // leaves the background fill completed (startPrefill)
-  double prefillSeconds = 0.0;          // its thread's wall-clock seconds in those (on an idle core)
+  double prefillSeconds = 0.0;          // its thread's wall-clock seconds in its steps
   bool prefillRunning = false;          // it has leaves left to visit
   double maxErrorVoxels = 0.0;          // largest |cached - exact| seen by crossCheck, voxels
   std::uint64_t crossChecked = 0;       // points crossCheck compared
@@ -130,10 +130,11 @@ class FieldCache final : public CanvasField {
   std::size_t fillBands(const std::vector<Vec3>& seedsWorld,
                         const std::function<bool(std::size_t leavesFilled)>& keepGoing = {});
 
-  // Starts filling the active bands ahead of need on a thread of its own that runs only on an
-  // idle core: a flood over the band's leaves from seeds on the proxy at each active level,
-  // taken up again when levels change, until the bands are full or 3/4 of the memory cap is
-  // used. Answers do not depend on it. A second call does nothing. While it runs, the exact
+  // Starts filling the active bands ahead of need on a low-priority thread of its own: a flood
+  // over the band's leaves from seeds on the proxy at each active level, taken up again when
+  // levels change, until the bands are full or 3/4 of the memory cap is used. Samples do not
+  // depend on it; traceLevel does, within rounding (it skips unfilled cells), so with it
+  // running a replay is not reproducible to the bit. A second call does nothing. While it runs, the exact
   // field's sculpts may change only under a PrefillPause.
   void startPrefill();
   // Holds the background fill between two steps for its lifetime (none started: does nothing).

@@ -78,15 +78,16 @@ struct FieldCache::Impl {
   // A query's lookup under the exclusive lock (after its leaves kept being evicted between
   // rounds): allocates what the cell needs, reads it, then evicts over the cap.
   FieldSample sampleExclusively(const Cell& cell, const Vec3& pWorld, FieldQueryHint* hint);
-  // Fills the corners of every cell of the leaf (and so the voxels of the next leaves its
-  // cells reach). No lock held by the caller. False when `interrupt` turned true first.
-  bool fillLeafCells(std::uint64_t leafKey, FieldQueryHint& hint, const std::atomic<bool>* interrupt);
   // Stores the leaf's voxels not filled yet from proxy samples taken at their centres
   // (voxelOffsetInLeaf order), the grid kernels subtracted, as fillVoxel would. Takes the
   // shared lock. False when the leaf is gone or the sculpts changed since (nothing stored).
   bool storeProxySamples(std::uint64_t leafKey, const FieldSample* proxy);
   // Fills one voxel from the exact field (shared lock held).
   void fillVoxel(CacheLeaf& leaf, int offset, FieldQueryHint* hint) const;
+  // Its claim bit taken (shared lock held): stores the voxel's F, from the proxy sample at its
+  // centre less the grid kernels, and its proxy normal, then sets its filled bit.
+  void writeVoxel(CacheLeaf& leaf, int offset, const FieldSample& proxy) const;
+  Vec3 voxelCentreWorld(const CacheLeaf& leaf, int offset) const;
   // The interpolant at fractions t of the looked-up cell, with the narrow kernels (shared lock held).
   FieldSample interpolate(const CellCorners& cell, const double t[3], const Vec3& pWorld) const;
   // Exclusive lock held: inserts the leaf of `key` (or rejects it: forQuery and outside) and

@@ -1,6 +1,6 @@
 // `overcoat paint INPUT.json -o PAINTING.json [--exact | --cached [--prefill]]
-// [--report REPORT.json] [--quiet]`: replays an input script, or the input a painting was made from, and writes
-// the painting (and the report). Nothing is written unless the whole replay succeeded; both
+// [--report REPORT.json] [--quiet]`: replays an input script, or the input a painting was
+// made from, and writes the painting (and the report). Nothing is written unless the whole replay succeeded; both
 // files are written atomically.
 
 #include <filesystem>

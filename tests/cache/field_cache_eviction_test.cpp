@@ -22,6 +22,12 @@ std::size_t bytesPerLeaf(const ProxyField& field, const FieldCacheOptions& optio
   return s.leafBytes / s.leavesResident;
 }
 
+// The same options with a cap no test reaches (1 GiB): the reference cache.
+FieldCacheOptions uncapped(FieldCacheOptions options) {
+  options.memoryCapBytes = std::size_t(1) << 30;
+  return options;
+}
+
 // The centre of the cell whose lower corner is voxel (ix, iy, iz).
 Vec3 cellCentre(const FieldCache& cache, int ix, int iy, int iz) {
   return cache.voxelOriginWorld() + cache.voxelSize() * Vec3(ix + 0.5, iy + 0.5, iz + 0.5);
@@ -66,9 +72,7 @@ TEST_CASE("a cache under a small memory cap evicts leaves and still answers as a
   CHECK(leafBytes > 512 * 16);  // the voxel samples at least
   small.memoryCapBytes = 40 * leafBytes;
   FieldCache capped(*field, small);
-  FieldCacheOptions roomy = small;
-  roomy.memoryCapBytes = std::size_t(1) << 30;
-  FieldCache reference(*field, roomy);
+  FieldCache reference(*field, uncapped(small));
   const double h = capped.voxelSize();
 
   // Points all around the torus, in batches and one by one, twice over.
@@ -178,9 +182,7 @@ TEST_CASE("a cache capped at one leaf answers cells whose corners span leaves fr
   FieldCacheOptions tiny = test::optionsAcross(*field, 128);
   tiny.memoryCapBytes = bytesPerLeaf(*field, tiny);
   FieldCache capped(*field, tiny);
-  FieldCacheOptions roomy = tiny;
-  roomy.memoryCapBytes = std::size_t(1) << 30;
-  FieldCache reference(*field, roomy);
+  FieldCache reference(*field, uncapped(tiny));
   const double h = capped.voxelSize();
 
   const BandPoints band = sampleBandPoints(*field, 0.0, 1.0 * h, 600, 17);
