@@ -13,7 +13,7 @@ add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mes
 target_link_libraries(overcoat_mesh PUBLIC overcoat_geometry PRIVATE assimp::assimp)
 
 add_library(overcoat_field STATIC
-  field/canvas_field.cpp field/pseudonormals.cpp field/mesh_distance.cpp field/sculpt_index.cpp
+  field/canvas_field.cpp field/fast_winding_number.cpp field/pseudonormals.cpp field/mesh_distance.cpp field/sculpt_index.cpp
   field/proxy_field.cpp field/sphere_trace.cpp field/canvas_scene.cpp)
 target_link_libraries(overcoat_field PUBLIC overcoat_mesh TBB::tbb PRIVATE embree)
 

@@ -25,17 +25,19 @@ bool BandClassifier::outside(const ProxyField& exact, const SculptGrid& sculpts,
   const Vec3 centre = lattice_.regionCentreWorld(x, y, z, dim);
   const double halfDiagonal = lattice_.regionHalfDiagonalWorld(dim);
   const double proxy = exact.sampleProxy(centre).value;
-  // F = f_P - S over the region lies in [f_P(c) - hd - S+, f_P(c) + hd + S-], S+ and S- the
-  // bounds on the raising and the digging kernels there: outside when no active level lies
-  // within the margin of that range.
-  const double margin = (bandVoxels_ + kSqrt3) * lattice_.h;
+  // F = f_P - S over the region lies in [f_P(c) - L hd - S+, f_P(c) + L hd + S-], L the
+  // proxy distance's slope bound, S+ and S- the bounds on the raising and the digging kernels
+  // there: outside when no active level lies within the margin of that range.
+  const double slope = exact.meshDistance().slopeBound();
+  const double reach = slope * halfDiagonal;
+  const double margin = (bandVoxels_ + slope * kSqrt3) * lattice_.h;
   const auto noLevelIn = [&](double lo, double hi) {
     const auto it = std::lower_bound(levels.begin(), levels.end(), lo);
     return it == levels.end() || *it > hi;
   };
-  if (!noLevelIn(proxy - halfDiagonal - margin, proxy + halfDiagonal + margin)) return false;
+  if (!noLevelIn(proxy - reach - margin, proxy + reach + margin)) return false;
   const SculptBounds s = sculpts.regionBound(centre, halfDiagonal, lattice_.regionBoxWorld(x, y, z, dim));
-  return noLevelIn(proxy - halfDiagonal - s.raising - margin, proxy + halfDiagonal + s.digging + margin);
+  return noLevelIn(proxy - reach - s.raising - margin, proxy + reach + s.digging + margin);
 }
 
 bool BandClassifier::leafIsOutside(const ProxyField& exact, const SculptGrid& sculpts, std::uint64_t key,
@@ -91,7 +93,8 @@ void BandClassifier::forgetOutside() {
 }
 
 bool BandClassifier::decisionsHoldWhenAdding(const std::vector<double>& before, const std::vector<double>& after) const {
-  // The narrowest span a test checks for a level (outside()): a leaf's, with no sculpt bound.
+  // The narrowest span a test checks for a level (outside()): a leaf's, with no sculpt bound
+  // and a unit slope (a steeper proxy only widens it).
   const double span = 2.0 * (lattice_.regionHalfDiagonalWorld(1 << kLeafLog2) + (bandVoxels_ + kSqrt3) * lattice_.h);
   for (const double level : after) {
     const auto above = std::lower_bound(before.begin(), before.end(), level);

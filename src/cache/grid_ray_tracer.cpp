@@ -16,6 +16,7 @@ namespace {
 constexpr int kRootDepth = 4;        // cell segments are halved up to this often to rule out a root
 constexpr int kRefineIterations = 60;
 constexpr double kApproachVoxels = 1.5;  // exact eq. 9 steps at least this long skip unfilled cells
+constexpr double kSkipMarginVoxels = 0.5;  // how far from the level a skip stops, in voxels
 
 struct RayInVoxels {
   Vec3 u0;   // voxel coordinates of the origin
@@ -119,17 +120,12 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
         else
           next = Next::Allocate, allocateKey = leafKey;
       } else {
-        // Walk the leaf's cells (3D DDA) from the one holding the ray at tProbe.
+        // Walk the leaf's cells (3D DDA) from the one holding the ray at tProbe. A cell's
+        // segment is computed from its index alone, never from where the walk entered it, so
+        // that its root does not depend on which cells were filled, and so skipped, before.
         int ci[3] = {cell.i[0], cell.i[1], cell.i[2]};
         int stepAxis[3];
-        double tBoundary[3], tDelta[3];
-        for (int k = 0; k < 3; ++k) {
-          stepAxis[k] = ray.dv[k] > 0.0 ? 1 : (ray.dv[k] < 0.0 ? -1 : 0);
-          tBoundary[k] = stepAxis[k] > 0   ? (ci[k] + 1 - ray.u0[k]) * ray.invDv[k]
-                         : stepAxis[k] < 0 ? (ci[k] - ray.u0[k]) * ray.invDv[k]
-                                           : std::numeric_limits<double>::infinity();
-          tDelta[k] = stepAxis[k] != 0 ? std::abs(ray.invDv[k]) : std::numeric_limits<double>::infinity();
-        }
+        for (int k = 0; k < 3; ++k) stepAxis[k] = ray.dv[k] > 0.0 ? 1 : (ray.dv[k] < 0.0 ? -1 : 0);
         const int leafIndex[3] = {ci[0] >> kLeafLog2, ci[1] >> kLeafLog2, ci[2] >> kLeafLog2};
         while (next == Next::Continue) {
           if (t > tExit || steps >= stepLimit) {
@@ -137,17 +133,33 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
             break;
           }
           ++steps;
+          double tBoundary[3], t0 = tEnter;  // where the ray leaves the cell across each axis; enters it
+          for (int k = 0; k < 3; ++k) {
+            tBoundary[k] = std::numeric_limits<double>::infinity();
+            if (stepAxis[k] == 0) continue;
+            tBoundary[k] = (ci[k] + (stepAxis[k] > 0 ? 1 : 0) - ray.u0[k]) * ray.invDv[k];
+            t0 = std::max(t0, (ci[k] + (stepAxis[k] > 0 ? 0 : 1) - ray.u0[k]) * ray.invDv[k]);
+          }
           const double t1 = std::min({tBoundary[0], tBoundary[1], tBoundary[2], tExit});
           Cell c{{ci[0], ci[1], ci[2]}, {0.0, 0.0, 0.0}};
           if (t >= probeAfter && !m.cellFilled(c)) {
             // Far from the level, one exact proxy distance skips cells that filling would cost
-            // several exact samples each: along the step |F - l| stays above 0 by f_P's unit
+            // several exact samples each: along the step |F - l| stays above 0 by f_P's slope
             // slope and the kernels' reach from p (SculptGrid::safeApproach). Near the level
-            // the grid walk takes over.
+            // the grid walk takes over. The step stops kSkipMarginVoxels short of the level,
+            // so what it skips holds no root of the interpolant either (whose error is far
+            // below that): the walk finds the same first root whether it skipped or visited
+            // those cells.
             const Vec3 p = o + t * d;
             const double proxy = m.exact.sampleProxy(p, &hint).value;
-            double step = std::abs(proxy - level) - leaf->sculptBound;
-            if (step < kApproachVoxels * m.lattice.h) step = std::max(step, m.sculpts.safeApproach(*leaf, p, proxy - level));
+            const double margin = kSkipMarginVoxels * m.lattice.h;
+            const double gap = proxy - level;
+            const double shrunk = gap > 0.0 ? std::max(0.0, gap - margin) : std::min(0.0, gap + margin);
+            // f_P changes by at most its slope bound per unit of the step.
+            const double slope = m.exact.meshDistance().slopeBound();
+            double step = (std::abs(shrunk) - leaf->sculptBound) / slope;
+            if (step < kApproachVoxels * m.lattice.h)
+              step = std::max(step, m.sculpts.safeApproach(*leaf, p, shrunk / slope));
             if (step >= kApproachVoxels * m.lattice.h) {
               const int leafLo[3] = {leafIndex[0] * kLeafDim, leafIndex[1] * kLeafDim, leafIndex[2] * kLeafDim};
               t = std::max(nudge(t), std::min(t + step, nudge(regionExit(ray, leafLo, kLeafDim))));
@@ -173,7 +185,7 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
           FieldSample s;
           if (found == CellLookup::Feature) {
             // The exact field serves this cell: eq. 9 within it.
-            double tc = t;
+            double tc = t0;
             if (sphereSegment(
                     tc, t1, [&](const Vec3& p) { return m.exact.sample(p, &hint); },
                     [&](const Vec3& p, const FieldSample& e) { return m.exact.levelDistanceBound(p, level, e); }, s))
@@ -182,7 +194,7 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
             // Exact narrow kernels on top of the interpolant: sphere tracing with the cell's
             // bound plus theirs.
             const double lipschitz = cellLipschitz(corners.corner, m.lattice.h, m.fixed) + corners.leaf->narrowLipschitz;
-            double tc = t;
+            double tc = t0;
             if (sphereSegment(
                     tc, t1, [&](const Vec3& p) { return served((p - o).dot(d)); },
                     [&](const Vec3&, const FieldSample& e) { return std::abs(e.value - level) / lipschitz; }, s))
@@ -197,7 +209,7 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
               FieldSample s;
             };
             const auto probe = [&](double at) { return Probe{at, served(at)}; };
-            Probe found0 = probe(t), found1 = probe(t1);
+            Probe found0 = probe(t0), found1 = probe(t1);
             double hitT = -1.0;
             FieldSample hitS;
             const auto refine = [&](Probe a, Probe b) {
@@ -244,7 +256,6 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
             break;
           }
           ci[axis] += stepAxis[axis];
-          tBoundary[axis] += tDelta[axis];
           if ((ci[axis] >> kLeafLog2) != leafIndex[axis]) break;  // left the leaf
         }
       }

@@ -11,6 +11,13 @@
 #include "util/error.h"
 
 namespace overcoat {
+namespace {
+
+// Winding numbers within this of 0 or 1 count as clearly outside or inside: the hierarchical
+// evaluation's error stays below it, so closed parts keep their exact distance.
+constexpr double kWindingSnap = 0.02;
+
+}  // namespace
 
 struct MeshDistance::Embree {
   RTCDevice device = nullptr;
@@ -97,6 +104,8 @@ MeshDistance::MeshDistance(TriangleMesh mesh) : mesh_(std::move(mesh)) {
     if (!isDegenerateTriangle(mesh_, t, lengthScale_)) live_.push_back(static_cast<std::uint32_t>(t));
   if (live_.empty()) throw ArgumentError("MeshDistance", "the mesh has no non-degenerate triangle");
   normals_ = computePseudonormals(mesh_);
+  sign_ = chooseSignMethod(validateMesh(mesh_));
+  if (sign_.method == SignMethod::WindingNumber) winding_ = std::make_unique<FastWindingNumber>(mesh_, live_);
   buildBoundingSpheres();
 
   embree_ = std::make_unique<Embree>();
@@ -135,10 +144,28 @@ MeshDistanceResult MeshDistance::finish(const Vec3& p, std::uint32_t tri, const 
   }
   const Vec3 d = p - cp.point;
   const double dist = d.norm();
+  const bool onSurface = dist <= 1e-10 * lengthScale_;
+  if (winding_) {
+    // f = g(w) |x - c| with g falling from 1 to -1 as w goes from kWindingSnap to
+    // 1 - kWindingSnap: exactly the distance where the winding number is clear, and
+    // continuous across the surface w = 1/2 that closes a hole, where g passes 0.
+    const WindingNumberSample w = winding_->evaluate(p);
+    constexpr double kSlope = 1.0 / (1.0 - 2.0 * kWindingSnap);
+    const double raw = (1.0 - 2.0 * w.value) * kSlope;
+    const double g = std::clamp(raw, -1.0, 1.0);
+    r.signedDistance = g * dist;
+    if (onSurface) {
+      r.gradient = (g < 0.0 ? -1.0 : 1.0) * normal;
+    } else {
+      r.gradient = g * d / dist;
+      if (raw > -1.0 && raw < 1.0) r.gradient += (-2.0 * kSlope * dist) * w.gradient;
+    }
+    return r;
+  }
   const double sign = d.dot(normal) < 0.0 ? -1.0 : 1.0;
   r.signedDistance = sign * dist;
   // Close to the surface (x - c)/|x - c| loses its digits: use the feature's normal.
-  r.gradient = dist > 1e-10 * lengthScale_ ? Vec3(sign * d / dist) : normal;
+  r.gradient = !onSurface ? Vec3(sign * d / dist) : normal;
   return r;
 }
 

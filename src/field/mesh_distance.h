@@ -1,6 +1,7 @@
 #pragma once
-// Exact signed distance to a triangle mesh: closest point through Embree's BVH point query,
-// sign from the closest feature's angle-weighted pseudonormal (paper 3.3.4, DESIGN.md §2).
+// Exact distance to a triangle mesh through Embree's BVH point query, signed by the closest
+// feature's angle-weighted pseudonormal (paper 3.3.4, DESIGN.md §2) on closed oriented
+// meshes, and by the generalized winding number on any other (field/sign_method.h).
 
 #include <array>
 #include <cstdint>
@@ -9,7 +10,9 @@
 #include <memory>
 #include <vector>
 
+#include "field/fast_winding_number.h"
 #include "field/pseudonormals.h"
+#include "field/sign_method.h"
 #include "geometry/triangle_closest_point.h"
 #include "mesh/triangle_mesh.h"
 
@@ -52,6 +55,12 @@ class MeshDistance {
   double coarseUpperBound(const Vec3& pWorld) const;
 
   const TriangleMesh& mesh() const { return mesh_; }
+  const SignChoice& sign() const { return sign_; }
+  // A bound on the signed distance's slope (world units per world unit): 1 for a distance
+  // signed by pseudonormals; more where the winding number's sign blends across a hole.
+  double slopeBound() const { return winding_ ? kWindingSlopeBound : 1.0; }
+  // Measured up to 1.32 on lines through a hole's rim (tests/field/fast_winding_number_test).
+  static constexpr double kWindingSlopeBound = 1.5;
   const Pseudonormals& pseudonormals() const { return normals_; }
   Aabb bounds() const { return bounds_; }
 
@@ -67,6 +76,8 @@ class MeshDistance {
   TriangleMesh mesh_;
   std::vector<std::uint32_t> live_;  // non-degenerate triangles; Embree primID indexes this
   Pseudonormals normals_;
+  SignChoice sign_;
+  std::unique_ptr<FastWindingNumber> winding_;  // when sign_ is by the winding number
   Aabb bounds_;
   double lengthScale_ = 1.0;  // bbox diagonal, world units
   std::unique_ptr<Embree> embree_;

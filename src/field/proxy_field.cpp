@@ -34,11 +34,12 @@ FieldSample ProxyField::sample(const Vec3& p, FieldQueryHint* hint) const {
 
 double ProxyField::levelDistanceBound(const Vec3& p, double level, const FieldSample& s) const {
   const double gap = std::abs(s.value - level);
-  if (sculpts_.empty()) return gap;
+  const double slope = distance_->slopeBound();
+  if (sculpts_.empty()) return gap / slope;
   const SculptStepBound b = index_.stepBound(p, sculpts_, gap);
   // Eq. 9: inside supports divide by the Lipschitz constant of f; and never step into a
   // support not yet accounted for.
-  return std::min(gap / (1.0 + b.lipschitz), b.supportDistance);
+  return std::min(gap / (slope + b.lipschitz), b.supportDistance);
 }
 
 Aabb ProxyField::bounds() const {

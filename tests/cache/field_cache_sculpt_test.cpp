@@ -489,3 +489,57 @@ TEST_CASE("traceLevel on a heavily sculpted cache finds the cached field's first
   }
   CHECK(hits > 80);
 }
+
+TEST_CASE("traceLevel's answer does not depend on which cells are filled", "[cache][sculpt][trace]") {
+  auto field = test::loadTestField("sphere.obj");
+  const Vec3 c = field->bounds().center();
+  const double h = field->meshDistance().bounds().diagonal() / 128.0;
+  const std::vector<SculptStroke> strokes = addRandomSculpts(*field, c, 150, 4.0 * h, 16.0 * h, 0.4, 0.6, 97);
+  const std::vector<double> levels = {0.0, 2.0 * h};
+  // One cache filled only by the rays themselves, one with whole bands filled first, one with
+  // scattered cells filled first by samples near the surface.
+  FieldCache fresh(*field, test::optionsAcross(*field, 128));
+  FieldCache banded(*field, test::optionsAcross(*field, 128));
+  FieldCache scattered(*field, test::optionsAcross(*field, 128));
+  for (FieldCache* cache : {&fresh, &banded, &scattered}) cache->setActiveLevels(levels);
+  REQUIRE(test::fillBandsFromVertices(banded) > 0);
+  std::mt19937_64 rng(98);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n = 0; n < 4000; ++n) {
+    const Vec3 p = test::surfacePoint(*field, std::size_t(n * 13) % field->meshDistance().mesh().triangles.size());
+    scattered.sample(p + 3.0 * h * Vec3(u(rng), u(rng), u(rng)));
+  }
+  struct Ray {
+    Vec3 origin, dir;
+  };
+  std::vector<Ray> rays;
+  for (int r = 0; r < 200; ++r) {
+    const Vec3 target = strokes[std::size_t(r * 7) % strokes.size()].pointsWorld.front() + 0.05 * Vec3(u(rng), u(rng), u(rng));
+    const Vec3 dir = ((target - c).normalized() * -1.0 + 0.8 * Vec3(u(rng), u(rng), u(rng))).normalized();
+    rays.push_back({target - 1.5 * dir, dir});
+  }
+  int hits = 0;
+  for (std::size_t r = 0; r < rays.size(); ++r)
+    for (const double level : levels) {
+      const SphereTraceResult a = fresh.traceLevel(rays[r].origin, rays[r].dir, level, 0.0, {});
+      const SphereTraceResult b = banded.traceLevel(rays[r].origin, rays[r].dir, level, 0.0, {});
+      // The scattered cache traces the rays in reverse order, so its fills differ again.
+      const Ray& q = rays[rays.size() - 1 - r];
+      const SphereTraceResult cr = scattered.traceLevel(q.origin, q.dir, level, 0.0, {});
+      const SphereTraceResult ar = fresh.traceLevel(q.origin, q.dir, level, 0.0, {});
+      INFO("ray " << r << " level " << level / h << " voxels: fresh " << (a.hit() ? a.t : -1.0) << ", banded "
+                  << (b.hit() ? b.t : -1.0));
+      REQUIRE(a.status == b.status);
+      REQUIRE(ar.status == cr.status);
+      if (a.hit()) {
+        ++hits;
+        CHECK(a.t == b.t);
+        CHECK(a.sample.value == b.sample.value);
+      }
+      if (ar.hit()) {
+        CHECK(ar.t == cr.t);
+        CHECK(ar.sample.value == cr.sample.value);
+      }
+    }
+  CHECK(hits > 200);
+}

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <utility>
 
 #include "embed/stroke_embedder.h"
@@ -341,11 +342,11 @@ TEST_CASE("orthographic views embed all three tools: on the level, off the norma
   }
 }
 
-TEST_CASE("an open proxy: rays through its hole embed on the inside of the far wall", "[embed][embedder][open]") {
-  // sphere_open.obj: the icosphere without its first 10 triangles. Seen from outside the
-  // hole, a ray through it meets the back of the sphere from the inside: the stroke goes
-  // there, cut at the rim (an occluding contour), and never onto a surface spanning the
-  // hole, where the pseudonormal sign flips.
+TEST_CASE("an open proxy: its hole is closed where the winding number crosses one half", "[embed][embedder][open]") {
+  // sphere_open.obj: the icosphere without its first 10 triangles. Its sign comes from the
+  // winding number, so the canvas closes the hole along the surface w = 1/2: a stroke drawn
+  // across the hole stays on the front, in one piece, as on a closed sphere, and never drops
+  // through to the far wall's inside.
   const TriangleMesh mesh = test::loadTestMesh("sphere_open.obj");
   Vec3 rim = Vec3::Zero();  // the centre of the edges only one triangle uses
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
@@ -359,7 +360,9 @@ TEST_CASE("an open proxy: rays through its hole embed on the inside of the far w
     }
   REQUIRE(rimEdges > 0);
   const Vec3 holeDir = (rim / rimEdges).normalized();
+  const double rimDepth = (rim / rimEdges).dot(holeDir);  // the rim's plane along holeDir
   const ProxyField field(mesh);
+  REQUIRE(field.meshDistance().sign().method == SignMethod::WindingNumber);
 
   Camera camera = test::frontCamera();
   camera.eye = 5.0 * holeDir;
@@ -370,7 +373,8 @@ TEST_CASE("an open proxy: rays through its hole embed on the inside of the far w
   const StrokeEmbedding e = StrokeEmbedder(field).embed(camera, stroke, ToolSettings{});
   checkProjectsBack(camera, stroke, e);
 
-  // The reference: each ray's first hit on the mesh, brute force (Moeller-Trumbore).
+  // Which rays pass through the hole: their first hit on the mesh, brute force
+  // (Moeller-Trumbore), is on the far wall.
   const auto firstHit = [&](const Ray& ray, Vec3& hit) {
     double best = std::numeric_limits<double>::infinity();
     for (const auto& t : mesh.triangles) {
@@ -387,6 +391,7 @@ TEST_CASE("an open proxy: rays through its hole embed on the inside of the far w
     return true;
   };
   std::size_t throughHole = 0, onFront = 0, misses = 0;
+  std::set<std::size_t> piecesThroughHole;
   double worst = 0.0;
   for (const EmbeddedStroke& piece : e.pieces) {
     std::vector<bool> isFallback(piece.size(), false);
@@ -403,21 +408,33 @@ TEST_CASE("an open proxy: rays through its hole embed on the inside of the far w
         continue;
       }
       CHECK(!isFallback[i]);
-      // On the level (measured: 4.0e-3 at worst, at the rim)...
       worst = std::max(worst, std::abs(field.sample(p).value));
       CHECK(std::abs(field.sample(p).value) < 5e-3);
-      // ... on the wall the ray meets first: the far one through the hole. The nodes that
-      // end a piece at the rim sit on its edge, within 1e-4 px of rays on either side.
-      const bool far = hit.dot(holeDir) < 0.0;
-      (far ? throughHole : onFront) += 1;
-      if (i != 0 && i + 1 != piece.size()) CHECK((p.dot(holeDir) < 0.0) == far);
+      // Every point stays on the front: through the hole, on the cap near the rim's plane.
+      CHECK(p.dot(holeDir) > 0.0);
+      if (hit.dot(holeDir) < 0.0) {
+        ++throughHole;
+        piecesThroughHole.insert(piece.piece);
+        CHECK(p.dot(holeDir) > rimDepth - 0.1);
+      } else {
+        ++onFront;
+      }
     }
   }
   INFO("through the hole " << throughHole << ", on the front " << onFront << ", misses " << misses << ", worst "
-                           << worst << " |f| at worst, " << e.pieces.size() << " pieces");
+                           << worst << " |f|, " << e.pieces.size() << " pieces");
   CHECK(throughHole >= 3);
   CHECK(onFront >= 10);
-  CHECK(e.pieces.size() >= 3);  // cut at the rim on both sides
+  // The cap joins the rim: the points through the hole share a piece with front points.
+  REQUIRE(piecesThroughHole.size() == 1);
+  std::size_t frontInThatPiece = 0;
+  for (const EmbeddedStroke& piece : e.pieces)
+    if (piece.piece == *piecesThroughHole.begin())
+      for (std::size_t i = 0; i < piece.size(); ++i) {
+        Vec3 hit;
+        if (firstHit(piece.problem.rays[i], hit) && hit.dot(holeDir) > 0.0) ++frontInThatPiece;
+      }
+  CHECK(frontInThatPiece >= 4);
 }
 
 TEST_CASE("strokes whose rays miss every level get a reported fallback", "[embed][embedder][fallback]") {
