@@ -5,6 +5,7 @@
 
 #include "cli/cli_command.h"
 #include "cli/mesh_inspection.h"
+#include "field/sign_method.h"
 
 namespace overcoat::cli {
 namespace {
@@ -21,7 +22,8 @@ void printText(const std::string& file, const MeshReport& r) {
             << "  outward       " << yes(r.outward) << " (signed volume " << r.signedVolume << ")"
             << (r.flipped ? ", flipped on load" : "") << "\n"
             << "  degenerate    " << r.degenerate << "\n"
-            << "  components    " << r.components << "\n";
+            << "  components    " << r.components << "\n"
+            << "  sign          " << signMethodName(chooseSignMethod(r).method) << ": " << chooseSignMethod(r).reason << "\n";
   for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
 }
 

@@ -1,5 +1,6 @@
 #include "cli/mesh_inspection.h"
 
+#include "field/sign_method.h"
 #include "mesh/mesh_import.h"
 
 namespace overcoat::cli {
@@ -16,6 +17,7 @@ InspectedMesh inspectMesh(const std::string& path) {
 }
 
 nlohmann::json meshReportJson(const std::string& file, const MeshReport& r) {
+  const SignChoice sign = chooseSignMethod(r);
   return {{"file", file},
           {"vertices", r.vertices},
           {"triangles", r.triangles},
@@ -30,6 +32,8 @@ nlohmann::json meshReportJson(const std::string& file, const MeshReport& r) {
           {"misoriented_edges", r.misorientedEdges},
           {"degenerate", r.degenerate},
           {"components", r.components},
+          {"sign_method", signMethodName(sign.method)},
+          {"sign_reason", sign.reason},
           {"bbox", {{r.bbox.lo.x(), r.bbox.lo.y(), r.bbox.lo.z()}, {r.bbox.hi.x(), r.bbox.hi.y(), r.bbox.hi.z()}}},
           {"warnings", r.warnings}};
 }

@@ -80,13 +80,13 @@ MeshReport validateMesh(const TriangleMesh& mesh) {
 
   if (!r.closed)
     r.warnings.push_back("mesh is open: " + std::to_string(r.boundaryEdges) +
-                         " boundary edges; the field's sign may be wrong near the holes");
+                         " boundary edges; the field is signed by the winding number, which closes the holes");
   if (!r.manifold)
     r.warnings.push_back("mesh is not edge-manifold: " + std::to_string(r.nonManifoldEdges) +
-                         " edges shared by three or more triangles; the sign may be wrong there");
+                         " edges shared by three or more triangles; the field is signed by the winding number");
   if (!r.oriented)
     r.warnings.push_back("mesh is not consistently oriented: " + std::to_string(r.misorientedEdges) +
-                         " edges used twice in the same direction; the sign may be wrong there");
+                         " edges used twice in the same direction; the field is signed by the winding number");
   if (r.degenerate > 0)
     r.warnings.push_back(std::to_string(r.degenerate) +
                          " degenerate triangles (zero area or repeated corner) are ignored by the field");

@@ -24,6 +24,12 @@ TEST_CASE("overcoat info --json reports the validation keys", "[cli]") {
   CHECK(j["bbox"].size() == 2);
   CHECK(j["bbox"][0].size() == 3);
   CHECK_FALSE(j["warnings"].empty());
+  // An open mesh is signed by the winding number, and says why; a closed one by pseudonormals.
+  CHECK(j["sign_method"] == "winding_number");
+  CHECK(j["sign_reason"].get<std::string>().find("open") != std::string::npos);
+  const auto closed = runCommand(cli() + " info " + test::dataPath("meshes/sphere.obj") + " --json");
+  REQUIRE(closed.exitCode == 0);
+  CHECK(nlohmann::json::parse(closed.out)["sign_method"] == "pseudonormal");
 }
 
 TEST_CASE("overcoat info prints a text report and fails clearly on a bad file", "[cli]") {

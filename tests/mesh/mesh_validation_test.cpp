@@ -39,7 +39,7 @@ TEST_CASE("an open mesh loads with a warning naming its boundary edges", "[mesh]
   CHECK(r.boundaryEdges > 0);
   REQUIRE_FALSE(r.warnings.empty());
   CHECK(r.warnings[0].find(std::to_string(r.boundaryEdges) + " boundary edges") != std::string::npos);
-  CHECK(r.warnings[0].find("sign may be wrong") != std::string::npos);
+  CHECK(r.warnings[0].find("signed by the winding number") != std::string::npos);
 }
 
 TEST_CASE("non-manifold edges, misoriented edges and degenerate triangles are counted", "[mesh]") {
