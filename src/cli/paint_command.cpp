@@ -37,8 +37,8 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
       app->add_flag("--cached", opt->cached, "Embed on the sparse cache, cross-checked against the exact field");
   exact->excludes(cached);
   app->add_flag("--prefill", opt->prefill,
-                "--cached: fill the bands ahead of need on an idle core (faster; the painting then varies slightly "
-                "from run to run, see docs/cache.md)")
+                "--cached: fill the bands ahead of need on an idle core (the same painting, bit for bit; "
+                "see docs/cache.md)")
       ->needs(cached);
   app->add_option("--report", opt->report, "Per-stroke report to write (JSON): iterations, energies, fallbacks, "
                                            "splits, cache errors and polishes");

@@ -27,9 +27,9 @@ struct CanvasOptions {
   StrokeEmbedderOptions embedder;   // lengthScaleWorld <= 0: each proxy mesh's largest half extent
   int polishIterations = 30;        // cached mode: exact-field iterations for a stroke over tolerance
   bool prefillBands = false;        // cached mode: fill each cache's bands ahead of need on an idle
-                                    // core (FieldCache::startPrefill). Samples are the same either
-                                    // way, but ray walks skip unfilled cells, so the painting then
-                                    // varies slightly from run to run: off unless asked for
+                                    // core (FieldCache::startPrefill). The painting is the same
+                                    // either way; off unless asked for, as it does not pay
+                                    // measurably on two cores (docs/cache.md)
 };
 
 class DocumentCanvas {
