@@ -106,6 +106,7 @@ MeshDistance::MeshDistance(TriangleMesh mesh) : mesh_(std::move(mesh)) {
   normals_ = computePseudonormals(mesh_);
   sign_ = chooseSignMethod(validateMesh(mesh_));
   if (sign_.method == SignMethod::WindingNumber) winding_ = std::make_unique<FastWindingNumber>(mesh_, live_);
+  else buildParts();
   buildBoundingSpheres();
 
   embree_ = std::make_unique<Embree>();
@@ -126,6 +127,74 @@ MeshDistance::MeshDistance(TriangleMesh mesh) : mesh_(std::move(mesh)) {
 }
 
 MeshDistance::~MeshDistance() = default;
+
+void MeshDistance::buildParts() {
+  std::uint32_t count = 0;
+  const std::vector<std::uint32_t> component = triangleComponents(mesh_, count);
+  constexpr std::uint32_t kMaxParts = 64;   // past this, parts are taken as they come
+  if (count < 2 || count > kMaxParts) return;
+  std::vector<double> volume(count, 0.0);
+  std::vector<Aabb> box(count);
+  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
+    const Vec3 a = mesh_.corner(t, 0), b = mesh_.corner(t, 1), c = mesh_.corner(t, 2);
+    volume[component[t]] += a.dot(b.cross(c)) / 6.0;
+    for (const Vec3& v : {a, b, c}) box[component[t]].extend(v);
+  }
+  // A cavity's wall (negative volume after prepareProxyMesh) would be cut from a union, not
+  // joined to it: such meshes keep the plain closest-feature sign.
+  if (std::any_of(volume.begin(), volume.end(), [](double v) { return v <= 0.0; })) return;
+  std::vector<bool> overlaps(count, false);
+  for (std::uint32_t c = 0; c < count; ++c)
+    for (std::uint32_t d = c + 1; d < count; ++d)
+      if (box[c].intersects(box[d])) overlaps[c] = overlaps[d] = true;
+  std::vector<std::uint32_t> partOfComponent(count, kNoPart);
+  for (std::uint32_t c = 0; c < count; ++c)
+    if (overlaps[c]) {
+      partOfComponent[c] = static_cast<std::uint32_t>(parts_.size());
+      parts_.push_back(Part{nullptr, {}, box[c]});
+    }
+  if (parts_.empty()) return;
+  std::vector<TriangleMesh> partMesh(parts_.size());
+  std::vector<std::uint32_t> vertexIn(mesh_.vertices.size(), kNoPart);
+  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
+    const std::uint32_t k = partOfComponent[component[t]];
+    if (k == kNoPart) continue;
+    std::array<std::uint32_t, 3> local;
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t v = mesh_.triangles[t][j];
+      if (vertexIn[v] == kNoPart) {  // components share no vertex, so one index per vertex
+        vertexIn[v] = static_cast<std::uint32_t>(partMesh[k].vertices.size());
+        partMesh[k].vertices.push_back(mesh_.vertices[v]);
+      }
+      local[j] = vertexIn[v];
+    }
+    partMesh[k].triangles.push_back(local);
+    parts_[k].meshTriangle.push_back(static_cast<std::uint32_t>(t));
+  }
+  for (std::size_t k = 0; k < parts_.size(); ++k) parts_[k].distance = std::make_unique<MeshDistance>(std::move(partMesh[k]));
+  partOfTriangle_.assign(mesh_.triangles.size(), kNoPart);
+  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) partOfTriangle_[t] = partOfComponent[component[t]];
+  sign_.reason += "; " + std::to_string(parts_.size()) + " closed parts whose boxes overlap give their union's distance";
+}
+
+// The union's signed distance is the least of the parts'. A part whose box does not hold p
+// is at least as far as the closest triangle, from outside, so only the closest triangle's
+// own part and the parts whose boxes hold p can give less.
+MeshDistanceResult MeshDistance::unite(const Vec3& p, MeshDistanceResult nearest, bool bruteForce) const {
+  if (parts_.empty()) return nearest;
+  const std::uint32_t own = partOfTriangle_[nearest.triangle];
+  MeshDistanceResult best = nearest;
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    if (k == own || !parts_[k].box.contains(p)) continue;
+    const MeshDistance& part = *parts_[k].distance;
+    MeshDistanceResult r = bruteForce ? part.queryBruteForce(p) : part.query(p);
+    if (r.signedDistance < best.signedDistance) {
+      r.triangle = parts_[k].meshTriangle[r.triangle];
+      best = r;
+    }
+  }
+  return best;
+}
 
 MeshDistanceResult MeshDistance::finish(const Vec3& p, std::uint32_t tri, const TriangleClosestPoint& cp) const {
   MeshDistanceResult r;
@@ -179,7 +248,7 @@ MeshDistanceResult MeshDistance::query(const Vec3& p, std::uint32_t guessTriangl
   if (guessTriangle < mesh_.triangles.size()) seed = std::min(seed, triangleDistance(p, guessTriangle));
   // A tight starting radius lets Embree cull most nodes. (A greedy walk across edges to
   // tighten it further cost more than it saved: measured with callgrind.)
-  return search(p, seed);
+  return unite(p, search(p, seed), false);
 }
 
 void MeshDistance::buildBoundingSpheres() {
@@ -194,7 +263,7 @@ void MeshDistance::buildBoundingSpheres() {
 }
 
 MeshDistanceResult MeshDistance::queryUnseeded(const Vec3& p) const {
-  return search(p, std::numeric_limits<double>::infinity());
+  return unite(p, search(p, std::numeric_limits<double>::infinity()), false);
 }
 
 MeshDistanceResult MeshDistance::search(const Vec3& p, double seed) const {
@@ -219,7 +288,7 @@ MeshDistanceResult MeshDistance::search(const Vec3& p, double seed) const {
 MeshDistanceResult MeshDistance::queryBruteForce(const Vec3& p) const {
   MeshDistanceQuery q{this, p, 0.0};
   for (const std::uint32_t tri : live_) q.consider(tri);
-  return finish(p, q.bestTri, q.best);
+  return unite(p, finish(p, q.bestTri, q.best), true);
 }
 
 void MeshDistance::buildBoundGrid() {

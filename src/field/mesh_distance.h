@@ -2,6 +2,7 @@
 // Exact distance to a triangle mesh through Embree's BVH point query, signed by the closest
 // feature's angle-weighted pseudonormal (paper 3.3.4, DESIGN.md §2) on closed oriented
 // meshes, and by the generalized winding number on any other (field/sign_method.h).
+// Overlapping closed parts give their union's signed distance.
 
 #include <array>
 #include <cstdint>
@@ -78,6 +79,20 @@ class MeshDistance {
   Pseudonormals normals_;
   SignChoice sign_;
   std::unique_ptr<FastWindingNumber> winding_;  // when sign_ is by the winding number
+
+  // Closed parts whose boxes overlap another's, each with a distance of its own: the field is
+  // their union's, the least of their signed distances, so no face buried in another part
+  // is a surface. Empty for a single part, for parts apart, and with cavities.
+  struct Part {
+    std::unique_ptr<MeshDistance> distance;
+    std::vector<std::uint32_t> meshTriangle;  // this mesh's index of each of its triangles
+    Aabb box;
+  };
+  std::vector<Part> parts_;
+  std::vector<std::uint32_t> partOfTriangle_;  // index into parts_, or kNoPart
+  static constexpr std::uint32_t kNoPart = 0xffffffffu;
+  void buildParts();
+  MeshDistanceResult unite(const Vec3& p, MeshDistanceResult nearest, bool bruteForce) const;
   Aabb bounds_;
   double lengthScale_ = 1.0;  // bbox diagonal, world units
   std::unique_ptr<Embree> embree_;

@@ -95,9 +95,6 @@ MeshReport validateMesh(const TriangleMesh& mesh) {
   return r;
 }
 
-namespace {
-
-// Connected component (by shared vertices) of each triangle, numbered 0, 1, ...
 std::vector<std::uint32_t> triangleComponents(const TriangleMesh& mesh, std::uint32_t& count) {
   std::vector<std::uint32_t> parent(mesh.vertices.size());
   std::iota(parent.begin(), parent.end(), 0u);
@@ -116,7 +113,6 @@ std::vector<std::uint32_t> triangleComponents(const TriangleMesh& mesh, std::uin
   return out;
 }
 
-}  // namespace
 
 // Each closed component faces out of the solid: a component inside an even number of others
 // (a separate body) gets positive volume, one inside an odd number (a cavity's wall) negative.
@@ -129,47 +125,58 @@ MeshReport prepareProxyMesh(TriangleMesh& mesh) {
   const std::vector<std::uint32_t> component = triangleComponents(mesh, count);
   std::vector<double> volume(count, 0.0);
   std::vector<Aabb> box(count);
-  std::vector<Vec3> sample(count, Vec3::Zero());
-  std::vector<bool> sampled(count, false);
+  std::vector<std::size_t> size(count, 0);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const std::uint32_t c = component[t];
     const Vec3 a = mesh.corner(t, 0), b = mesh.corner(t, 1), d = mesh.corner(t, 2);
     volume[c] += a.dot(b.cross(d)) / 6.0;
     for (const Vec3& v : {a, b, d}) box[c].extend(v);
-    if (!sampled[c]) sample[c] = a, sampled[c] = true;
+    ++size[c];
+  }
+  // Up to kSamples vertices spread over each component: it lies inside another only when
+  // all of them do. One vertex inside is not enough: a nose that overlaps a head has some.
+  constexpr std::size_t kSamples = 8;
+  std::vector<std::vector<Vec3>> samples(count);
+  {
+    std::vector<std::size_t> seen(count, 0);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const std::uint32_t c = component[t];
+      const std::size_t stride = std::max<std::size_t>(1, size[c] / kSamples);
+      if (seen[c]++ % stride == 0 && samples[c].size() < kSamples) samples[c].push_back(mesh.corner(t, 0));
+    }
   }
   // How many other components enclose each one: |generalised winding number| of their
-  // triangles at one of its vertices (Jacobson et al. 2013; either winding counts). The test
-  // costs one atan2 per triangle of each candidate enclosure (a component whose box holds
-  // the vertex); past kMaxComponents components or kMaxWindingTerms terms in all, the whole
-  // mesh is oriented by its total volume, as a single component is.
+  // triangles at its samples (Jacobson et al. 2013; either winding counts). The test costs
+  // one atan2 per triangle of each candidate enclosure (a component whose box holds all the
+  // samples) and sample; past kMaxComponents components or kMaxWindingTerms terms in all, the
+  // whole mesh is oriented by its total volume, as a single component is.
   constexpr std::uint32_t kMaxComponents = 64;
   constexpr std::size_t kMaxWindingTerms = 20'000'000;  // well under a second
-  std::vector<std::size_t> size(count, 0);
-  for (const std::uint32_t c : component) ++size[c];
   std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;  // (inner c, enclosing d)
   std::size_t terms = 0;
   if (count <= kMaxComponents)
     for (std::uint32_t c = 0; c < count; ++c)
       for (std::uint32_t d = 0; d < count; ++d)
-        if (c != d && box[d].contains(sample[c])) {
+        if (c != d && std::all_of(samples[c].begin(), samples[c].end(), [&](const Vec3& v) { return box[d].contains(v); })) {
           candidates.emplace_back(c, d);
-          terms += size[d];
+          terms += size[d] * samples[c].size();
         }
   const bool perComponent = count <= kMaxComponents && terms <= kMaxWindingTerms;
   std::vector<int> depth(count, 0);
   if (perComponent && !candidates.empty()) {
     std::vector<std::vector<std::size_t>> trianglesOf(count);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) trianglesOf[component[t]].push_back(t);
-    for (const auto& [c, d] : candidates) {
+    const auto inside = [&](const Vec3& p, std::uint32_t d) {
       double w = 0.0;
       for (const std::size_t t : trianglesOf[d]) {
-        const Vec3 a = mesh.corner(t, 0) - sample[c], b = mesh.corner(t, 1) - sample[c], e = mesh.corner(t, 2) - sample[c];
+        const Vec3 a = mesh.corner(t, 0) - p, b = mesh.corner(t, 1) - p, e = mesh.corner(t, 2) - p;
         const double la = a.norm(), lb = b.norm(), le = e.norm();
         w += 2.0 * std::atan2(a.dot(b.cross(e)), la * lb * le + a.dot(b) * le + b.dot(e) * la + e.dot(a) * lb);
       }
-      if (std::abs(w) / (4.0 * M_PI) > 0.5) ++depth[c];
-    }
+      return std::abs(w) / (4.0 * M_PI) > 0.5;
+    };
+    for (const auto& [c, d] : candidates)
+      if (std::all_of(samples[c].begin(), samples[c].end(), [&](const Vec3& v) { return inside(v, d); })) ++depth[c];
   }
   if (!perComponent) volume.assign(count, r.signedVolume);  // every component follows the whole mesh
   std::vector<bool> flip(count, false);

@@ -32,10 +32,15 @@ MeshReport validateMesh(const TriangleMesh& mesh);
 
 // Validates, and flips the components of a closed, consistently oriented mesh that face into
 // the solid: each component inside an even number of others (a separate body) is made to
-// enclose positive volume, one inside an odd number (a cavity's wall) negative. The report
+// enclose positive volume, one inside an odd number (a cavity's wall) negative. A component
+// is inside another when its sampled vertices all are; one that only overlaps another (a
+// nose on a head) is a separate body. The report
 // says whether it flipped and warns about open or non-manifold meshes (their sign may be
 // wrong near holes).
 MeshReport prepareProxyMesh(TriangleMesh& mesh);
+
+// Connected component (by shared vertices) of each triangle, numbered 0 .. count - 1.
+std::vector<std::uint32_t> triangleComponents(const TriangleMesh& mesh, std::uint32_t& count);
 
 // True when triangle t has zero area (relative to `lengthScale`, world units) or a
 // repeated corner.

@@ -285,3 +285,53 @@ TEST_CASE("mixed-orientation components in one file: each solid's inside is insi
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("overlapping closed parts give their union's signed distance, with no buried sheets", "[field][mesh]") {
+  // A box [-1,1]^3 and a ball of radius 0.8 centred on the box's +x face, in one file: the
+  // ball's first vertex lies inside the box, some of its vertices outside.
+  const TriangleMesh box = test::loadTestMesh("box.obj");
+  TriangleMesh ball = test::loadTestMesh("sphere.obj");
+  for (Vec3& v : ball.vertices) v = Vec3(1.0, 0.0, 0.0) + 0.8 * v;
+  TriangleMesh both = box;
+  const std::uint32_t base = static_cast<std::uint32_t>(both.vertices.size());
+  both.vertices.insert(both.vertices.end(), ball.vertices.begin(), ball.vertices.end());
+  for (const auto& t : ball.triangles) both.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+  const MeshReport report = prepareProxyMesh(both);
+  CHECK(report.components == 2);
+  CHECK(!report.flipped);  // the ball overlaps the box; it is not a cavity's wall
+  const MeshDistance distance(both);
+  CHECK(distance.sign().method == SignMethod::Pseudonormal);
+  CHECK(distance.sign().reason.find("union") != std::string::npos);
+
+  // The reference: each part's signed distance by brute force, its sign from that part's
+  // winding number, and the least of the two.
+  const auto partDistance = [](const TriangleMesh& part, const Vec3& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < part.triangles.size(); ++t)
+      best = std::min(best, (p - closestPointOnTriangle(p, part.corner(t, 0), part.corner(t, 1), part.corner(t, 2)).point).norm());
+    return test::windingNumber(part, p) > 0.5 ? -best : best;
+  };
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int insideBoth = 0, nearBuried = 0;
+  for (int n = 0; n < 3000; ++n) {
+    // Half the points in the overlap's neighbourhood, where the buried faces are.
+    const Vec3 p = n % 2 == 0 ? Vec3(1.0 + 0.9 * u(rng), 0.9 * u(rng), 0.9 * u(rng)) : Vec3(2.2 * u(rng), 1.5 * u(rng), 1.5 * u(rng));
+    const double reference = std::min(partDistance(box, p), partDistance(ball, p));
+    const MeshDistanceResult r = distance.query(p);
+    INFO("at " << p.transpose());
+    CHECK(r.signedDistance == Approx(reference).margin(1e-12));
+    CHECK(distance.queryBruteForce(p).signedDistance == Approx(reference).margin(1e-12));
+    const double toBoxFaces = std::abs(partDistance(box, p)), toBallFaces = std::abs(partDistance(ball, p));
+    if (partDistance(box, p) < 0.0 && partDistance(ball, p) < 0.0) ++insideBoth;
+    // Inside the union, near a face of one part buried in the other: the soup's distance
+    // would be that face's, and its sign the buried part's.
+    if (reference < -0.1 && std::min(toBoxFaces, toBallFaces) < 0.05) {
+      ++nearBuried;
+      CHECK(r.signedDistance < -0.1);
+    }
+  }
+  INFO("inside both " << insideBoth << ", near a buried face " << nearBuried);
+  CHECK(insideBoth > 300);
+  CHECK(nearBuried > 50);
+}
