@@ -14,6 +14,7 @@ PACKAGES=(
   libcgal-dev libgmp-dev libmpfr-dev gnuplot-nox jq
   clang libclang-rt-14-dev
   python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  assimp-testmodels
 )
 
 missing=()

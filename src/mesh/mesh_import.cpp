@@ -256,7 +256,7 @@ TriangleMesh importMesh(const std::string& path, const MeshImportOptions& option
   TriangleMesh mesh;
   if (hasExtension(path, ".off") || hasExtension(path, ".obj")) {
     try {
-      mesh = hasExtension(path, ".off") ? readOff(path, limit.triangles) : readObj(path, limit.triangles);
+      mesh = hasExtension(path, ".off") ? readOff(path, limit.triangles) : readObj(path, limit.triangles, options.warnings);
     } catch (const FormatError& e) {
       // Our readers stop at the limit; say which limit it was.
       if (e.problem().find("exceed the limit") == std::string::npos) throw;
@@ -298,6 +298,8 @@ std::size_t keepImportersFor(Assimp::Importer& importer, const std::string& exte
     std::set<std::string> extensions;
     reader->GetExtensionList(extensions);
     if (extensions.count(extension)) continue;
+    // Ogre names its meshes NAME.mesh.xml; XGL's content is XML, and its own sample is a .xml.
+    if (extension == "xml" && (extensions.count("mesh.xml") || extensions.count("xgl"))) continue;
     importer.UnregisterLoader(reader);  // hands it back without deleting it
     delete reader;
   }
@@ -307,28 +309,77 @@ std::size_t keepImportersFor(Assimp::Importer& importer, const std::string& exte
 TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles) {
   std::string extension = lowerExtension(path);
   if (!extension.empty()) extension.erase(0, 1);  // assimp lists extensions without the dot
-  Assimp::Importer importer;
-  if (keepImportersFor(importer, extension) == 0)
+  auto importer = std::make_unique<Assimp::Importer>();
+  if (keepImportersFor(*importer, extension) == 0)
     throw FormatError(path, "", extension.empty() ? "has no extension to name its format (.obj, .off, .ply, .stl, .gltf, .glb, .fbx, ...)"
                                                   : "no importer reads '." + extension + "' files");
-  // Lines and points carry no surface: drop them instead of failing the whole import.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_LINE | aiPrimitiveType_POINT);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_PreTransformVertices |
-                         aiProcess_SortByPType | aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path, flags);
+  // The node transforms are applied below rather than by aiProcess_PreTransformVertices,
+  // which asserts or crashes on the scene graphs some exporters write (a light without its
+  // node, a null child).
+  // Lines and points carry no surface: they are skipped below (aiProcess_SortByPType would
+  // drop them, but refuses a file for one empty mesh).
+  const unsigned flags = aiProcess_Triangulate | aiProcess_ValidateDataStructure;
+  const aiScene* scene = importer->ReadFile(path, flags);
+  if (!scene && std::string(importer->GetErrorString()).rfind("Validation failed", 0) == 0) {
+    // assimp's validation refuses whole files for parts it reads fine: an STL solid with no
+    // facets, a light with no node. What is read is checked below, index by index and
+    // coordinate by coordinate, and the child process contains a crash. A fresh importer:
+    // reading again with the one whose validation failed crashes assimp 5.2.
+    importer = std::make_unique<Assimp::Importer>();
+    keepImportersFor(*importer, extension);
+    scene = importer->ReadFile(path, flags & ~unsigned(aiProcess_ValidateDataStructure));
+  }
   if (!scene) {
-    const std::string why = importer.GetErrorString();
+    const std::string why = importer->GetErrorString();
     if (why == "std::bad_alloc") throw std::bad_alloc();  // assimp caught it: the child reports the budget
     if (why.rfind("No suitable reader found", 0) == 0)  // every reader of the extension said no at a glance
       throw FormatError(path, "", "its content is not a '." + extension + "' file (the extension chooses the reader)");
     throw FormatError(path, "", "cannot be read as a mesh: " + why);
   }
-  if (scene->mNumMeshes == 0) throw FormatError(path, "", "contains no meshes");
+  if (scene->mNumMeshes == 0 || !scene->mMeshes) throw FormatError(path, "", "contains no meshes");
+
+  // Where each mesh goes: once per node that holds it, under the product of the transforms
+  // above that node; a mesh no node holds, as it is. A broken graph (null children, cycles)
+  // is walked as far as it holds.
+  struct Placement {
+    unsigned mesh;
+    aiMatrix4x4 worldFromMesh;
+  };
+  std::vector<Placement> placements;
+  std::vector<bool> placed(scene->mNumMeshes, false);
+  struct Pending {
+    const aiNode* node;
+    aiMatrix4x4 parent;
+    int depth;
+  };
+  std::vector<Pending> stack;
+  if (scene->mRootNode) stack.push_back({scene->mRootNode, aiMatrix4x4(), 0});
+  std::size_t visits = 0;
+  constexpr int kMaxDepth = 256;
+  constexpr std::size_t kMaxVisits = 1'000'000;
+  while (!stack.empty() && ++visits <= kMaxVisits) {
+    const Pending at = stack.back();
+    stack.pop_back();
+    const aiMatrix4x4 transform = at.parent * at.node->mTransformation;
+    for (unsigned i = 0; at.node->mMeshes && i < at.node->mNumMeshes; ++i)
+      if (at.node->mMeshes[i] < scene->mNumMeshes) {
+        placements.push_back({at.node->mMeshes[i], transform});
+        placed[at.node->mMeshes[i]] = true;
+      }
+    if (at.depth < kMaxDepth)
+      for (unsigned c = 0; at.node->mChildren && c < at.node->mNumChildren; ++c)
+        if (at.node->mChildren[c]) stack.push_back({at.node->mChildren[c], transform, at.depth + 1});
+  }
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    if (!placed[m]) placements.push_back({m, aiMatrix4x4()});
 
   std::size_t triangleCount = 0, vertexCount = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    triangleCount += scene->mMeshes[m]->mNumFaces;
-    vertexCount += scene->mMeshes[m]->mNumVertices;
+  for (const Placement& place : placements) {
+    const aiMesh* am = scene->mMeshes[place.mesh];
+    if (!am) continue;
+    triangleCount += am->mNumFaces;
+    vertexCount += am->mNumVertices;
+    if (triangleCount > maxTriangles) break;
   }
   if (triangleCount > maxTriangles)
     throw FormatError(path, "", std::to_string(triangleCount) + " triangles exceed the limit of " +
@@ -340,11 +391,15 @@ TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles)
   TriangleMesh mesh;
   mesh.vertices.reserve(vertexCount);
   mesh.triangles.reserve(triangleCount);
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+  for (const Placement& place : placements) {
+    const unsigned m = place.mesh;
     const aiMesh* am = scene->mMeshes[m];
+    if (!am || !am->mVertices || (am->mNumFaces > 0 && !am->mFaces)) continue;
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
+    // A mirroring transform turns the winding inside out: swap two corners to keep it.
+    const bool mirrored = place.worldFromMesh.Determinant() < 0.0f;
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
-      const aiVector3D& p = am->mVertices[v];
+      const aiVector3D p = place.worldFromMesh * am->mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw FormatError(path, "mesh " + std::to_string(m) + ", vertex " + std::to_string(v),
                           "coordinate is NaN or infinite");
@@ -352,7 +407,7 @@ TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles)
     }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines left after triangulation
+      if (face.mNumIndices != 3 || !face.mIndices) continue;  // points and lines left after triangulation
       std::array<std::uint32_t, 3> t{};
       for (int k = 0; k < 3; ++k) {
         if (face.mIndices[k] >= am->mNumVertices)
@@ -360,6 +415,7 @@ TriangleMesh importWithAssimp(const std::string& path, std::size_t maxTriangles)
                             "vertex index " + std::to_string(face.mIndices[k]) + " out of range");
         t[k] = base + face.mIndices[k];
       }
+      if (mirrored) std::swap(t[1], t[2]);
       mesh.triangles.push_back(t);
     }
   }

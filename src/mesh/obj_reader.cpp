@@ -25,18 +25,21 @@ std::string_view nextToken(std::string_view& line) {
 }
 
 bool parseDouble(std::string_view token, double& value) {
+  // from_chars takes no leading '+', which exporters write ("+1.5").
+  if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
   return ec == std::errc() && ptr == token.data() + token.size();
 }
 
 }  // namespace
 
-TriangleMesh readObj(const std::string& path, std::size_t maxTriangles) {
+TriangleMesh readObj(const std::string& path, std::size_t maxTriangles, std::vector<std::string>* warnings) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path, "", "cannot be opened for reading");
   TriangleMesh mesh;
   std::string text;
   std::vector<std::uint32_t> corners;
+  std::size_t dropped = 0, firstDropped = 0;  // records without a surface, and the first one's line
   for (std::size_t lineNo = 1; std::getline(in, text); ++lineNo) {
     // A trailing backslash continues the record on the next line.
     while (!text.empty() && text.back() == '\\') {
@@ -76,15 +79,23 @@ TriangleMesh readObj(const std::string& path, std::size_t maxTriangles) {
                                                std::to_string(count) + " vertices so far)");
         corners.push_back(static_cast<std::uint32_t>(resolved));
       }
-      if (corners.size() < 3)
-        throw FormatError(path, where(), "a face needs at least three corners, found " + std::to_string(corners.size()));
+      if (corners.size() < 3) {
+        if (dropped++ == 0) firstDropped = lineNo;
+        continue;
+      }
       for (std::size_t k = 1; k + 1 < corners.size(); ++k) mesh.triangles.push_back({corners[0], corners[k], corners[k + 1]});
       if (mesh.triangles.size() > maxTriangles)
         throw FormatError(path, where(), "triangles exceed the limit of " + std::to_string(maxTriangles));
+    } else if (keyword == "l" || keyword == "p") {
+      if (dropped++ == 0) firstDropped = lineNo;
     }
-    // Everything else (vt, vn, o, g, s, usemtl, mtllib, l, p, ...) carries no surface.
+    // Everything else (vt, vn, o, g, s, usemtl, mtllib, ...) carries no surface.
   }
   if (in.bad()) throw IoError(path, "", "read error");
+  if (dropped > 0 && warnings)
+    warnings->push_back(path + ": " + std::to_string(dropped) +
+                        " points, lines and faces of fewer than three corners carry no surface and were dropped "
+                        "(the first at line " + std::to_string(firstDropped) + ")");
   return mesh;
 }
 

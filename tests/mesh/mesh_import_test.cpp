@@ -174,10 +174,25 @@ TEST_CASE("the OBJ reader takes polygons, relative indices and slashes, and name
   CHECK(quad.triangles.size() == 2);
   CHECK(quad.triangles[1] == std::array<std::uint32_t, 3>{0, 2, 3});
 
+  // Points, lines, short faces carry no surface: dropped, counted in one warning; a '+' sign
+  // is a number's.
+  {
+    const std::string path = (dir / "mixed.obj").string();
+    writeFile(path, "v +0 0 0\nv 1 0 0\nv 0 +1.5 0\nf 1 2\np 1\nf 1 2 3\nl 1 2 3\nf\n");
+    std::vector<std::string> warnings;
+    MeshImportOptions options;
+    options.warnings = &warnings;
+    const TriangleMesh mixed = importMesh(path, options);
+    CHECK(mixed.triangles.size() == 1);
+    CHECK(mixed.vertices[2].y() == 1.5);
+    REQUIRE(warnings.size() == 1);
+    CHECK(warnings[0].find("4 points, lines and faces of fewer than three corners") != std::string::npos);
+    CHECK(warnings[0].find("the first at line 4") != std::string::npos);
+  }
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "line 4: vertex index 9 out of range"},
       {"v 0 0 0\nv 1 x 0\n", "line 2: expected three numbers"},
-      {"v 0 0 0\nv 1 0 0\nf 1 2\n", "line 3: a face needs at least three corners"},
+      {"v 0 0 0\nv 1 0 0\nf 1 2\n", "contains no triangles"},
       {"v 0 0 nan\n", "line 1: vertex coordinate is NaN"},
       {"v 0 0 0\nf 0 1 1\n", "line 2: vertex index 0 out of range"},
   };
