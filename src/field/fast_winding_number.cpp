@@ -89,6 +89,7 @@ std::uint32_t FastWindingNumber::build(std::uint32_t first, std::uint32_t count)
 
 // The exact solid angle of one triangle over 4 pi (Van Oosterom and Strackee) and its
 // gradient, the field of a unit current around the triangle's edges.
+template <bool kGradient>
 void FastWindingNumber::addTriangle(const Vec3& p, std::uint32_t tri, WindingNumberSample& out) const {
   const Vec3 v[3] = {mesh_.corner(tri, 0) - p, mesh_.corner(tri, 1) - p, mesh_.corner(tri, 2) - p};
   const double l[3] = {v[0].norm(), v[1].norm(), v[2].norm()};
@@ -96,6 +97,7 @@ void FastWindingNumber::addTriangle(const Vec3& p, std::uint32_t tri, WindingNum
   const double num = v[0].dot(v[1].cross(v[2]));
   const double den = l[0] * l[1] * l[2] + v[0].dot(v[1]) * l[2] + v[1].dot(v[2]) * l[0] + v[2].dot(v[0]) * l[1];
   out.value += 2.0 * std::atan2(num, den) * kInvFourPi;
+  if (!kGradient) return;
   for (int e = 0; e < 3; ++e) {
     const Vec3& a = v[e];
     const Vec3& b = v[(e + 1) % 3];
@@ -105,7 +107,12 @@ void FastWindingNumber::addTriangle(const Vec3& p, std::uint32_t tri, WindingNum
   }
 }
 
-WindingNumberSample FastWindingNumber::evaluate(const Vec3& p) const {
+WindingNumberSample FastWindingNumber::evaluate(const Vec3& p) const { return traverse<true>(p); }
+
+double FastWindingNumber::value(const Vec3& p) const { return traverse<false>(p).value; }
+
+template <bool kGradient>
+WindingNumberSample FastWindingNumber::traverse(const Vec3& p) const {
   WindingNumberSample out;
   std::uint32_t stack[128];
   int top = 0;
@@ -124,6 +131,7 @@ WindingNumberSample FastWindingNumber::evaluate(const Vec3& p) const {
       for (int i = 0; i < 3; ++i) cubic += r[i] * r.dot(node.second[i] * r);
       const double third = 0.5 * (-3.0 * (2.0 * node.secondTrace.dot(r) + node.secondInner.dot(r)) * inv5 + 15.0 * cubic * inv7);
       out.value += kInvFourPi * (nr * inv3 + node.moment.trace() * inv3 - 3.0 * r.dot(node.moment * r) * inv5 + third);
+      if (!kGradient) continue;
       // The gradient in p is minus that in r, term by term.
       const double tr = node.moment.trace(), rtr = r.dot(node.moment * r);
       const Vec3 d2dr = -3.0 * tr * inv5 * r - 3.0 * inv5 * ((node.moment + node.moment.transpose()) * r) + 15.0 * rtr * inv7 * r;
@@ -137,7 +145,7 @@ WindingNumberSample FastWindingNumber::evaluate(const Vec3& p) const {
                                15.0 * inv7 * cubicGradient - 105.0 * cubic * inv7 / d2 * r);
       out.gradient += kInvFourPi * (3.0 * nr * inv5 * r - inv3 * node.normalArea - d2dr - d3dr);
     } else if (node.count > 0) {
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) addTriangle(p, order_[k], out);
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) addTriangle<kGradient>(p, order_[k], out);
     } else if (top + 2 <= 128) {
       stack[top++] = node.left;
       stack[top++] = node.right;

@@ -27,6 +27,8 @@ class FastWindingNumber {
 
   // The winding number at pWorld and its gradient (of the same expansion).
   WindingNumberSample evaluate(const Vec3& pWorld) const;
+  // The same value alone, at about half the cost.
+  double value(const Vec3& pWorld) const;
 
   std::size_t nodeCount() const { return nodes_.size(); }
 
@@ -43,6 +45,9 @@ class FastWindingNumber {
     std::uint32_t left = 0, right = 0;                 // children when count == 0
   };
   std::uint32_t build(std::uint32_t first, std::uint32_t count);
+  template <bool kGradient>
+  WindingNumberSample traverse(const Vec3& p) const;
+  template <bool kGradient>
   void addTriangle(const Vec3& p, std::uint32_t tri, WindingNumberSample& out) const;
 
   const TriangleMesh& mesh_;

@@ -218,16 +218,17 @@ MeshDistanceResult MeshDistance::finish(const Vec3& p, std::uint32_t tri, const 
     // f = g(w) |x - c| with g falling from 1 to -1 as w goes from kWindingSnap to
     // 1 - kWindingSnap: exactly the distance where the winding number is clear, and
     // continuous across the surface w = 1/2 that closes a hole, where g passes 0.
-    const WindingNumberSample w = winding_->evaluate(p);
+    // The winding number's gradient only matters inside the blend: the value alone first.
     constexpr double kSlope = 1.0 / (1.0 - 2.0 * kWindingSnap);
-    const double raw = (1.0 - 2.0 * w.value) * kSlope;
+    const double w = winding_->value(p);
+    const double raw = (1.0 - 2.0 * w) * kSlope;
     const double g = std::clamp(raw, -1.0, 1.0);
     r.signedDistance = g * dist;
     if (onSurface) {
       r.gradient = (g < 0.0 ? -1.0 : 1.0) * normal;
     } else {
       r.gradient = g * d / dist;
-      if (raw > -1.0 && raw < 1.0) r.gradient += (-2.0 * kSlope * dist) * w.gradient;
+      if (raw > -1.0 && raw < 1.0) r.gradient += (-2.0 * kSlope * dist) * winding_->evaluate(p).gradient;
     }
     return r;
   }
