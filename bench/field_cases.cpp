@@ -114,6 +114,33 @@ BenchResults fieldExactQueryCase(const BenchOptions& options) {
     r.extra["peer_max"] = brute.max;
     out.push_back(r);
   }
+  // The winding-number path: the same torus with a window cut in it (every triangle whose
+  // centroid lies beyond 60% of the largest x), so it is open and signed by the winding
+  // number. Near points, the path's hardest set.
+  {
+    TriangleMesh open;
+    open.vertices = mesh.vertices;
+    const double cut = 0.6 * mesh.bounds().hi.x();
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+      if ((mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)).x() / 3.0 <= cut) open.triangles.push_back(mesh.triangles[t]);
+    const MeshDistance openDistance(open);
+    const CgalClosestPoint openCgal(open);
+    const std::size_t openCount = options.quick ? 1000 : 10000;
+    const std::vector<Vec3> pts = nearSurfacePoints(open, 0.02 * diag, openCount, 6);
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const RepeatStats us = microsPerQuery(pts, reps, false, [&](const Vec3& p) { return openDistance.query(p).signedDistance; });
+    const RepeatStats cgalUs = microsPerQuery(pts, reps, false, [&](const Vec3& p) { return openCgal.distance(p); });
+    BenchResult r = timedResult("field.exact_query.open_mesh", us, "us/query", 1);
+    r.peer = "CGAL AABB_tree closest point (unsigned), same open mesh and points";
+    r.peerValue = cgalUs.median;
+    r.extra = {{"mesh", "bumpy torus with a window cut"}, {"triangles", open.triangles.size()}, {"points", pts.size()},
+               {"points_set", "within 2% of the diagonal"},
+               {"sign_method", signMethodName(openDistance.sign().method)},
+               {"closed_torus_same_points_us",
+                microsPerQuery(pts, reps, false, [&](const Vec3& p) { return distance.query(p).signedDistance; }).median},
+               {"peer_min", cgalUs.min}, {"peer_max", cgalUs.max}};
+    out.push_back(r);
+  }
   // Both on the 1,280-triangle sphere, where brute force is cheap enough for many points.
   {
     TriangleMesh small = importMesh(std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj");
