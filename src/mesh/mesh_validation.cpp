@@ -175,8 +175,10 @@ MeshReport prepareProxyMesh(TriangleMesh& mesh) {
       }
       return std::abs(w) / (4.0 * M_PI) > 0.5;
     };
-    for (const auto& [c, d] : candidates)
+    for (const auto& candidate : candidates) {
+      const std::uint32_t c = candidate.first, d = candidate.second;  // a lambda cannot capture bindings in C++17
       if (std::all_of(samples[c].begin(), samples[c].end(), [&](const Vec3& v) { return inside(v, d); })) ++depth[c];
+    }
   }
   if (!perComponent) volume.assign(count, r.signedVolume);  // every component follows the whole mesh
   std::vector<bool> flip(count, false);
