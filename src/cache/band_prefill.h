@@ -1,9 +1,9 @@
 #pragma once
 // Fills a cache's bands ahead of need on a thread of its own at low priority (nice 10): a
 // flood over the band's leaves, one leaf at a time, from seeds on the proxy at each active
-// level, until the bands are full or three quarters of the memory cap is used. Samples never
-// depend on it (a voxel holds the same integers whoever fills it and whenever); ray walks
-// do, since they skip unfilled cells (docs/cache.md). Not a public header: FieldCache
+// level, until the bands are full or three quarters of the memory cap is used. Answers never
+// depend on it (a voxel holds the same integers whoever fills it and whenever, and a ray walk
+// finds the same root whichever cells are filled: docs/cache.md). Not a public header: FieldCache
 // owns it (FieldCache::startPrefill) and nothing outside src/cache includes it.
 //
 // While a pause is held the worker touches nothing: the owner of the exact field edits its

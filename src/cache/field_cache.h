@@ -132,9 +132,8 @@ class FieldCache final : public CanvasField {
 
   // Starts filling the active bands ahead of need on a low-priority thread of its own: a flood
   // over the band's leaves from seeds on the proxy at each active level, taken up again when
-  // levels change, until the bands are full or 3/4 of the memory cap is used. Samples do not
-  // depend on it; traceLevel does, within rounding (it skips unfilled cells), so with it
-  // running a replay is not reproducible to the bit. A second call does nothing. While it runs, the exact
+  // levels change, until the bands are full or 3/4 of the memory cap is used. Answers, traceLevel's
+  // included, do not depend on it. A second call does nothing. While it runs, the exact
   // field's sculpts may change only under a PrefillPause.
   void startPrefill();
   // Holds the background fill between two steps for its lifetime (none started: does nothing).

@@ -145,7 +145,7 @@ SphereTraceResult FieldCache::traceLevel(const Vec3& o, const Vec3& d, double le
           if (t >= probeAfter && !m.cellFilled(c)) {
             // Far from the level, one exact proxy distance skips cells that filling would cost
             // several exact samples each: along the step |F - l| stays above 0 by f_P's slope
-            // slope and the kernels' reach from p (SculptGrid::safeApproach). Near the level
+            // bound and the kernels' reach from p (SculptGrid::safeApproach). Near the level
             // the grid walk takes over. The step stops kSkipMarginVoxels short of the level,
             // so what it skips holds no root of the interpolant either (whose error is far
             // below that): the walk finds the same first root whether it skipped or visited

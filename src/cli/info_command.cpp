@@ -11,6 +11,7 @@ namespace overcoat::cli {
 namespace {
 
 void printText(const std::string& file, const MeshReport& r) {
+  const SignChoice sign = chooseSignMethod(r);
   const auto yes = [](bool b) { return b ? "yes" : "no"; };
   std::cout << file << "\n"
             << "  vertices      " << r.vertices << "\n"
@@ -23,7 +24,7 @@ void printText(const std::string& file, const MeshReport& r) {
             << (r.flipped ? ", flipped on load" : "") << "\n"
             << "  degenerate    " << r.degenerate << "\n"
             << "  components    " << r.components << "\n"
-            << "  sign          " << signMethodName(chooseSignMethod(r).method) << ": " << chooseSignMethod(r).reason << "\n";
+            << "  sign          " << signMethodName(sign.method) << ": " << sign.reason << "\n";
   for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
 }
 

@@ -54,14 +54,14 @@ std::uint32_t FastWindingNumber::build(std::uint32_t first, std::uint32_t count)
     const Vec3 n2 = (mesh_.corner(t, 1) - mesh_.corner(t, 0)).cross(mesh_.corner(t, 2) - mesh_.corner(t, 0));
     const Vec3 an = 0.5 * n2;
     node.moment += an * (centroid_[t] - node.centre).transpose();
-    // The integral of (x - centre)(x - centre)^T over the triangle: area / 12 times the sum
-    // of its corners' outer products plus the outer product of their sum.
+    // The integral of (x - centre)(x - centre)^T over the triangle is area / 12 times the sum
+    // of its corners' outer products plus the outer product of their sum; times the unit
+    // normal's component i, that is an[i] / 12 times the bracket.
     const Vec3 c0 = mesh_.corner(t, 0) - node.centre, c1 = mesh_.corner(t, 1) - node.centre,
                c2 = mesh_.corner(t, 2) - node.centre, sum = c0 + c1 + c2;
-    const Eigen::Matrix3d spread = (0.5 * n2.norm() / 12.0) *
-                                   (c0 * c0.transpose() + c1 * c1.transpose() + c2 * c2.transpose() + sum * sum.transpose());
-    const Vec3 unit = n2.norm() > 0.0 ? Vec3(n2.normalized()) : Vec3::Zero();
-    for (int i = 0; i < 3; ++i) node.second[i] += unit[i] * spread;
+    const Eigen::Matrix3d spread =
+        (c0 * c0.transpose() + c1 * c1.transpose() + c2 * c2.transpose() + sum * sum.transpose()) / 12.0;
+    for (int i = 0; i < 3; ++i) node.second[i] += an[i] * spread;
     for (int c = 0; c < 3; ++c) node.radius = std::max(node.radius, (mesh_.corner(t, c) - node.centre).norm());
   }
   for (int i = 0; i < 3; ++i) {

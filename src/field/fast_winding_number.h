@@ -52,7 +52,7 @@ class FastWindingNumber {
 
   const TriangleMesh& mesh_;
   std::vector<std::uint32_t> order_;  // triangles, grouped by leaf
-  std::vector<Vec3> centroid_;        // per entry of order_ at build time
+  std::vector<Vec3> centroid_;        // per triangle of the mesh, at build time only
   std::vector<Node> nodes_;
   double accuracy_;
 };

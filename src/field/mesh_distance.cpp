@@ -133,25 +133,19 @@ void MeshDistance::buildParts() {
   const std::vector<std::uint32_t> component = triangleComponents(mesh_, count);
   constexpr std::uint32_t kMaxParts = 64;   // past this, parts are taken as they come
   if (count < 2 || count > kMaxParts) return;
-  std::vector<double> volume(count, 0.0);
-  std::vector<Aabb> box(count);
-  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
-    const Vec3 a = mesh_.corner(t, 0), b = mesh_.corner(t, 1), c = mesh_.corner(t, 2);
-    volume[component[t]] += a.dot(b.cross(c)) / 6.0;
-    for (const Vec3& v : {a, b, c}) box[component[t]].extend(v);
-  }
+  const std::vector<ComponentExtent> extent = componentExtents(mesh_, component, count);
   // A cavity's wall (negative volume after prepareProxyMesh) would be cut from a union, not
   // joined to it: such meshes keep the plain closest-feature sign.
-  if (std::any_of(volume.begin(), volume.end(), [](double v) { return v <= 0.0; })) return;
+  if (std::any_of(extent.begin(), extent.end(), [](const ComponentExtent& e) { return e.signedVolume <= 0.0; })) return;
   std::vector<bool> overlaps(count, false);
   for (std::uint32_t c = 0; c < count; ++c)
     for (std::uint32_t d = c + 1; d < count; ++d)
-      if (box[c].intersects(box[d])) overlaps[c] = overlaps[d] = true;
+      if (extent[c].box.intersects(extent[d].box)) overlaps[c] = overlaps[d] = true;
   std::vector<std::uint32_t> partOfComponent(count, kNoPart);
   for (std::uint32_t c = 0; c < count; ++c)
     if (overlaps[c]) {
       partOfComponent[c] = static_cast<std::uint32_t>(parts_.size());
-      parts_.push_back(Part{nullptr, {}, box[c]});
+      parts_.push_back(Part{nullptr, {}, extent[c].box});
     }
   if (parts_.empty()) return;
   std::vector<TriangleMesh> partMesh(parts_.size());

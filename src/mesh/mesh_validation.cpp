@@ -113,6 +113,18 @@ std::vector<std::uint32_t> triangleComponents(const TriangleMesh& mesh, std::uin
   return out;
 }
 
+std::vector<ComponentExtent> componentExtents(const TriangleMesh& mesh, const std::vector<std::uint32_t>& component,
+                                              std::uint32_t count) {
+  std::vector<ComponentExtent> out(count);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    ComponentExtent& e = out[component[t]];
+    const Vec3 a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
+    e.signedVolume += a.dot(b.cross(c)) / 6.0;
+    for (const Vec3& v : {a, b, c}) e.box.extend(v);
+    ++e.triangles;
+  }
+  return out;
+}
 
 // Each closed component faces out of the solid: a component inside an even number of others
 // (a separate body) gets positive volume, one inside an odd number (a cavity's wall) negative.
@@ -123,16 +135,9 @@ MeshReport prepareProxyMesh(TriangleMesh& mesh) {
   if (!r.closed || !r.oriented) return r;
   std::uint32_t count = 0;
   const std::vector<std::uint32_t> component = triangleComponents(mesh, count);
-  std::vector<double> volume(count, 0.0);
-  std::vector<Aabb> box(count);
-  std::vector<std::size_t> size(count, 0);
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const std::uint32_t c = component[t];
-    const Vec3 a = mesh.corner(t, 0), b = mesh.corner(t, 1), d = mesh.corner(t, 2);
-    volume[c] += a.dot(b.cross(d)) / 6.0;
-    for (const Vec3& v : {a, b, d}) box[c].extend(v);
-    ++size[c];
-  }
+  const std::vector<ComponentExtent> extent = componentExtents(mesh, component, count);
+  std::vector<double> volume(count);
+  for (std::uint32_t c = 0; c < count; ++c) volume[c] = extent[c].signedVolume;
   // Up to kSamples vertices spread over each component: it lies inside another only when
   // all of them do. One vertex inside is not enough: a nose that overlaps a head has some.
   constexpr std::size_t kSamples = 8;
@@ -141,7 +146,7 @@ MeshReport prepareProxyMesh(TriangleMesh& mesh) {
     std::vector<std::size_t> seen(count, 0);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const std::uint32_t c = component[t];
-      const std::size_t stride = std::max<std::size_t>(1, size[c] / kSamples);
+      const std::size_t stride = std::max<std::size_t>(1, extent[c].triangles / kSamples);
       if (seen[c]++ % stride == 0 && samples[c].size() < kSamples) samples[c].push_back(mesh.corner(t, 0));
     }
   }
@@ -157,9 +162,9 @@ MeshReport prepareProxyMesh(TriangleMesh& mesh) {
   if (count <= kMaxComponents)
     for (std::uint32_t c = 0; c < count; ++c)
       for (std::uint32_t d = 0; d < count; ++d)
-        if (c != d && std::all_of(samples[c].begin(), samples[c].end(), [&](const Vec3& v) { return box[d].contains(v); })) {
+        if (c != d && std::all_of(samples[c].begin(), samples[c].end(), [&](const Vec3& v) { return extent[d].box.contains(v); })) {
           candidates.emplace_back(c, d);
-          terms += size[d] * samples[c].size();
+          terms += extent[d].triangles * samples[c].size();
         }
   const bool perComponent = count <= kMaxComponents && terms <= kMaxWindingTerms;
   std::vector<int> depth(count, 0);

@@ -42,6 +42,15 @@ MeshReport prepareProxyMesh(TriangleMesh& mesh);
 // Connected component (by shared vertices) of each triangle, numbered 0 .. count - 1.
 std::vector<std::uint32_t> triangleComponents(const TriangleMesh& mesh, std::uint32_t& count);
 
+// What each component of `component` (triangleComponents) encloses and spans.
+struct ComponentExtent {
+  double signedVolume = 0.0;  // world units cubed; positive when it faces outward
+  Aabb box;                   // world units
+  std::size_t triangles = 0;
+};
+std::vector<ComponentExtent> componentExtents(const TriangleMesh& mesh, const std::vector<std::uint32_t>& component,
+                                              std::uint32_t count);
+
 // True when triangle t has zero area (relative to `lengthScale`, world units) or a
 // repeated corner.
 bool isDegenerateTriangle(const TriangleMesh& mesh, std::size_t t, double lengthScale);

@@ -2,7 +2,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <set>
 #include <utility>
 
@@ -348,19 +347,10 @@ TEST_CASE("an open proxy: its hole is closed where the winding number crosses on
   // across the hole stays on the front, in one piece, as on a closed sphere, and never drops
   // through to the far wall's inside.
   const TriangleMesh mesh = test::loadTestMesh("sphere_open.obj");
-  Vec3 rim = Vec3::Zero();  // the centre of the edges only one triangle uses
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
-  int rimEdges = 0;
-  for (const auto& [edge, count] : uses)
-    if (count == 1) {
-      rim += 0.5 * (mesh.vertices[edge.first] + mesh.vertices[edge.second]);
-      ++rimEdges;
-    }
+  const auto [rim, rimEdges] = test::boundaryEdgeCentre(mesh);
   REQUIRE(rimEdges > 0);
-  const Vec3 holeDir = (rim / rimEdges).normalized();
-  const double rimDepth = (rim / rimEdges).dot(holeDir);  // the rim's plane along holeDir
+  const Vec3 holeDir = rim.normalized();
+  const double rimDepth = rim.dot(holeDir);  // the rim's plane along holeDir
   const ProxyField field(mesh);
   REQUIRE(field.meshDistance().sign().method == SignMethod::WindingNumber);
 

@@ -5,7 +5,6 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <random>
 
 #include "field/fast_winding_number.h"
@@ -108,15 +107,8 @@ TEST_CASE("an open mesh is signed by its winding number, continuously across its
 
   // Along lines through the hole the field is continuous and changes sign once, where the
   // winding number crosses 1/2: its slope between samples stays near the distance's own.
-  Vec3 rim = Vec3::Zero();
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
-  for (const auto& t : open.triangles)
-    for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
-  int rimEdges = 0;
-  for (const auto& [edge, count] : uses)
-    if (count == 1) rim += 0.5 * (open.vertices[edge.first] + open.vertices[edge.second]), ++rimEdges;
+  const auto [rim, rimEdges] = test::boundaryEdgeCentre(open);
   REQUIRE(rimEdges > 0);
-  rim /= rimEdges;
   const Vec3 axis = rim.normalized();
   std::mt19937_64 rng(14);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
