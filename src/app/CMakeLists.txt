@@ -25,7 +25,7 @@ set_target_properties(overcoat_imgui_backends PROPERTIES UNITY_BUILD OFF)  # the
 
 add_executable(overcoat-app
   main.cpp app.cpp app_document.cpp app_files.cpp app_panels.cpp app_options.cpp app_state_dir.cpp
-  background_job.cpp compound_command.cpp document_loader.cpp event_script.cpp message_log.cpp navigation.cpp
+  background_job.cpp compound_command.cpp document_loader.cpp event_script.cpp frame_stats.cpp message_log.cpp navigation.cpp
   painting_exports.cpp recent_files.cpp recovery_store.cpp stroke_capture.cpp tablet_pressure.cpp
   view_texture.cpp viewport_camera.cpp window_gl_context.cpp)
 # GLFW must not pull in the legacy <GL/gl.h>: the renderer's glcorearb.h declares the GL types.

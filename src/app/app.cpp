@@ -152,10 +152,19 @@ int App::run() {
       glfwWaitEventsTimeout(0.25);  // wakes for autosave even when nothing happens
     frame();
   }
+  if (!options_.statsPath.empty()) {
+    try {
+      stats_.write(options_.statsPath);
+    } catch (const Error& e) {
+      post(MessageLevel::Error, std::string("--stats: ") + e.what());
+      exitCode_ = 1;
+    }
+  }
   return exitCode_;
 }
 
 void App::frame() {
+  const auto frameStart = FrameStats::Clock::now();
   ++frameCount_;
   const bool playing = !options_.playPath.empty() || !options_.screenshotPath.empty() || options_.scripted();
   // Events start once the file has loaded and the panels have been laid out once.
@@ -174,22 +183,32 @@ void App::frame() {
   glfwGetWindowSize(window_, &winW, &winH);
   if (winW > 0 && winH > 0) windowToCamera_ = Vec2(double(fbW) / winW, double(fbH) / winH);
   if (fbW > 0 && fbH > 0 && (fbW != viewTexture_->width() || fbH != viewTexture_->height())) viewDirty_ = true;
-  if (document_.revision() != renderedRevision_ || !renderer_) {
-    renderer_.reset();
-    scene_.reset();
+  if (document_.revision() != renderedRevision_ || !renderer_ || sceneStale_) {
+    // The scene is brought up to date in place; the renderer, its GL objects and the proxy
+    // previews whose fields did not change are kept.
     proxyPreviewFailed_ = false;
     try {
-      scene_ = std::make_unique<RenderScene>(renderSceneFromPainting(document_.painting(), document_.path()));
-      renderer_ = std::make_unique<PaintingRenderer>(*context_, *scene_);
+      RenderScene next = renderSceneFromPainting(document_.painting(), document_.path());
+      attachProxyFields(next, *canvas_, false);  // a proxy without a canvas: documentChanged said why
+      if (!scene_) scene_ = std::make_unique<RenderScene>();
+      *scene_ = std::move(next);
+      if (renderer_)
+        renderer_->sceneChanged();
+      else
+        renderer_ = std::make_unique<PaintingRenderer>(*context_, *scene_);
     } catch (const Error& e) {
+      renderer_.reset();
+      scene_.reset();
       post(MessageLevel::Error, std::string("cannot draw the painting: ") + e.what());
     }
     renderedRevision_ = document_.revision();
+    sceneStale_ = false;
     viewDirty_ = true;
   }
   // The level preview follows the tool's level (slider, keys, scripted tool events).
   if (wantedLevelPreview() != renderedLevelPreview_) viewDirty_ = true;
-  if (viewDirty_ && fbW > 0 && fbH > 0) renderView();
+  const bool rendering = viewDirty_ && fbW > 0 && fbH > 0;
+  if (rendering) renderView();
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -235,6 +254,16 @@ void App::frame() {
     settleFrames_ = 0;
   }
   context_->swapBuffers();
+
+  const auto frameEnd = FrameStats::Clock::now();
+  const bool loaded = frameCount_ > kSettleFrames && !busy() && renderer_ && !viewDirty_;
+  if (loaded && !openRecorded_) {
+    openRecorded_ = true;
+    stats_.opened(std::chrono::duration<double>(frameEnd - startTime_).count());
+  }
+  if (openRecorded_)
+    stats_.frameEnded(frameEnd, std::chrono::duration<double>(frameEnd - frameStart).count(), shownRevision_,
+                      rendering && renderer_ ? &lastFrame_ : nullptr);
 }
 
 void App::playScriptedEvents() {
@@ -436,6 +465,7 @@ std::optional<LevelPreview> App::wantedLevelPreview() const {
 
 void App::renderView() {
   viewDirty_ = false;
+  shownRevision_ = renderedRevision_;
   renderedLevelPreview_ = wantedLevelPreview();
   if (!renderer_) return;
   const auto t0 = std::chrono::steady_clock::now();

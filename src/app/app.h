@@ -19,6 +19,7 @@
 
 #include "app/app_options.h"
 #include "app/background_job.h"
+#include "app/frame_stats.h"
 #include "app/input_event.h"
 #include "app/message_log.h"
 #include "app/navigation.h"
@@ -147,7 +148,9 @@ class App {
   std::unique_ptr<DocumentCanvas> canvas_;
   PaintSettings settings_;          // what the next stroke uses (committed with it)
   std::string selectedProxy_;
-  std::uint64_t renderedRevision_ = ~std::uint64_t(0);
+  std::uint64_t renderedRevision_ = ~std::uint64_t(0);  // what renderer_ was built for
+  std::uint64_t shownRevision_ = 0;                      // what the view texture shows
+  bool sceneStale_ = true;                               // the canvas changed: refresh scene_
   std::unique_ptr<RenderScene> scene_;
   std::unique_ptr<PaintingRenderer> renderer_;
   RenderOptions renderOptions_;
@@ -230,6 +233,9 @@ class App {
   std::string proxyTransformFor_;   // the proxy the fields above were read from
 
   MessageLog messages_;
+  FrameStats stats_;
+  FrameStats::Clock::time_point startTime_ = FrameStats::Clock::now();
+  bool openRecorded_ = false;
 };
 
 }  // namespace overcoat::app

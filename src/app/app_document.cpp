@@ -94,6 +94,7 @@ void App::documentChanged() {
       post(MessageLevel::Error, "proxy '" + p.name + "' cannot be painted on: " + error);
   }
   if (!state.findProxy(selectedProxy_)) selectedProxy_ = state.proxies.empty() ? "" : state.proxies.front().name;
+  sceneStale_ = true;
   viewDirty_ = true;
 }
 
@@ -128,6 +129,7 @@ void App::finishStroke() {
     return;
   }
   action.proxy = selectedProxy_;
+  stats_.strokeReleased(FrameStats::Clock::now(), action.sPixels.size());
   if (settings_.tool == PaintTool::Sculpt) {
     action.type = ActionType::Sculpt;
     action.tool.level = settings_.level;
@@ -176,6 +178,7 @@ void App::submitAction(ScriptAction action) {
         },
         [this, result, error, newCamera, settings, action] {
           if (!result->has_value()) {
+            stats_.strokeEmbedded(0, false);
             post(MessageLevel::Error, (action.type == ActionType::Sculpt ? "sculpt failed: " : "stroke not embedded: ") + *error);
             return;
           }
@@ -184,7 +187,9 @@ void App::submitAction(ScriptAction action) {
           if (!(settings == document_.state().settings)) parts.push_back(setSettingsCommand(settings));
           if (newCamera) parts.push_back(setCameraCommand(*newCamera));
           parts.push_back(addActionCommand(embedding.action));
+          const std::uint64_t before = document_.revision();
           execute(compoundCommand(action.type == ActionType::Sculpt ? "Sculpt" : "Paint stroke", std::move(parts)));
+          stats_.strokeEmbedded(document_.revision(), document_.revision() != before);
           if (!embedding.reports.empty()) {
             lastEmbedMs_ = embedding.reports.front().milliseconds;
             if (!embedding.reports.front().anyHit)
@@ -225,7 +230,6 @@ void App::setDocument(Document document, const std::string& origin) {
   reportedProxyErrors_.clear();
   settings_ = document_.state().settings;
   selectedProxy_.clear();
-  renderer_.reset();  // a new document may reuse revision numbers: always rebuild
   autosavedRevision_ = document_.revision();
   documentChanged();
   const DocumentState& state = document_.state();

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <regex>
 
 #include "render/render_scene.h"
@@ -36,10 +37,19 @@ std::optional<AppOptions> parseAppOptions(int argc, char** argv, int& exitCode) 
   cli.add_option("--play", options.playPath, "Scripted events (JSON) fed through the normal input path");
   cli.add_option("--screenshot", options.screenshotPath, "Write the window framebuffer (PNG) after the last event");
   cli.add_option("--save", options.savePath, "Save the painting after the last event, then exit");
+  cli.add_option("--stats", options.statsPath,
+                 "Write frame times and each stroke's release-to-shown time (JSON) when the app exits");
   cli.add_flag("--quit-after-play", options.quitAfterPlay, "Exit once the events have been played");
   try {
     cli.parse(argc, argv);
     if (!size.empty()) parseSize(size, options);
+    if (!options.statsPath.empty()) {
+      const std::filesystem::path folder = std::filesystem::absolute(options.statsPath).parent_path();
+      if (!std::filesystem::is_directory(folder))
+        throw ArgumentError("--stats", "the folder " + folder.string() + " does not exist");
+      if (std::filesystem::is_directory(options.statsPath))
+        throw ArgumentError("--stats", options.statsPath + " is a folder, not a file");
+    }
   } catch (const CLI::ParseError& e) {
     exitCode = cli.exit(e);
     return std::nullopt;

@@ -1,7 +1,7 @@
 #pragma once
 // The command line of overcoat-app:
 //   overcoat-app [FILE] [--size WxH] [--play EVENTS.json] [--screenshot OUT.png]
-//                [--save OUT.json] [--quit-after-play]
+//                [--save OUT.json] [--stats STATS.json] [--quit-after-play]
 // FILE is a painting or an input script (replayed into a new document).
 
 #include <optional>
@@ -16,6 +16,7 @@ struct AppOptions {
   std::string playPath;          // scripted events, fed through the real input path
   std::string screenshotPath;    // the window framebuffer after the last event
   std::string savePath;          // the painting after the last event; then the app exits
+  std::string statsPath;         // frame and stroke timings (frame_stats.h), written on exit
   bool quitAfterPlay = false;
 
   // A scripted run: it ends on its own.

@@ -53,7 +53,9 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
             if (!std::filesystem::is_directory(folder))
               throw IoError(opt->output, "", "the folder " + folder.string() + " does not exist");
 
-            const RenderScene scene = loadRenderScene(opt->painting);
+            const Painting painting = loadPainting(opt->painting);
+            RenderScene scene = renderSceneFromPainting(painting, opt->painting);
+            if (flags.options.showProxies) attachPaintingProxies(scene, painting);
             // Size first (chooseCamera), so an orbit frames the painting for the image's own aspect.
             Camera view = chooseCamera(scene, flags);
             if (orbitSpec) view = orbitCamera(scene, view, *orbitSpec);

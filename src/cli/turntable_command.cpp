@@ -129,7 +129,9 @@ CommandRegistration registerTurntableCommand(CLI::App& parent) {
                 throw IoError(opt->video, "", "the folder " + v.parent_path().string() + " does not exist");
             }
 
-            const RenderScene scene = loadRenderScene(opt->painting);
+            const Painting painting = loadPainting(opt->painting);
+            RenderScene scene = renderSceneFromPainting(painting, opt->painting);
+            if (flags.options.showProxies) attachPaintingProxies(scene, painting);
             const Camera base = chooseCamera(scene, flags);
             // Check the elevation and the cameras before the first frame, not at frame 40.
             (void)turntableCamera(scene, base, spec, first);

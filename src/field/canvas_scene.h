@@ -17,7 +17,7 @@ struct Proxy {
   std::string file;                      // as given by the user (relative paths kept)
   Mat4 worldFromMesh = Mat4::Identity(); // column-major
   MeshReport report;
-  std::unique_ptr<ProxyField> field;
+  std::shared_ptr<ProxyField> field;    // shared with views that draw it (the proxy preview)
 };
 
 class CanvasScene {

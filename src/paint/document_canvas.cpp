@@ -80,6 +80,7 @@ void DocumentCanvas::sync(const DocumentState& state) {
       } catch (const Error& e) {
         scene_.remove(p.name);
         entry.error = e.what();
+        entry.failure = std::current_exception();
       }
       found = entries_.emplace(p.name, std::move(entry)).first;
     }
@@ -135,6 +136,11 @@ const ProxyField* DocumentCanvas::exactField(const std::string& proxy) const {
   return p ? p->field.get() : nullptr;
 }
 
+std::shared_ptr<const ProxyField> DocumentCanvas::sharedExactField(const std::string& proxy) const {
+  const Proxy* p = scene_.find(proxy);
+  return p ? p->field : nullptr;
+}
+
 const CanvasField* DocumentCanvas::paintField(const std::string& proxy) const {
   if (const FieldCache* c = cache(proxy)) return c;
   return exactField(proxy);
@@ -154,6 +160,17 @@ std::string DocumentCanvas::error(const std::string& proxy) const {
   const auto it = entries_.find(proxy);
   if (it == entries_.end()) return "proxy '" + proxy + "' is not in the canvas";
   return it->second.error;
+}
+
+void DocumentCanvas::rethrowError(const std::string& proxy) const {
+  const auto it = entries_.find(proxy);
+  if (it != entries_.end() && it->second.failure) std::rethrow_exception(it->second.failure);
+}
+
+std::unique_ptr<DocumentCanvas> canvasOfPainting(const Painting& painting, CanvasOptions options) {
+  auto canvas = std::make_unique<DocumentCanvas>(std::move(options));
+  canvas->sync(Document(painting).state());
+  return canvas;
 }
 
 ActionEmbedding embedAction(const DocumentCanvas& canvas, const DocumentState& state, const ScriptAction& action) {

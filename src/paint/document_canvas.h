@@ -6,6 +6,7 @@
 // Threading: embedAction() only reads the canvas and may run on a worker thread, as long
 // as sync() does not run at the same time (the app waits for its worker first).
 
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
@@ -47,12 +48,18 @@ class DocumentCanvas {
 
   // The proxy's exact field, or nullptr when it has none (unknown, or failed to load).
   const ProxyField* exactField(const std::string& proxy) const;
+  // The same, shared: a view that draws it (the proxy preview) keeps it alive while it
+  // holds it, so a field replaced by a later sync is never mistaken for its successor.
+  std::shared_ptr<const ProxyField> sharedExactField(const std::string& proxy) const;
   // The field strokes are embedded on: the cache in cached mode, else the exact field.
   const CanvasField* paintField(const std::string& proxy) const;
   const FieldCache* cache(const std::string& proxy) const;
   const MeshReport* meshReport(const std::string& proxy) const;
   // Why the proxy has no field ("" when it has one).
   std::string error(const std::string& proxy) const;
+  // Throws the loader's own error (IoError, FormatError, ArgumentError) for a proxy that
+  // failed to load; nothing for one that loaded or that the canvas does not hold.
+  void rethrowError(const std::string& proxy) const;
 
   const CanvasOptions& options() const { return options_; }
 
@@ -61,6 +68,7 @@ class DocumentCanvas {
     std::string path;
     Mat4 worldFromMesh;
     std::string error;
+    std::exception_ptr failure;           // the loader's exception, when it failed
     std::vector<SculptStroke> sculpts;  // applied to the field, in order
     std::unique_ptr<FieldCache> cache;
   };
@@ -68,6 +76,10 @@ class DocumentCanvas {
   CanvasScene scene_;
   std::map<std::string, Entry> entries_;
 };
+
+// The exact canvas of a painting: each proxy's field with the painting's sculpts (a proxy
+// that cannot be loaded has none; error() and rethrowError() say why).
+std::unique_ptr<DocumentCanvas> canvasOfPainting(const Painting& painting, CanvasOptions options = {});
 
 // The levels `actions` paint `proxy` on, and 0 (where sculpts and previews live), sorted.
 std::vector<double> actionLevels(const std::vector<ScriptAction>& actions, const std::string& proxy);

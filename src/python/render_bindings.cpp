@@ -55,7 +55,9 @@ py::array_t<std::uint8_t> render(const PaintingObject& painting, std::optional<s
     RenderScene scene;
     {
       std::lock_guard lock(painting.mutex);
-      scene = renderSceneFromPainting(painting.document->painting(), painting.document->path());
+      const Painting content = painting.document->painting();
+      scene = renderSceneFromPainting(content, painting.document->path());
+      if (flags.options.showProxies) attachPaintingProxies(scene, content);
     }
     Camera view = chooseCamera(scene, flags, "camera");
     if (orbitSpec) view = orbitCamera(scene, view, *orbitSpec);

@@ -2,9 +2,9 @@
 
 #include <chrono>
 
+#include <algorithm>
+
 #include "field/proxy_field.h"
-#include "mesh/mesh_import.h"
-#include "mesh/mesh_validation.h"
 #include "render/centerline_renderer.h"
 #include "render/gl_error.h"
 #include "render/proxy_mesh_renderer.h"
@@ -54,72 +54,76 @@ PaintingRenderer::PaintingRenderer(GlContext& context, const RenderScene& scene,
 
 PaintingRenderer::~PaintingRenderer() = default;
 
-struct PaintingRenderer::LoadedProxy {
-  std::string name;
-  TriangleMesh mesh;
-  std::unique_ptr<ProxyField> field;
-  std::size_t sculpts = 0;
-};
+PaintingRenderer::FieldKey PaintingRenderer::keyOf(const RenderProxy& proxy) {
+  return {proxy.field.get(), proxy.field ? proxy.field->revision() : 0};
+}
 
-const PaintingRenderer::LoadedProxy& PaintingRenderer::loadProxy(const ScriptProxy& proxy) {
-  for (const auto& loaded : loaded_)
-    if (loaded->name == proxy.name) return *loaded;
-  auto loaded = std::make_unique<LoadedProxy>();
-  loaded->name = proxy.name;
-  MeshImportOptions import;
-  import.worldFromMesh = proxy.worldFromMesh;
-  loaded->mesh = importMesh(proxy.path, import);
-  prepareProxyMesh(loaded->mesh);
-  loaded->field = std::make_unique<ProxyField>(loaded->mesh);
-  for (const PaintingSculpt& s : scene_.sculpts) {
-    if (s.proxy != proxy.name) continue;
-    loaded->field->addSculpt(SculptStroke{s.pointsWorld, s.radius, s.amplitude});
-    ++loaded->sculpts;
-  }
-  loaded_.push_back(std::move(loaded));
-  return *loaded_.back();
+void PaintingRenderer::sceneChanged() {
+  proxiesPrepared_ = false;  // re-checked against the fields on the next render with proxies
+  centerlines_.reset();
 }
 
 void PaintingRenderer::prepareProxies() {
   if (proxiesPrepared_) return;
   context_.makeCurrent();
-  if (!proxies_) proxies_ = std::make_unique<ProxyMeshRenderer>(context_.gl());
-  for (const ScriptProxy& proxy : scene_.proxies) {
-    if (!proxy.visible) continue;  // hidden in the painting: it still holds strokes, but is not previewed
-    const LoadedProxy& loaded = loadProxy(proxy);
-    ProxyPreviewInfo info;
-    info.name = proxy.name;
-    info.baseTriangles = loaded.mesh.triangles.size();
-    info.sculpts = loaded.sculpts;
-    const PreviewMesh preview = sculptedPreviewMesh(loaded.mesh, *loaded.field, {}, &info.sculpted);
-    info.previewTriangles = preview.triangles.size();
-    for (const Vec3& p : preview.positionsWorld) proxyBounds_.extend(p);
-    proxies_->add(preview);
-    previews_.push_back(info);
+  std::vector<CachedPreview> next;
+  bool rebuilt = false;
+  for (const RenderProxy& proxy : scene_.proxyFields) {
+    if (!proxy.field) continue;
+    const FieldKey key = keyOf(proxy);
+    auto kept = std::find_if(cachedPreviews_.begin(), cachedPreviews_.end(),
+                             [&](const CachedPreview& c) { return c.name == proxy.name && c.key == key; });
+    if (kept != cachedPreviews_.end()) {
+      next.push_back(std::move(*kept));
+      cachedPreviews_.erase(kept);
+      continue;
+    }
+    CachedPreview c;
+    c.name = proxy.name;
+    c.key = key;
+    c.field = proxy.field;
+    const TriangleMesh& mesh = proxy.field->meshDistance().mesh();
+    c.info.name = proxy.name;
+    c.info.baseTriangles = mesh.triangles.size();
+    c.info.sculpts = proxy.field->sculpts().size();
+    c.mesh = sculptedPreviewMesh(mesh, *proxy.field, {}, &c.info.sculpted);
+    c.info.previewTriangles = c.mesh.triangles.size();
+    ++proxyPreviewBuilds_;
+    next.push_back(std::move(c));
+    rebuilt = true;
   }
+  // Upload again when anything was built or dropped; a kept mesh costs one copy to the GPU.
+  if (rebuilt || !cachedPreviews_.empty() || !proxies_ || proxies_->size() != next.size()) {
+    if (!proxies_) proxies_ = std::make_unique<ProxyMeshRenderer>(context_.gl());
+    proxies_->clear();
+    proxyBounds_ = Aabb{};
+    previews_.clear();
+    for (const CachedPreview& c : next) {
+      for (const Vec3& p : c.mesh.positionsWorld) proxyBounds_.extend(p);
+      proxies_->add(c.mesh);
+      previews_.push_back(c.info);
+    }
+  }
+  cachedPreviews_ = std::move(next);
   proxiesPrepared_ = true;
 }
 
 const PreviewMesh* PaintingRenderer::levelPreviewMesh(const LevelPreview& preview) {
-  if (levelKey_ && *levelKey_ == preview) return levelPreview_.triangles.empty() ? nullptr : &levelPreview_;
-  const ScriptProxy* proxy = nullptr;
-  for (const ScriptProxy& p : scene_.proxies)
-    if (p.name == preview.proxy && p.visible) proxy = &p;
+  const RenderProxy* proxy = scene_.findProxyField(preview.proxy);
+  const FieldKey key = proxy ? keyOf(*proxy) : FieldKey{};
+  if (levelKey_ && *levelKey_ == preview && levelFieldKey_ == key)
+    return levelPreview_.triangles.empty() ? nullptr : &levelPreview_;
   context_.makeCurrent();
   levelPreview_ = PreviewMesh{};
   levelBounds_ = Aabb{};
   if (levelMesh_) levelMesh_->clear();
   levelKey_ = preview;
-  if (!proxy) return nullptr;
-  try {
-    const LoadedProxy& loaded = loadProxy(*proxy);
-    SculptedPreviewOptions options;
-    options.level = preview.level;
-    levelPreview_ = sculptedPreviewMesh(loaded.mesh, *loaded.field, options);
-  } catch (...) {
-    levelKey_.reset();  // try again next time rather than caching the failure
-    throw;
-  }
+  levelFieldKey_ = key;
+  levelField_ = proxy ? proxy->field : nullptr;
+  if (!levelField_) return nullptr;
+  SculptedPreviewOptions options;
+  options.level = preview.level;
+  levelPreview_ = sculptedPreviewMesh(levelField_->meshDistance().mesh(), *levelField_, options);
   ++levelPreviewBuilds_;
   for (const Vec3& p : levelPreview_.positionsWorld) levelBounds_.extend(p);
   if (!levelMesh_) levelMesh_ = std::make_unique<ProxyMeshRenderer>(context_.gl());

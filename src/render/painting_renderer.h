@@ -3,7 +3,8 @@
 // back to front by eq. 10, composite them with premultiplied over into an offscreen
 // target; optionally the proxy preview (translucent, sculpted) and the centerlines on top.
 // The class keeps GL resources and proxy previews between frames (turntables, the app);
-// renderPainting() is the one-off form.
+// renderPainting() is the one-off form. Proxy previews are built from the fields the
+// caller attached to the scene (attachProxyFields); the renderer reads no file.
 
 #include <memory>
 #include <optional>
@@ -76,25 +77,38 @@ class PaintingRenderer {
   PaintingRenderer& operator=(const PaintingRenderer&) = delete;
 
   // Renders the painting through `camera` at the camera's size. Throws GlError (size
-  // beyond the implementation, GL failure) and, the first time proxies are shown,
-  // IoError/FormatError for a proxy file that cannot be read.
+  // beyond the implementation, GL failure).
   RgbaImage render(const Camera& camera, const RenderOptions& options, FrameTimings* timings = nullptr);
 
-  // Loads every visible proxy and builds its (sculpted) preview mesh, once (hidden ones,
-  // ScriptProxy::visible == false, are left out). Called by render()
-  // when proxies are shown. Throws IoError/FormatError naming the proxy file.
+  // The scene's strokes or proxies changed (the caller edits the scene in place): the next
+  // render draws them. Proxy previews are rebuilt only for proxies whose field or sculpts
+  // changed; the rest are kept.
+  void sceneChanged();
+
+  // Builds the (sculpted) preview mesh of every proxy with an attached field
+  // (RenderScene::proxyFields) that does not have an up-to-date one. Called by render()
+  // when proxies are shown.
   void prepareProxies();
   const std::vector<ProxyPreviewInfo>& proxyPreviews() const { return previews_; }
   // The level preview mesh of `preview.proxy` at `preview.level`, built on first use and
-  // kept until another proxy or level is asked for (the scene, sculpts included, is fixed
-  // for the renderer's life, so that is the whole cache key). nullptr for an unknown or
-  // hidden proxy. Throws IoError/FormatError naming the proxy file.
+  // kept until another proxy or level is asked for or the proxy's field changes. nullptr
+  // for a proxy without an attached field.
   const PreviewMesh* levelPreviewMesh(const LevelPreview& preview);
-  // How many level preview meshes were built: once per proxy and level, not per frame.
+  // How many meshes were built: the level preview once per proxy, level and field; the
+  // proxy preview once per proxy and field. Not per frame.
   std::size_t levelPreviewBuilds() const { return levelPreviewBuilds_; }
+  std::size_t proxyPreviewBuilds() const { return proxyPreviewBuilds_; }
   const SplatRenderer& splatRenderer() const { return *splats_; }
 
  private:
+  // What a preview mesh was built from: the field object and its sculpt revision.
+  struct FieldKey {
+    const ProxyField* field = nullptr;
+    std::uint64_t revision = 0;
+    bool operator==(const FieldKey&) const = default;
+  };
+  static FieldKey keyOf(const RenderProxy& proxy);
+
   GlContext& context_;
   const RenderScene& scene_;
   std::unique_ptr<SplatGenerator> generator_;  // scratch kept between frames
@@ -103,16 +117,25 @@ class PaintingRenderer {
   std::unique_ptr<ProxyMeshRenderer> proxies_;
   std::unique_ptr<CenterlineRenderer> centerlines_;
   std::unique_ptr<RenderTarget> target_;
+
+  // One proxy's preview: kept while its field and sculpts stay the same.
+  struct CachedPreview {
+    std::string name;
+    FieldKey key;
+    std::shared_ptr<const ProxyField> field;  // held so the key's pointer stays unique
+    PreviewMesh mesh;
+    ProxyPreviewInfo info;
+  };
+  std::vector<CachedPreview> cachedPreviews_;  // in the scene's proxy order
   std::vector<ProxyPreviewInfo> previews_;
   Aabb proxyBounds_;
   bool proxiesPrepared_ = false;
+  std::size_t proxyPreviewBuilds_ = 0;
 
-  // A proxy's mesh (world units) and its field with the scene's sculpts, loaded once.
-  struct LoadedProxy;
-  const LoadedProxy& loadProxy(const ScriptProxy& proxy);
-  std::vector<std::unique_ptr<LoadedProxy>> loaded_;
   std::unique_ptr<ProxyMeshRenderer> levelMesh_;   // holds the one mesh of levelKey_
   std::optional<LevelPreview> levelKey_;
+  FieldKey levelFieldKey_;
+  std::shared_ptr<const ProxyField> levelField_;
   PreviewMesh levelPreview_;
   Aabb levelBounds_;
   std::size_t levelPreviewBuilds_ = 0;

@@ -2,6 +2,7 @@
 
 #include <climits>
 
+#include "paint/document_canvas.h"
 #include "render/brush_shape.h"
 #include "util/error.h"
 
@@ -26,6 +27,26 @@ Aabb RenderScene::contentBounds() const {
   for (const PaintingSculpt& s : sculpts)
     for (const Vec3& p : s.pointsWorld) b.extend(p);
   return b;
+}
+
+const RenderProxy* RenderScene::findProxyField(const std::string& name) const {
+  for (const RenderProxy& p : proxyFields)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+void attachProxyFields(RenderScene& scene, const DocumentCanvas& canvas, bool requireAll) {
+  scene.proxyFields.clear();
+  for (const ScriptProxy& proxy : scene.proxies) {
+    if (!proxy.visible) continue;  // hidden: it still holds strokes, but is not previewed
+    if (requireAll) canvas.rethrowError(proxy.name);
+    if (std::shared_ptr<const ProxyField> field = canvas.sharedExactField(proxy.name))
+      scene.proxyFields.push_back({proxy.name, std::move(field)});
+  }
+}
+
+void attachPaintingProxies(RenderScene& scene, const Painting& painting) {
+  attachProxyFields(scene, *canvasOfPainting(painting), true);
 }
 
 namespace {

@@ -4,6 +4,7 @@
 // sculpted preview). Built from the paint module's Painting (src/paint/painting.h), the one
 // loader and validator of painting files, or by the app from its live document.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,12 +14,25 @@
 
 namespace overcoat {
 
+class DocumentCanvas;
+class ProxyField;
+
+// A proxy's sculpted field as the caller's canvas holds it (its mesh, in world units, is
+// field->meshDistance().mesh()), for the proxy preview. The renderer never loads a file.
+struct RenderProxy {
+  std::string name;
+  std::shared_ptr<const ProxyField> field;
+};
+
 struct RenderScene {
   std::string sourcePath;                 // the painting file, for messages ("" when built in memory)
   std::vector<ScriptCamera> cameras;      // named cameras, in the painting's order
   std::vector<RenderStroke> strokes;      // in paint order
   std::vector<ScriptProxy> proxies;       // path resolved; hidden ones (visible == false) are not previewed
   std::vector<PaintingSculpt> sculpts;
+  // The fields of the visible proxies, given by attachProxyFields(); a visible proxy with
+  // none is not previewed.
+  std::vector<RenderProxy> proxyFields;
   double depthOffsetWorld = kDefaultDepthOffsetWorld;  // the painting's C of eq. 10
 
   // The camera with this name, or nullptr.
@@ -27,6 +41,8 @@ struct RenderScene {
   std::string cameraNames() const;
   // Bounds of every stroke point and sculpt point (world units); empty if there are none.
   Aabb contentBounds() const;
+  // The field of proxy `name` (nullptr: none attached).
+  const RenderProxy* findProxyField(const std::string& name) const;
 };
 
 // Largest image side a painting or a flag may ask for, pixels.
@@ -36,6 +52,18 @@ inline constexpr int kMaxImageSidePixels = 16384;
 // (file, JSON path, problem) for what the painting allows but the renderer cannot draw: a
 // camera larger than kMaxImageSidePixels, a sequence number beyond the renderer's range.
 RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file);
+
+// Gives the scene the field of each of its visible proxies from `canvas`, which has synced
+// the same painting (canvasOfPainting, or the app's live canvas). requireAll: throws the
+// loader's IoError/FormatError for a visible proxy the canvas could not load; otherwise
+// such a proxy is left without a preview (the caller has said why).
+void attachProxyFields(RenderScene& scene, const DocumentCanvas& canvas, bool requireAll);
+
+// The exact canvas of `painting`'s proxies, with its sculpts, attached to `scene` (the
+// painting's render view) for the proxy preview. Throws the loader's IoError/FormatError
+// naming the file of a visible proxy that cannot be loaded. The scene holds the fields
+// (shared), so the canvas itself is not kept.
+void attachPaintingProxies(RenderScene& scene, const Painting& painting);
 
 // Reads a painting file (loadPainting: IoError when it cannot be read, FormatError naming
 // the file, the JSON path and the problem otherwise) and builds its render view.

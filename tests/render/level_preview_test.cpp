@@ -18,6 +18,7 @@ RenderScene sphereScene() {
   canvas.file = canvas.path = std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj";
   RenderScene scene;
   scene.proxies = {canvas};
+  test::attachTestProxyFields(scene);
   return scene;
 }
 
@@ -63,6 +64,7 @@ TEST_CASE("The level preview draws the proxy's level set, built once per level",
   CHECK(coveredInRow(renderer.render(camera, options), 100) == 0);
   RenderScene hiddenScene = sphereScene();
   hiddenScene.proxies[0].visible = false;
+  test::attachTestProxyFields(hiddenScene);
   PaintingRenderer hidden(*context, hiddenScene);
   options.levelPreview = LevelPreview{"canvas", 0.5};
   CHECK(coveredInRow(hidden.render(camera, options), 100) == 0);

@@ -15,11 +15,22 @@
 
 #include "render/gl_context.h"
 #include "embed/camera.h"
+#include "paint/document_canvas.h"
 #include "paint/painting.h"
 #include "render/render_scene.h"
 #include "render/rgba_image.h"
 
 namespace overcoat::test {
+
+// Attaches the fields of the scene's proxies (no sculpts) as the app and the CLI do: from a
+// canvas that loaded them. Throws the loader's error for a visible proxy that cannot load.
+inline void attachTestProxyFields(RenderScene& scene) {
+  DocumentState state;
+  state.proxies = scene.proxies;
+  DocumentCanvas canvas;
+  canvas.sync(state);
+  attachProxyFields(scene, canvas, true);
+}
 
 inline Camera testCamera(const Vec3& eye = Vec3(0, 0, 5), int w = 160, int h = 120, double fovYDeg = 40.0) {
   Camera c;

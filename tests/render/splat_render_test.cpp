@@ -296,6 +296,7 @@ TEST_CASE("Proxies and centerlines draw over the painting; an unreadable proxy i
   ball.file = "sphere.obj";
   ball.path = std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj";
   scene.proxies = {ball};
+  test::attachTestProxyFields(scene);
   PaintingRenderer renderer(*context, scene);
   RenderOptions plain;
   plain.background = Vec4(0, 0, 0, 1);
@@ -322,14 +323,17 @@ TEST_CASE("Proxies and centerlines draw over the painting; an unreadable proxy i
   CHECK(yellowRows >= 1);
   CHECK(yellowRows <= 2);  // a one-pixel line, not the 6-pixel stroke
 
+  // The renderer reads no file: a proxy that cannot be loaded fails where its fields are
+  // attached, naming the file.
   RenderScene missing = scene;
   missing.proxies[0].path = "/nonexistent/ball.obj";
-  PaintingRenderer bad(*context, missing);
-  CHECK_THROWS_WITH(bad.render(camera, proxies), Catch::Contains("/nonexistent/ball.obj"));
+  CHECK_THROWS_WITH(test::attachTestProxyFields(missing), Catch::Contains("/nonexistent/ball.obj"));
 
-  // A proxy the painting hides is not previewed (and its file is not even read).
+  // A proxy the painting hides is not previewed, and its file may be missing.
   RenderScene hidden = missing;
   hidden.proxies[0].visible = false;
+  test::attachTestProxyFields(hidden);
+  CHECK(hidden.proxyFields.empty());
   PaintingRenderer hiddenRenderer(*context, hidden);
   const RgbaImage none = hiddenRenderer.render(camera, proxies);
   CHECK(hiddenRenderer.proxyPreviews().empty());

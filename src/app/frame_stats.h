@@ -1,0 +1,60 @@
+#pragma once
+// Frame statistics of a scripted run (`overcoat-app ... --play E.json --stats STATS.json`,
+// docs/app.md): every frame's wall time, the renderer's own timings on the frames that drew
+// the view, and per painted stroke the time from the pen's release to the first frame on
+// screen that shows the embedded stroke. GL-free; the app feeds it.
+//
+// Strokes are matched in order: the app embeds them one at a time, first in first out, so
+// the n-th stroke released is the n-th one embedded or refused.
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "render/painting_renderer.h"
+
+namespace overcoat::app {
+
+class FrameStats {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  // A stroke or sculpt left the pen and was handed to the worker.
+  void strokeReleased(Clock::time_point at, std::size_t points);
+  // The oldest released stroke not yet embedded became document revision `revision`
+  // (embedded: true), or was refused (false: it is dropped from the figures).
+  void strokeEmbedded(std::uint64_t revision, bool embedded);
+  // A frame ended (buffers swapped) at `at` after `frameSeconds` of work, showing the view
+  // rendered from document revision `shownRevision`. `render` is set on frames that drew
+  // the view.
+  void frameEnded(Clock::time_point at, double frameSeconds, std::uint64_t shownRevision, const FrameTimings* render);
+  // The document was open and first shown, `seconds` after the app started.
+  void opened(double seconds) { openSeconds_ = seconds; }
+
+  // {"frame_ms": {"median", "p95", "max", "count"}, "render_ms": {...}, "renderer_ms":
+  //  {"generate", "sort", "draw", "readback"} (medians), "open_ms",
+  //  "strokes": [{"points", "release_to_shown_ms", "release_to_embedded_ms"}, ...],
+  //  "strokes_pending": n}. Written durably; throws IoError.
+  void write(const std::string& path) const;
+
+ private:
+  struct Stroke {
+    Clock::time_point released;
+    std::size_t points = 0;
+    bool embedded = false;
+    Clock::time_point embeddedAt;
+    std::uint64_t revision = 0;
+  };
+  std::deque<Stroke> pending_;  // released, not yet shown
+  struct Shown {
+    std::size_t points;
+    double releaseToEmbeddedMs, releaseToShownMs;
+  };
+  std::vector<Shown> shown_;
+  std::vector<double> frameMs_, renderMs_, generateMs_, sortMs_, drawMs_, readbackMs_;
+  double openSeconds_ = -1.0;
+};
+
+}  // namespace overcoat::app
