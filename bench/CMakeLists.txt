@@ -16,11 +16,15 @@ add_executable(overcoat-bench
   quality_cases.cpp
   heavy_sculpt_session.cpp
   session_cases.cpp
+  app_cases.cpp
   naive_surface_placement.cpp)
 target_link_libraries(overcoat-bench PRIVATE
   overcoat_field overcoat_cache overcoat_embed overcoat_paint overcoat_render overcoat_cgal_peer
   TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(overcoat-bench PRIVATE OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(overcoat-bench PRIVATE OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                                  OVERCOAT_CLI="$<TARGET_FILE:overcoat>"
+                                                  OVERCOAT_APP="$<TARGET_FILE:overcoat-app>")
+add_dependencies(overcoat-bench overcoat overcoat-app)  # app.dense_painting runs both
 # Unity batches, as the tests (tests/CMakeLists.txt): CLI11's and nlohmann's headers parsed once.
 set_target_properties(overcoat-bench PROPERTIES UNITY_BUILD ON)
 

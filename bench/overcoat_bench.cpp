@@ -22,6 +22,7 @@
 #include "cache_cases.h"
 #include "embed_cases.h"
 #include "field_cases.h"
+#include "app_cases.h"
 #include "heavy_sculpt_session.h"
 #include "machine_info.h"
 #include "quality_cases.h"
@@ -51,6 +52,7 @@ std::vector<CaseEntry> allCases() {
       {{"render.table1", "render.fill_baseline"}, renderCases},
       {{"quality.silhouette"}, qualitySilhouetteCase},
       {{"session.heavy_sculpt"}, sessionHeavySculptCase},
+      {{"app.dense_painting"}, appDensePaintingCase},
   };
 }
 

@@ -187,6 +187,7 @@ void App::frame() {
     // The scene is brought up to date in place; the renderer, its GL objects and the proxy
     // previews whose fields did not change are kept.
     proxyPreviewFailed_ = false;
+    const auto updateStart = FrameStats::Clock::now();
     try {
       RenderScene next = renderSceneFromPainting(document_.painting(), document_.path());
       attachProxyFields(next, *canvas_, false);  // a proxy without a canvas: documentChanged said why
@@ -201,6 +202,7 @@ void App::frame() {
       scene_.reset();
       post(MessageLevel::Error, std::string("cannot draw the painting: ") + e.what());
     }
+    stats_.sceneUpdated(std::chrono::duration<double>(FrameStats::Clock::now() - updateStart).count());
     renderedRevision_ = document_.revision();
     sceneStale_ = false;
     viewDirty_ = true;

@@ -50,6 +50,8 @@ void FrameStats::frameEnded(Clock::time_point at, double frameSeconds, std::uint
                             const FrameTimings* render) {
   frameMs_.push_back(1e3 * frameSeconds);
   if (render) {
+    viewFrameMs_.push_back(1e3 * frameSeconds);
+    splats_ = std::max(splats_, render->splats);
     renderMs_.push_back(1e3 * (render->generateSeconds + render->sortSeconds + render->drawSeconds + render->readbackSeconds));
     generateMs_.push_back(1e3 * render->generateSeconds);
     sortMs_.push_back(1e3 * render->sortSeconds);
@@ -71,15 +73,18 @@ void FrameStats::write(const std::string& path) const {
                        {"release_to_shown_ms", s.releaseToShownMs}});
   const nlohmann::json out = {
       {"frame_ms", summary(frameMs_)},
+      {"view_frame_ms", summary(viewFrameMs_)},
       {"render_ms", summary(renderMs_)},
       {"renderer_ms",
        {{"generate", quantile(generateMs_, 0.5)},
         {"sort", quantile(sortMs_, 0.5)},
         {"draw", quantile(drawMs_, 0.5)},
         {"readback", quantile(readbackMs_, 0.5)}}},
+      {"scene_update_ms", summary(sceneUpdateMs_)},
       {"open_ms", openSeconds_ < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(1e3 * openSeconds_)},
       {"strokes", strokes},
-      {"strokes_pending", pending_.size()}};
+      {"strokes_pending", pending_.size()},
+      {"splats", splats_}};
   writeFileDurably(path, out.dump(2) + "\n");
 }
 

@@ -30,13 +30,16 @@ class FrameStats {
   // rendered from document revision `shownRevision`. `render` is set on frames that drew
   // the view.
   void frameEnded(Clock::time_point at, double frameSeconds, std::uint64_t shownRevision, const FrameTimings* render);
+  // The view's scene was brought up to date with the document in `seconds`.
+  void sceneUpdated(double seconds) { sceneUpdateMs_.push_back(1e3 * seconds); }
   // The document was open and first shown, `seconds` after the app started.
   void opened(double seconds) { openSeconds_ = seconds; }
 
-  // {"frame_ms": {"median", "p95", "max", "count"}, "render_ms": {...}, "renderer_ms":
-  //  {"generate", "sort", "draw", "readback"} (medians), "open_ms",
+  // {"frame_ms": {"median", "p95", "max", "count"}, "view_frame_ms": {...} (the frames that
+  //  drew the view), "render_ms": {...} (the renderer's part of those), "renderer_ms":
+  //  {"generate", "sort", "draw", "readback"} (medians), "scene_update_ms": {...}, "open_ms",
   //  "strokes": [{"points", "release_to_shown_ms", "release_to_embedded_ms"}, ...],
-  //  "strokes_pending": n}. Written durably; throws IoError.
+  //  "strokes_pending": n, "splats": the most drawn in a frame}. Written durably; throws IoError.
   void write(const std::string& path) const;
 
  private:
@@ -53,8 +56,9 @@ class FrameStats {
     double releaseToEmbeddedMs, releaseToShownMs;
   };
   std::vector<Shown> shown_;
-  std::vector<double> frameMs_, renderMs_, generateMs_, sortMs_, drawMs_, readbackMs_;
+  std::vector<double> sceneUpdateMs_, frameMs_, viewFrameMs_, renderMs_, generateMs_, sortMs_, drawMs_, readbackMs_;
   double openSeconds_ = -1.0;
+  std::size_t splats_ = 0;
 };
 
 }  // namespace overcoat::app

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "paint/document.h"
 #include "paint/document_canvas.h"
@@ -396,4 +397,52 @@ TEST_CASE("a bad event file is refused before a window opens, naming the place",
   CHECK(r.exitCode == 2);
   CHECK(r.err.find("bad_events.json") != std::string::npos);
   CHECK(r.err.find("events[0].button") != std::string::npos);
+}
+
+TEST_CASE("twenty strokes on the dense bee demo are all kept, each shown once embedded", "[app][dense]") {
+  AppRun app("dense");
+  // The bumble bee (2,908 strokes, about 250k splats), painted by the CLI as the demo does.
+  const std::string painting = app.path("creature.json").string();
+  const CommandResult painted = runCommand(std::string("'") + OVERCOAT_CLI + "' paint '" + OVERCOAT_DATA_DIR +
+                                           "/demos/creature/input.json' -o '" + painting + "'");
+  REQUIRE(painted.exitCode == 0);
+  const std::size_t before = overcoat::loadPainting(painting).strokes.size();
+
+  // Twenty 30-point strokes on rows across the bee, one after the other without pause.
+  json events = json::array({{{"type", "tool"}, {"name", "level_set"}, {"level", 0.02}}});
+  for (int k = 0; k < 20; ++k) drag(events, "left", 400, 230 + 7 * k, 560, 232 + 7 * k, 29);
+  events.push_back(wait(2));
+  const CommandResult run = app.run(events, "--save '" + app.path("out.json").string() + "' --stats '" +
+                                                app.path("stats.json").string() + "'",
+                                    painting);
+  REQUIRE(run.exitCode == 0);
+
+  const overcoat::Painting saved = loadSaved(app.path("out.json"));
+  std::set<std::size_t> newActions;
+  for (const overcoat::PaintingStroke& s : saved.strokes)
+    if (s.action >= before) {
+      CHECK(s.pointsWorld.size() >= 2);
+      newActions.insert(s.action);
+    }
+  CHECK(newActions.size() == 20);
+  CHECK(saved.strokes.size() >= before + 20);
+
+  // --stats: every stroke released was shown embedded, after its embedding finished.
+  json stats;
+  std::ifstream(app.path("stats.json")) >> stats;
+  REQUIRE(stats.at("strokes").size() == 20);
+  for (const json& s : stats.at("strokes")) {
+    CHECK(s.at("points").get<int>() == 30);
+    CHECK(s.at("release_to_shown_ms").get<double>() >= s.at("release_to_embedded_ms").get<double>());
+  }
+  CHECK(stats.at("strokes_pending") == 0);
+  CHECK(stats.at("splats").get<double>() > 200000);
+  for (const char* key : {"frame_ms", "view_frame_ms", "render_ms"})
+    for (const char* q : {"median", "p95", "max"}) CHECK(stats.at(key).at(q).is_number());
+}
+
+TEST_CASE("a --stats file in a missing folder is refused before the window opens", "[app]") {
+  const CommandResult r = runCommand(std::string("'") + OVERCOAT_APP + "' --stats /nonexistent/folder/stats.json");
+  CHECK(r.exitCode == 2);
+  CHECK_THAT(r.err, Catch::Contains("--stats") && Catch::Contains("/nonexistent/folder"));
 }
