@@ -23,14 +23,19 @@ target_link_libraries(overcoat_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBR
 target_compile_options(overcoat_imgui_backends PRIVATE -w -fno-sanitize=undefined)
 set_target_properties(overcoat_imgui_backends PROPERTIES UNITY_BUILD OFF)  # their statics were not written for it
 
+# The document session and what it uses, GL-free: tested without a window (tests/app).
+add_library(overcoat_app_session STATIC document_session.cpp background_job.cpp message_log.cpp)
+target_include_directories(overcoat_app_session PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(overcoat_app_session PUBLIC overcoat_paint Threads::Threads)
+
 add_executable(overcoat-app
   main.cpp app.cpp app_document.cpp app_files.cpp app_panels.cpp app_options.cpp app_state_dir.cpp
-  background_job.cpp compound_command.cpp document_loader.cpp event_script.cpp frame_stats.cpp message_log.cpp navigation.cpp
+  document_loader.cpp event_script.cpp frame_stats.cpp navigation.cpp
   painting_exports.cpp recent_files.cpp recovery_store.cpp stroke_capture.cpp tablet_pressure.cpp
   view_texture.cpp viewport_camera.cpp window_gl_context.cpp)
 # GLFW must not pull in the legacy <GL/gl.h>: the renderer's glcorearb.h declares the GL types.
 target_compile_definitions(overcoat-app PRIVATE GLFW_INCLUDE_NONE)
-target_link_libraries(overcoat-app PRIVATE overcoat_imgui_backends overcoat_render overcoat_paint overcoat_cache
+target_link_libraries(overcoat-app PRIVATE overcoat_app_session overcoat_imgui_backends overcoat_render overcoat_paint overcoat_cache
                                            CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 if(X11_FOUND AND XI_LIBRARY AND XI_INCLUDE_DIR)
   # Tablet pressure through XInput2 (tablet_pressure.cpp); without it the app uses constant

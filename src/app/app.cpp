@@ -44,7 +44,8 @@ int currentMods(GLFWwindow* w) {
 
 }  // namespace
 
-App::App(AppOptions options, std::vector<InputEvent> events) : options_(std::move(options)), events_(std::move(events)) {
+App::App(AppOptions options, std::vector<InputEvent> events)
+    : options_(std::move(options)), session_(messages_, [] { return glfwGetTime(); }), events_(std::move(events)) {
   if (const char* s = std::getenv("OVERCOAT_APP_AUTOSAVE_SECONDS"); s && *s) {
     char* end = nullptr;
     const double v = std::strtod(s, &end);
@@ -52,7 +53,6 @@ App::App(AppOptions options, std::vector<InputEvent> events) : options_(std::mov
   }
   initWindow();
   initImGui();
-  canvas_ = std::make_unique<DocumentCanvas>();
   renderOptions_.showProxies = true;
   renderOptions_.background = Vec4(0.93, 0.93, 0.92, 1.0);
   try {
@@ -67,13 +67,11 @@ App::App(AppOptions options, std::vector<InputEvent> events) : options_(std::mov
     post(MessageLevel::Warning, std::string("autosave and recent files are off: ") + e.what());
   }
   if (tablet_->available()) post(MessageLevel::Info, "tablet pressure from " + tablet_->deviceName());
-  documentChanged();
   frameAll();
   if (!options_.file.empty()) openFile(options_.file);
 }
 
 App::~App() {
-  job_.wait();
   if (context_) context_->makeCurrent();
   renderer_.reset();
   scene_.reset();
@@ -140,11 +138,11 @@ void App::initImGui() {
 int App::run() {
   while (!finished_) {
     if (glfwWindowShouldClose(window_)) {
-      if (options_.scripted() || !document_.modified()) break;
+      if (options_.scripted() || !session_.document().modified()) break;
       glfwSetWindowShouldClose(window_, GLFW_FALSE);
       guardUnsaved([this] { finished_ = true; });
     }
-    const bool animating = options_.scripted() || !options_.screenshotPath.empty() || busy() ||
+    const bool animating = options_.scripted() || !options_.screenshotPath.empty() || session_.busy() ||
                            gesture_ != Gesture::None || turntablePreview_ || turntable_ || viewDirty_ || frameCount_ < 5;
     if (animating)
       glfwPollEvents();
@@ -168,9 +166,9 @@ void App::frame() {
   ++frameCount_;
   const bool playing = !options_.playPath.empty() || !options_.screenshotPath.empty() || options_.scripted();
   // Events start once the file has loaded and the panels have been laid out once.
-  if (playing && !busy() && frameCount_ > kSettleFrames) scriptStarted_ = true;
+  if (playing && !session_.busy() && frameCount_ > kSettleFrames) scriptStarted_ = true;
   if (scriptStarted_) playScriptedEvents();
-  pumpTasks();
+  session_.pump();
   stepTurntable();
   autosaveTick();
   if (turntablePreview_) {
@@ -183,14 +181,14 @@ void App::frame() {
   glfwGetWindowSize(window_, &winW, &winH);
   if (winW > 0 && winH > 0) windowToCamera_ = Vec2(double(fbW) / winW, double(fbH) / winH);
   if (fbW > 0 && fbH > 0 && (fbW != viewTexture_->width() || fbH != viewTexture_->height())) viewDirty_ = true;
-  if (document_.revision() != renderedRevision_ || !renderer_ || sceneStale_) {
+  if (session_.changes() != sceneChanges_ || !renderer_) {
     // The scene is brought up to date in place; the renderer, its GL objects and the proxy
     // previews whose fields did not change are kept.
     proxyPreviewFailed_ = false;
     const auto updateStart = FrameStats::Clock::now();
     try {
-      RenderScene next = renderSceneFromPainting(document_.painting(), document_.path());
-      attachProxyFields(next, *canvas_, false);  // a proxy without a canvas: documentChanged said why
+      RenderScene next = renderSceneFromPainting(session_.document().painting(), session_.document().path());
+      attachProxyFields(next, session_.canvas(), false);  // a proxy without a canvas: the session said why
       if (!scene_) scene_ = std::make_unique<RenderScene>();
       *scene_ = std::move(next);
       if (renderer_)
@@ -203,8 +201,8 @@ void App::frame() {
       post(MessageLevel::Error, std::string("cannot draw the painting: ") + e.what());
     }
     stats_.sceneUpdated(std::chrono::duration<double>(FrameStats::Clock::now() - updateStart).count());
-    renderedRevision_ = document_.revision();
-    sceneStale_ = false;
+    renderedRevision_ = session_.document().revision();
+    sceneChanges_ = session_.changes();
     viewDirty_ = true;
   }
   // The level preview follows the tool's level (slider, keys, scripted tool events).
@@ -230,7 +228,7 @@ void App::frame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
   // Scripted outputs: after the last event, once every task has finished and the view shows it.
-  if (scriptStarted_ && !scriptOutputsDone_ && scriptFinished() && !busy() && !turntable_ && !viewDirty_) {
+  if (scriptStarted_ && !scriptOutputsDone_ && scriptFinished() && !session_.busy() && !turntable_ && !viewDirty_) {
     if (++settleFrames_ >= kSettleFrames) {
       scriptOutputsDone_ = true;
       if (!options_.screenshotPath.empty()) {
@@ -258,7 +256,7 @@ void App::frame() {
   context_->swapBuffers();
 
   const auto frameEnd = FrameStats::Clock::now();
-  const bool loaded = frameCount_ > kSettleFrames && !busy() && renderer_ && !viewDirty_;
+  const bool loaded = frameCount_ > kSettleFrames && !session_.busy() && renderer_ && !viewDirty_;
   if (loaded && !openRecorded_) {
     openRecorded_ = true;
     stats_.opened(std::chrono::duration<double>(frameEnd - startTime_).count());
@@ -362,9 +360,9 @@ void App::onMouseButton(MouseButton button, bool pressed, int mods) {
     if (gesture_ != Gesture::None || overUi(pointerWindow_)) return;  // one gesture at a time; UI clicks are ImGui's
     const Gesture g = gestureFor(navigation_, button, mods);
     if (g == Gesture::Paint) {
-      if (!canvas_->exactField(selectedProxy_)) {
-        post(MessageLevel::Warning, selectedProxy_.empty() ? "nothing to paint on: import a proxy mesh first (File > Import proxy)"
-                                                            : "proxy '" + selectedProxy_ + "' has no canvas: " + canvas_->error(selectedProxy_));
+      if (!session_.canvas().exactField(session_.selectedProxy())) {
+        post(MessageLevel::Warning, session_.selectedProxy().empty() ? "nothing to paint on: import a proxy mesh first (File > Import proxy)"
+                                                            : "proxy '" + session_.selectedProxy() + "' has no canvas: " + session_.canvas().error(session_.selectedProxy()));
         return;
       }
       captureCamera_ = viewCamera();
@@ -399,10 +397,10 @@ void App::onKey(int key, bool pressed, int mods) {
   if (!pressed || uiWantsKeyboard_) return;
   const bool ctrl = (mods & kModCtrl) != 0, shift = (mods & kModShift) != 0;
   if (ctrl) {
-    if (key == GLFW_KEY_Z && shift) redo();
-    else if (key == GLFW_KEY_Z) undo();
-    else if (key == GLFW_KEY_Y) redo();
-    else if (key == GLFW_KEY_S && shift) openPathDialog(PathPurpose::SaveAs, document_.path());
+    if (key == GLFW_KEY_Z && shift) session_.redo();
+    else if (key == GLFW_KEY_Z) session_.undo();
+    else if (key == GLFW_KEY_Y) session_.redo();
+    else if (key == GLFW_KEY_S && shift) openPathDialog(PathPurpose::SaveAs, session_.document().path());
     else if (key == GLFW_KEY_S) save();
     else if (key == GLFW_KEY_O) guardUnsaved([this] { openPathDialog(PathPurpose::Open, ""); });
     else if (key == GLFW_KEY_N) guardUnsaved([this] { newDocument(); });
@@ -460,9 +458,9 @@ Camera App::viewCamera() const {
 std::optional<LevelPreview> App::wantedLevelPreview() const {
   // Shown while a tool that embeds on the level is active and the level is not 0 (at 0 it
   // is the proxy preview itself), for the selected proxy.
-  if (!showLevelPreview_ || proxyPreviewFailed_ || selectedProxy_.empty() || settings_.level == 0.0) return std::nullopt;
+  if (!showLevelPreview_ || proxyPreviewFailed_ || session_.selectedProxy().empty() || settings_.level == 0.0) return std::nullopt;
   if (settings_.tool == PaintTool::Erase) return std::nullopt;
-  return LevelPreview{selectedProxy_, settings_.level};
+  return LevelPreview{session_.selectedProxy(), settings_.level};
 }
 
 void App::renderView() {

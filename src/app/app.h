@@ -4,21 +4,17 @@
 // swap) inside this object; there are no globals. Real GLFW callbacks and scripted events
 // (--play) call the same input handlers below.
 //
-// Threading: stroke embedding, re-embedding, file loading and the .vdb export run on one
-// worker thread. Every change to the document goes through a FIFO of tasks that run on the
-// UI thread only while the worker is idle, so the canvas the worker reads is never synced
-// under it, and a Ctrl+Z pressed while a stroke embeds applies after that stroke.
+// The document, its canvas, the worker and the task FIFO are the DocumentSession
+// (document_session.h, GL-free); every change to the document goes through it.
 
-#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "app/app_options.h"
-#include "app/background_job.h"
+#include "app/document_session.h"
 #include "app/frame_stats.h"
 #include "app/input_event.h"
 #include "app/message_log.h"
@@ -86,25 +82,11 @@ class App {
   double inputTimeSeconds() const;
   void post(MessageLevel level, const std::string& text);
 
-  // --- the document and its tasks (app_document.cpp)
-  void enqueue(std::function<void()> task);
-  // Runs `work` on the worker, then `done` on the UI thread.
-  void startJob(std::function<void()> work, std::function<void()> done);
-  void pumpTasks();
-  bool busy() const;
-  void execute(std::unique_ptr<DocumentCommand> command);
-  void documentChanged();
-  void undo();
-  void redo();
+  // --- strokes to the session, documents into the view (app_document.cpp)
   void finishStroke();
-  void submitAction(ScriptAction action);
-  void eraseAlong(const std::vector<Vec2>& pathPixels, double radiusPixels);
+  // The session's replaceDocument, then the view: the tool settings and the first camera.
   void setDocument(Document document, const std::string& origin);
-  void setCanvasMode(FieldMode mode);
-  void importProxy(const std::string& path);
-  void reembedWithProxies(std::vector<ScriptProxy> proxies, const std::string& name);
   void frameAll();
-  Aabb contentBounds() const;
 
   // --- files (app_files.cpp)
   void newDocument();
@@ -143,31 +125,22 @@ class App {
   std::unique_ptr<TabletPressure> tablet_;
   bool imguiReady_ = false;
 
-  // The model and its derived state.
-  Document document_;
-  std::unique_ptr<DocumentCanvas> canvas_;
+  // The model (messages_ first: the session posts to it) and the view of it.
+  MessageLog messages_;
+  DocumentSession session_;
   PaintSettings settings_;          // what the next stroke uses (committed with it)
-  std::string selectedProxy_;
-  std::uint64_t renderedRevision_ = ~std::uint64_t(0);  // what renderer_ was built for
+  std::uint64_t sceneChanges_ = ~std::uint64_t(0);       // session_.changes() scene_ shows
+  std::uint64_t renderedRevision_ = ~std::uint64_t(0);  // the document revision scene_ holds
   std::uint64_t shownRevision_ = 0;                      // what the view texture shows
-  bool sceneStale_ = true;                               // the canvas changed: refresh scene_
   std::unique_ptr<RenderScene> scene_;
   std::unique_ptr<PaintingRenderer> renderer_;
   RenderOptions renderOptions_;
   FrameTimings lastFrame_;
   double lastRenderMs_ = 0.0;
-  double lastEmbedMs_ = 0.0;
   bool viewDirty_ = true;
   bool proxyPreviewFailed_ = false;            // this renderer could not load a proxy
   bool showLevelPreview_ = true;               // the level set of the selected proxy, translucent
   std::optional<LevelPreview> renderedLevelPreview_;  // what the view texture shows
-  std::set<std::string> reportedProxyErrors_;  // "name: error" already shown
-
-  // Tasks and the worker.
-  std::deque<std::function<void()>> tasks_;
-  BackgroundJob job_;
-  std::function<void()> jobDone_;
-  std::string jobLabel_;
 
   // Input.
   Vec2 pointerWindow_ = Vec2::Zero();
@@ -232,7 +205,6 @@ class App {
   float proxyScale_ = 1.0f;
   std::string proxyTransformFor_;   // the proxy the fields above were read from
 
-  MessageLog messages_;
   FrameStats stats_;
   FrameStats::Clock::time_point startTime_ = FrameStats::Clock::now();
   bool openRecorded_ = false;

@@ -18,7 +18,7 @@ namespace overcoat::app {
 namespace fs = std::filesystem;
 
 void App::guardUnsaved(std::function<void()> then) {
-  if (!document_.modified() || options_.scripted()) {
+  if (!session_.document().modified() || options_.scripted()) {
     then();
     return;
   }
@@ -27,19 +27,19 @@ void App::guardUnsaved(std::function<void()> then) {
 }
 
 void App::newDocument() {
-  enqueue([this] {
+  session_.enqueue([this] {
     setDocument(Document(), "");
     post(MessageLevel::Info, "new painting: import a proxy mesh to paint on (File > Import proxy)");
   });
 }
 
 void App::openFile(const std::string& path) {
-  enqueue([this, path] {
+  session_.enqueue([this, path] {
     auto loaded = std::make_shared<std::optional<LoadedDocument>>();
     auto error = std::make_shared<std::string>();
-    const CanvasOptions options = canvas_->options();
-    jobLabel_ = "opening " + path;
-    startJob(
+    const CanvasOptions options = session_.canvas().options();
+    session_.startJob(
+        "opening " + path,
         [path, loaded, error, options] {
           try {
             *loaded = loadAnyDocument(path, options);
@@ -69,11 +69,10 @@ void App::openFile(const std::string& path) {
 
 void App::saveTo(const std::string& path) {
   // The tools in use are saved with the painting, so it reopens ready to go on.
-  if (!(settings_ == document_.state().settings)) {
-    document_.execute(setSettingsCommand(settings_));
-    documentChanged();
+  if (!(settings_ == session_.document().state().settings)) {
+    session_.execute(setSettingsCommand(settings_));
   }
-  saveDocument(document_, path);  // atomic: temp file, then rename
+  session_.saveAs(path);  // atomic: temp file, then rename
   post(MessageLevel::Info, "saved " + path);
   if (recent_) {
     try {
@@ -85,12 +84,12 @@ void App::saveTo(const std::string& path) {
 }
 
 void App::save() {
-  if (document_.path().empty()) {
+  if (session_.document().path().empty()) {
     openPathDialog(PathPurpose::SaveAs, "painting.json");
     return;
   }
-  const std::string path = document_.path();
-  enqueue([this, path] {
+  const std::string path = session_.document().path();
+  session_.enqueue([this, path] {
     try {
       saveTo(path);
     } catch (const Error& e) {
@@ -100,15 +99,15 @@ void App::save() {
 }
 
 void App::exportTo(PathPurpose purpose, const std::string& path) {
-  enqueue([this, purpose, path] {
-    const std::string source = document_.path().empty() ? "untitled" : document_.path();
+  session_.enqueue([this, purpose, path] {
+    const std::string source = session_.document().path().empty() ? "untitled" : session_.document().path();
     try {
       switch (purpose) {
         case PathPurpose::ExportObj:
-          exportCurvesObj(document_.painting(), source, path);
+          exportCurvesObj(session_.document().painting(), source, path);
           break;
         case PathPurpose::ExportCurves:
-          exportCurvesJson(document_.painting(), source, path);
+          exportCurvesJson(session_.document().painting(), source, path);
           break;
         case PathPurpose::ExportPng: {
           if (!renderer_) throw ArgumentError("PNG export", "nothing to render");
@@ -128,13 +127,13 @@ void App::exportTo(PathPurpose purpose, const std::string& path) {
           return;  // the frames are rendered one per UI frame (stepTurntable)
         }
         case PathPurpose::ExportVdb: {
-          const std::string proxy = selectedProxy_;
+          const std::string proxy = session_.selectedProxy();
           auto error = std::make_shared<std::string>();
-          jobLabel_ = "filling the band and writing " + path;
-          startJob(
+          session_.startJob(
+              "filling the band and writing " + path,
               [this, proxy, path, error] {
                 try {
-                  exportFieldVdb(*canvas_, proxy, path);
+                  exportFieldVdb(session_.canvas(), proxy, path);
                 } catch (const std::exception& e) {
                   *error = e.what();
                 }
@@ -179,14 +178,14 @@ void App::stepTurntable() {
 }
 
 void App::autosaveTick() {
-  if (!recovery_ || busy()) return;
+  if (!recovery_ || session_.busy()) return;
   const double now = glfwGetTime();
-  if (document_.revision() == autosavedRevision_ || !document_.modified()) return;
+  if (session_.document().revision() == autosavedRevision_ || !session_.document().modified()) return;
   if (now - lastAutosaveSeconds_ < autosaveIntervalSeconds_) return;
   lastAutosaveSeconds_ = now;
-  autosavedRevision_ = document_.revision();
+  autosavedRevision_ = session_.document().revision();
   try {
-    recovery_->autosave(document_.painting(), document_.path());
+    recovery_->autosave(session_.document().painting(), session_.document().path());
   } catch (const Error& e) {
     post(MessageLevel::Error, std::string("autosave failed: ") + e.what());
   }
@@ -196,7 +195,7 @@ void App::offerRecovery() {
   if (recoveryOffers_.empty()) return;
   const RecoveryCandidate c = recoveryOffers_.front();
   recoveryOffers_.erase(recoveryOffers_.begin());
-  enqueue([this, c] {
+  session_.enqueue([this, c] {
     try {
       LoadedDocument loaded;
       loaded.document = loadDocument(c.autosavePath);

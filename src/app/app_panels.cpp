@@ -83,8 +83,8 @@ void App::drawUi() {
   uiItemActive_ = ImGui::IsAnyItemActive();
   popupOpen_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
   // The title says what is open and whether it has unsaved changes.
-  const std::string title = "OverCoat - " + (document_.path().empty() ? std::string("untitled") : document_.path()) +
-                            (document_.modified() ? " *" : "");
+  const std::string title = "OverCoat - " + (session_.document().path().empty() ? std::string("untitled") : session_.document().path()) +
+                            (session_.document().modified() ? " *" : "");
   if (title != windowTitle_) {
     glfwSetWindowTitle(window_, title.c_str());
     windowTitle_ = title;
@@ -103,14 +103,14 @@ void App::drawMenuBar() {
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Save", "Ctrl+S")) save();
-    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) openPathDialog(PathPurpose::SaveAs, document_.path());
+    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) openPathDialog(PathPurpose::SaveAs, session_.document().path());
     ImGui::Separator();
     if (ImGui::MenuItem("Import proxy...")) openPathDialog(PathPurpose::ImportProxy, "");
     if (ImGui::BeginMenu("Export")) {
       if (ImGui::MenuItem("Centerlines (OBJ)...")) openPathDialog(PathPurpose::ExportObj, "strokes.obj");
       if (ImGui::MenuItem("Curves (JSON)...")) openPathDialog(PathPurpose::ExportCurves, "curves.json");
-      if (ImGui::MenuItem("Canvas surface (.vdb)...", nullptr, false, !selectedProxy_.empty()))
-        openPathDialog(PathPurpose::ExportVdb, selectedProxy_ + ".vdb");
+      if (ImGui::MenuItem("Canvas surface (.vdb)...", nullptr, false, !session_.selectedProxy().empty()))
+        openPathDialog(PathPurpose::ExportVdb, session_.selectedProxy() + ".vdb");
       if (ImGui::MenuItem("Still (PNG)...")) openPathDialog(PathPurpose::ExportPng, "still.png");
       if (ImGui::MenuItem("Turntable (PNG frames)...")) openPathDialog(PathPurpose::ExportTurntable, "turntable");
       ImGui::EndMenu();
@@ -120,8 +120,8 @@ void App::drawMenuBar() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, document_.canUndo())) undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, document_.canRedo())) redo();
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.document().canUndo())) session_.undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.document().canRedo())) session_.redo();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -130,9 +130,9 @@ void App::drawMenuBar() {
     if (ImGui::MenuItem("Maya navigation", nullptr, navigation_ == NavigationStyle::Maya)) navigation_ = NavigationStyle::Maya;
     ImGui::EndMenu();
   }
-  if (busy()) {
+  if (session_.busy()) {
     ImGui::SameLine(ImGui::GetWindowWidth() - 260.0f);
-    ImGui::TextDisabled("%s...", jobLabel_.empty() ? "working" : jobLabel_.c_str());
+    ImGui::TextDisabled("%s...", session_.jobLabel().empty() ? "working" : session_.jobLabel().c_str());
   }
   ImGui::EndMainMenuBar();
 }
@@ -223,7 +223,7 @@ void App::drawBrushSection() {
   settings_.pressureFromSpeed = pressure == 1;
   if (tablet_->available()) ImGui::TextDisabled("tablet: %s", tablet_->deviceName().c_str());
 
-  const std::vector<NamedBrush>& presets = document_.state().brushes;
+  const std::vector<NamedBrush>& presets = session_.document().state().brushes;
   for (std::size_t i = 0; i < presets.size(); ++i) {
     ImGui::PushID(int(i));
     if (ImGui::Selectable(presets[i].name.c_str(), presets[i].brush == b)) b = presets[i].brush;
@@ -234,8 +234,8 @@ void App::drawBrushSection() {
   if (ImGui::Button("save preset") && presetName_[0]) {
     const std::string name = presetName_;
     const Brush brush = b;
-    enqueue([this, name, brush] {
-      std::vector<NamedBrush> list = document_.state().brushes;
+    session_.enqueue([this, name, brush] {
+      std::vector<NamedBrush> list = session_.document().state().brushes;
       bool replaced = false;
       for (NamedBrush& nb : list)
         if (nb.name == name) {
@@ -243,30 +243,30 @@ void App::drawBrushSection() {
           replaced = true;
         }
       if (!replaced) list.push_back({name, brush});
-      execute(setBrushesCommand(std::move(list)));
+      session_.execute(setBrushesCommand(std::move(list)));
     });
   }
 }
 
 void App::drawProxySection() {
-  const DocumentState& state = document_.state();
+  const DocumentState& state = session_.document().state();
   if (state.proxies.empty()) ImGui::TextWrapped("No proxy yet: File > Import proxy.");
   for (const ScriptProxy& p : state.proxies) {
     ImGui::PushID(p.name.c_str());
     bool visible = p.visible;
     if (ImGui::Checkbox("##visible", &visible)) {
       const std::string name = p.name;
-      enqueue([this, name, visible] { execute(setProxyVisibleCommand(name, visible)); });
+      session_.enqueue([this, name, visible] { session_.execute(setProxyVisibleCommand(name, visible)); });
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("show in the preview");
     ImGui::SameLine();
-    const std::string error = canvas_->error(p.name);
+    const std::string error = session_.canvas().error(p.name);
     const std::string label = p.name + (error.empty() ? "" : " (no canvas)");
-    if (ImGui::Selectable(label.c_str(), p.name == selectedProxy_)) selectedProxy_ = p.name;
+    if (ImGui::Selectable(label.c_str(), p.name == session_.selectedProxy())) session_.selectProxy(p.name);
     if (!error.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", error.c_str());
     ImGui::PopID();
   }
-  const ScriptProxy* selected = state.findProxy(selectedProxy_);
+  const ScriptProxy* selected = state.findProxy(session_.selectedProxy());
   if (!selected) return;
   if (proxyTransformFor_ != selected->name) {
     decomposeTransform(selected->worldFromMesh, proxyTranslate_, proxyRotateDeg_, proxyScale_);
@@ -277,22 +277,22 @@ void App::drawProxySection() {
   ImGui::DragFloat("scale", &proxyScale_, 0.01f, 0.001f, 1000.0f);
   const Mat4 transform = composeTransform(proxyTranslate_, proxyRotateDeg_, std::max(proxyScale_, 0.001f));
   const std::string name = selected->name;
-  if (ImGui::Button("Apply")) enqueue([this, name, transform] { execute(setProxyTransformCommand(name, transform)); });
+  if (ImGui::Button("Apply")) session_.enqueue([this, name, transform] { session_.execute(setProxyTransformCommand(name, transform)); });
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("move the proxy; strokes stay where they are");
   ImGui::SameLine();
   if (ImGui::Button("Apply + re-embed")) {
     std::vector<ScriptProxy> proxies = state.proxies;
     for (ScriptProxy& p : proxies)
       if (p.name == name) p.worldFromMesh = transform;
-    reembedWithProxies(std::move(proxies), "Move proxy '" + name + "' and re-embed");
+    session_.reembedWithProxies(std::move(proxies), "Move proxy '" + name + "' and re-embed");
   }
   if (ImGui::Button("Replace mesh...")) openPathDialog(PathPurpose::ReplaceProxy, selected->path);
   ImGui::SameLine();
-  if (ImGui::Button("Remove")) enqueue([this, name] { execute(removeProxyCommand(name)); });
+  if (ImGui::Button("Remove")) session_.enqueue([this, name] { session_.execute(removeProxyCommand(name)); });
 }
 
 void App::drawCameraSection() {
-  for (const ScriptCamera& c : document_.state().cameras) {
+  for (const ScriptCamera& c : session_.document().state().cameras) {
     ImGui::PushID(c.name.c_str());
     if (ImGui::Button("go to")) {
       viewport_.setFrom(c.camera);
@@ -301,7 +301,7 @@ void App::drawCameraSection() {
     ImGui::SameLine();
     if (ImGui::SmallButton("x")) {
       const std::string name = c.name;
-      enqueue([this, name] { execute(removeCameraCommand(name)); });
+      session_.enqueue([this, name] { session_.execute(removeCameraCommand(name)); });
     }
     ImGui::SameLine();
     ImGui::TextUnformatted(c.name.c_str());
@@ -311,7 +311,7 @@ void App::drawCameraSection() {
   ImGui::SameLine();
   if (ImGui::Button("save view") && cameraName_[0]) {
     const ScriptCamera camera{cameraName_, viewCamera()};
-    enqueue([this, camera] { execute(setCameraCommand(camera)); });
+    session_.enqueue([this, camera] { session_.execute(setCameraCommand(camera)); });
   }
   ImGui::Checkbox("turntable preview", &turntablePreview_);
   ImGui::SliderInt("turntable frames", &turntableFrames_, 1, 360);
@@ -324,29 +324,29 @@ void App::drawCameraSection() {
 }
 
 void App::drawHistorySection() {
-  const std::vector<std::string> undo = document_.undoNames();
-  const std::vector<std::string> redoList = document_.redoNames();
+  const std::vector<std::string> undo = session_.document().undoNames();
+  const std::vector<std::string> redoList = session_.document().redoNames();
   // Clicking an entry undoes or redoes up to it.
   if (ImGui::Selectable("(opened)", undo.empty()))
-    for (std::size_t k = 0; k < undo.size(); ++k) this->undo();
+    for (std::size_t k = 0; k < undo.size(); ++k) session_.undo();
   for (std::size_t i = 0; i < undo.size(); ++i) {
     ImGui::PushID(int(i));
     if (ImGui::Selectable(undo[i].c_str(), i + 1 == undo.size()))
-      for (std::size_t k = i + 1; k < undo.size(); ++k) this->undo();
+      for (std::size_t k = i + 1; k < undo.size(); ++k) session_.undo();
     ImGui::PopID();
   }
   for (std::size_t j = redoList.size(); j > 0; --j) {
     ImGui::PushID(int(1000000 + j));
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     if (ImGui::Selectable(redoList[j - 1].c_str()))
-      for (std::size_t k = j - 1; k < redoList.size(); ++k) redo();
+      for (std::size_t k = j - 1; k < redoList.size(); ++k) session_.redo();
     ImGui::PopStyleColor();
     ImGui::PopID();
   }
 }
 
 void App::drawStatsSection() {
-  const DocumentState& state = document_.state();
+  const DocumentState& state = session_.document().state();
   std::size_t strokes = 0, sculpts = 0;
   for (const DocumentAction& a : state.actions) {
     strokes += a.pieces.size();
@@ -355,15 +355,15 @@ void App::drawStatsSection() {
   ImGui::Text("strokes %zu (pieces), sculpts %zu", strokes, sculpts);
   ImGui::Text("splats %zu", lastFrame_.splats);
   ImGui::Text("%.1f fps, last view render %.1f ms", ImGui::GetIO().Framerate, lastRenderMs_);
-  ImGui::Text("last embed %.1f ms", lastEmbedMs_);
-  ImGui::Text("undo %zu, redo %zu", document_.undoNames().size(), document_.redoNames().size());
+  ImGui::Text("last embed %.1f ms", session_.lastEmbedMs());
+  ImGui::Text("undo %zu, redo %zu", session_.document().undoNames().size(), session_.document().redoNames().size());
 }
 
 void App::drawCacheSection() {
-  bool cached = canvas_->options().mode == FieldMode::Cached;
-  if (ImGui::Checkbox("embed on the sparse cache", &cached)) setCanvasMode(cached ? FieldMode::Cached : FieldMode::Exact);
-  for (const ScriptProxy& p : document_.state().proxies) {
-    const FieldCache* cache = canvas_->cache(p.name);
+  bool cached = session_.canvas().options().mode == FieldMode::Cached;
+  if (ImGui::Checkbox("embed on the sparse cache", &cached)) session_.setCanvasMode(cached ? FieldMode::Cached : FieldMode::Exact);
+  for (const ScriptProxy& p : session_.document().state().proxies) {
+    const FieldCache* cache = session_.canvas().cache(p.name);
     if (!cache) continue;
     const FieldCacheStats s = cache->stats();
     ImGui::Text("%s: hit rate %.1f%%", p.name.c_str(), 100.0 * s.hitRate());
@@ -466,7 +466,7 @@ void App::drawPathDialog() {
     switch (pathPurpose_) {
       case PathPurpose::Open: openFile(path); break;
       case PathPurpose::SaveAs:
-        enqueue([this, path] {
+        session_.enqueue([this, path] {
           try {
             saveTo(path);
           } catch (const Error& e) {
@@ -474,17 +474,21 @@ void App::drawPathDialog() {
           }
         });
         break;
-      case PathPurpose::ImportProxy: importProxy(path); break;
+      case PathPurpose::ImportProxy:
+        session_.importProxy(path, [this](const std::string&) {
+          if (session_.document().state().proxies.size() == 1) frameAll();
+        });
+        break;
       case PathPurpose::ReplaceProxy: {
-        std::vector<ScriptProxy> proxies = document_.state().proxies;
+        std::vector<ScriptProxy> proxies = session_.document().state().proxies;
         const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
         for (ScriptProxy& p : proxies)
-          if (p.name == selectedProxy_) {
+          if (p.name == session_.selectedProxy()) {
             p.file = absolute;
             p.path = absolute;
             p.missing = false;
           }
-        reembedWithProxies(std::move(proxies), "Replace proxy '" + selectedProxy_ + "' and re-embed");
+        session_.reembedWithProxies(std::move(proxies), "Replace proxy '" + session_.selectedProxy() + "' and re-embed");
         break;
       }
       default: exportTo(pathPurpose_, path); break;

@@ -26,3 +26,6 @@ overcoat_add_test(test_app_recovery
   SOURCES recovery_store_test.cpp ${PROJECT_SOURCE_DIR}/src/app/recovery_store.cpp
   LIBS overcoat_paint LABEL app)
 target_include_directories(test_app_recovery PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# The document session (document, canvas, worker, undo) without a window.
+overcoat_add_test(test_app_session SOURCES document_session_test.cpp LIBS overcoat_app_session LABEL app)

@@ -9,10 +9,10 @@
 
 #include "paint/document.h"
 
-namespace overcoat::app {
+namespace overcoat {
 
 // Applies `parts` in order and reverts them in reverse order. If a part throws on apply,
 // the parts already applied are reverted before the error propagates.
 std::unique_ptr<DocumentCommand> compoundCommand(std::string name, std::vector<std::unique_ptr<DocumentCommand>> parts);
 
-}  // namespace overcoat::app
+}  // namespace overcoat

@@ -1,6 +1,6 @@
-#include "app/compound_command.h"
+#include "paint/compound_command.h"
 
-namespace overcoat::app {
+namespace overcoat {
 namespace {
 
 class CompoundCommand final : public DocumentCommand {
@@ -32,4 +32,4 @@ std::unique_ptr<DocumentCommand> compoundCommand(std::string name, std::vector<s
   return std::make_unique<CompoundCommand>(std::move(name), std::move(parts));
 }
 
-}  // namespace overcoat::app
+}  // namespace overcoat

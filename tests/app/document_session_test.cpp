@@ -1,0 +1,112 @@
+// The app's document session without a window: strokes embed on the worker and land in the
+// document in the order they were asked for, with undo, erase and proxy import.
+
+#include <catch2/catch.hpp>
+
+#include "app/document_session.h"
+
+using namespace overcoat;
+using namespace overcoat::app;
+
+namespace {
+
+const std::string kSphere = std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj";
+
+// The unit sphere seen from 5 units away: centred at (320, 240), about 134 pixels across.
+Camera frontCamera() {
+  Camera c;
+  c.eye = Vec3(0, 0, 5);
+  c.target = Vec3::Zero();
+  c.up = Vec3::UnitY();
+  c.fovYDeg = 40.0;
+  c.widthPixels = 640;
+  c.heightPixels = 480;
+  return c;
+}
+
+ScriptAction strokeAcross(double yPixels) {
+  ScriptAction a;
+  a.type = ActionType::Stroke;
+  for (int i = 0; i < 12; ++i) {
+    a.sPixels.push_back(Vec2(260.0 + 10.0 * i, yPixels));
+    a.pressure.push_back(1.0);
+  }
+  a.brush.widthPixels = 6.0;
+  return a;
+}
+
+struct Session {
+  MessageLog messages;
+  DocumentSession session{messages, [] { return 0.0; }};
+  bool hasMessage(const std::string& part) const {
+    for (const Message& m : messages.messages())
+      if (m.text.find(part) != std::string::npos) return true;
+    return false;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("The session imports a proxy, embeds strokes on its worker and undoes them in order", "[app][session]") {
+  Session s;
+  std::string imported;
+  s.session.importProxy(kSphere, [&](const std::string& name) { imported = name; });
+  s.session.finish();
+  REQUIRE(imported == "sphere");
+  CHECK(s.session.selectedProxy() == "sphere");
+  REQUIRE(s.session.canvas().exactField("sphere") != nullptr);
+  const std::uint64_t changesBefore = s.session.changes();
+
+  std::vector<bool> added;
+  PaintSettings settings;
+  s.session.paint(strokeAcross(240), frontCamera(), settings, [&](bool ok) { added.push_back(ok); });
+  // Asked while the stroke embeds: it must apply after the stroke, not before.
+  s.session.undo();
+  CHECK(s.session.busy());
+  s.session.finish();
+  REQUIRE(added == std::vector<bool>{true});
+  CHECK(s.session.document().state().actions.empty());
+  CHECK(s.session.document().canRedo());
+  CHECK(s.session.changes() > changesBefore);
+
+  s.session.redo();
+  s.session.finish();
+  REQUIRE(s.session.document().state().actions.size() == 1);
+  const DocumentAction& stroke = s.session.document().state().actions[0];
+  REQUIRE_FALSE(stroke.pieces.empty());
+  for (const Vec3& p : stroke.pieces[0].pointsWorld) CHECK(p.norm() == Approx(1.0).margin(0.02));  // on the sphere
+  CHECK(s.session.document().state().findCamera(stroke.input.camera) != nullptr);
+
+  // A second stroke from the same view reuses its camera; an erase across the first
+  // removes it alone.
+  s.session.paint(strokeAcross(180), frontCamera(), settings);
+  s.session.finish();
+  REQUIRE(s.session.document().state().actions.size() == 2);
+  CHECK(s.session.document().state().cameras.size() == 1);
+  s.session.erase({Vec2(300, 220), Vec2(300, 260)}, 5.0, frontCamera());
+  s.session.finish();
+  REQUIRE(s.session.document().state().actions.size() == 1);
+  CHECK(s.session.document().state().actions[0].input.sPixels[0].y() == 180.0);
+}
+
+TEST_CASE("The session refuses what it cannot do with a message, and changes nothing", "[app][session]") {
+  Session s;
+  s.session.importProxy("/nonexistent/mesh.obj");
+  s.session.finish();
+  CHECK(s.session.document().state().proxies.empty());
+  CHECK(s.hasMessage("/nonexistent/mesh.obj"));
+
+  // A stroke for a proxy the document does not have is refused, not embedded.
+  std::vector<bool> added;
+  ScriptAction action = strokeAcross(240);
+  action.proxy = "nothing";
+  s.session.paint(action, frontCamera(), PaintSettings{}, [&](bool ok) { added.push_back(ok); });
+  s.session.finish();
+  CHECK(added == std::vector<bool>{false});
+  CHECK(s.session.document().state().actions.empty());
+  CHECK(s.hasMessage("stroke not embedded"));
+
+  s.session.undo();
+  s.session.finish();
+  CHECK(s.hasMessage("nothing to undo"));
+}
