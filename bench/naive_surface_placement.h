@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "mesh/triangle_mesh.h"
 
 namespace overcoat::bench {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "paint/input_script.h"
 #include "paint/script_replay.h"
 #include "render/gl_context.h"

@@ -2,11 +2,14 @@
 # layers.includes checks every include against it): python -> cli -> render -> paint ->
 # embed -> cache -> field -> mesh -> geometry, app beside cli, and all -> util.
 
-# util: errors, checks and the one durable file writer every output goes through.
-add_library(overcoat_util STATIC util/durable_file.cpp)
+# util: errors, checks, and the I/O every layer shares: the durable file writer every output
+# goes through and the strict JSON reader every input goes through.
+add_library(overcoat_util STATIC util/durable_file.cpp util/json_reader.cpp)
+target_link_libraries(overcoat_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-add_library(overcoat_geometry STATIC geometry/triangle_closest_point.cpp)
-target_link_libraries(overcoat_geometry PUBLIC Eigen3::Eigen)
+# geometry: vectors, boxes, closest points, cameras and rays.
+add_library(overcoat_geometry STATIC geometry/triangle_closest_point.cpp geometry/camera.cpp)
+target_link_libraries(overcoat_geometry PUBLIC Eigen3::Eigen PRIVATE overcoat_util)
 
 add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/off_reader.cpp mesh/obj_reader.cpp mesh/mesh_validation.cpp
   mesh/child_process_import.cpp)

@@ -498,32 +498,39 @@ void App::drawViewport() {
   if (viewTexture_->width() > 0)
     draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(viewTexture_->id())), ImVec2(0, 0), size);
 
-  // The stroke in progress, in 2D, until it is embedded.
+  // The stroke in progress, and released ones until the view shows them embedded.
+  while (!pendingStrokes_.empty() && pendingStrokes_.front().embedded && pendingStrokes_.front().revision <= shownRevision_)
+    pendingStrokes_.pop_front();
+  const Camera view = viewCamera();
+  for (const PendingStroke& p : pendingStrokes_)
+    if (sameView(p.camera, view)) drawStroke2d(p.pointsPixels, p.pressures, p.brush, p.sculpt);
+  if (capture_.active() && !capture_.points().empty())
+    drawStroke2d(capture_.points(), capture_.pressures(), settings_.brush, settings_.tool == PaintTool::Sculpt);
   const auto toWindow = [this](const Vec2& pCamera) {
     return ImVec2(float(pCamera.x() / windowToCamera_.x()), float(pCamera.y() / windowToCamera_.y()));
   };
-  const std::vector<Vec2>& points = capture_.points();
-  if (capture_.active() && !points.empty()) {
-    const Brush& b = settings_.brush;
-    const bool sculpt = settings_.tool == PaintTool::Sculpt;
-    const ImU32 color = sculpt ? IM_COL32(255, 160, 40, 220)
-                               : ImGui::ColorConvertFloat4ToU32(ImVec4(float(b.color[0]), float(b.color[1]),
-                                                                       float(b.color[2]), float(b.color[3])));
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      // Pressure scales width and opacity as the brush says (paint/brush.h), as it will render.
-      const double p = std::clamp(capture_.pressures()[i], 0.0, 1.0);
-      const double widthScale = 1.0 + b.pressureToWidth * (p - 1.0), alphaScale = 1.0 + b.pressureToOpacity * (p - 1.0);
-      const float w = sculpt ? 2.0f : float(b.widthPixels * widthScale / windowToCamera_.x());
-      ImU32 c = color;
-      if (!sculpt)
-        c = ImGui::ColorConvertFloat4ToU32(ImVec4(float(b.color[0]), float(b.color[1]), float(b.color[2]), float(b.color[3] * alphaScale)));
-      if (i > 0) draw->AddLine(toWindow(points[i - 1]), toWindow(points[i]), c, w);
-      if (!sculpt) draw->AddCircleFilled(toWindow(points[i]), 0.5f * w, c);
-    }
-  }
   for (std::size_t i = 1; i < erasePath_.size() && gesture_ == Gesture::Paint; ++i)
     draw->AddLine(toWindow(erasePath_[i - 1]), toWindow(erasePath_[i]), IM_COL32(230, 40, 40, 120),
                   float(settings_.brush.widthPixels + 8.0));
+}
+
+void App::drawStroke2d(const std::vector<Vec2>& points, const std::vector<double>& pressures, const Brush& b,
+                       bool sculpt) const {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const auto toWindow = [this](const Vec2& pCamera) {
+    return ImVec2(float(pCamera.x() / windowToCamera_.x()), float(pCamera.y() / windowToCamera_.y()));
+  };
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // Pressure scales width and opacity as the brush says (paint/brush.h), as it will render.
+    const double p = std::clamp(i < pressures.size() ? pressures[i] : 1.0, 0.0, 1.0);
+    const double widthScale = 1.0 + b.pressureToWidth * (p - 1.0), alphaScale = 1.0 + b.pressureToOpacity * (p - 1.0);
+    const float w = sculpt ? 2.0f : float(b.widthPixels * widthScale / windowToCamera_.x());
+    const ImU32 c = sculpt ? IM_COL32(255, 160, 40, 220)
+                           : ImGui::ColorConvertFloat4ToU32(ImVec4(float(b.color[0]), float(b.color[1]), float(b.color[2]),
+                                                                   float(b.color[3] * alphaScale)));
+    if (i > 0) draw->AddLine(toWindow(points[i - 1]), toWindow(points[i]), c, w);
+    if (!sculpt) draw->AddCircleFilled(toWindow(points[i]), 0.5f * w, c);
+  }
 }
 
 void App::post(MessageLevel level, const std::string& text) { messages_.post(level, text, glfwGetTime()); }

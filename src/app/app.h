@@ -7,6 +7,7 @@
 // The document, its canvas, the worker and the task FIFO are the DocumentSession
 // (document_session.h, GL-free); every change to the document goes through it.
 
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -74,6 +75,10 @@ class App {
   void feedImGuiPointer();
   void renderView();
   void drawViewport();
+  // A stroke in 2D on the viewport, as the brush will render it (pressure scales width and
+  // opacity); a sculpt as a thin orange line.
+  void drawStroke2d(const std::vector<Vec2>& pointsPixels, const std::vector<double>& pressures, const Brush& brush,
+                    bool sculpt) const;
   bool overUi(const Vec2& pWindow) const;
   Vec2 toCameraPixels(const Vec2& pWindow) const;
   Camera viewCamera() const;
@@ -152,6 +157,18 @@ class App {
   NavigationStyle navigation_ = NavigationStyle::Blender;
   StrokeCapture capture_;
   Camera captureCamera_;            // the view the stroke in progress is painted in
+  // Released strokes, drawn in 2D until the frame that shows them embedded (or until
+  // they are refused), so the pen's mark never blinks out while the worker embeds.
+  struct PendingStroke {
+    std::vector<Vec2> pointsPixels;  // camera pixels of `camera`
+    std::vector<double> pressures;
+    Brush brush;
+    bool sculpt = false;
+    Camera camera;
+    bool embedded = false;
+    std::uint64_t revision = 0;      // the document revision that holds it, once embedded
+  };
+  std::deque<PendingStroke> pendingStrokes_;
   std::vector<Vec2> erasePath_;     // camera pixels
   bool turntablePreview_ = false;
   ViewportCamera viewport_;

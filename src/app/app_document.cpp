@@ -20,6 +20,8 @@ void App::finishStroke() {
     return;
   }
   stats_.strokeReleased(FrameStats::Clock::now(), action.sPixels.size());
+  pendingStrokes_.push_back({action.sPixels, action.pressure, settings_.brush, settings_.tool == PaintTool::Sculpt,
+                             captureCamera_, false, 0});
   if (settings_.tool == PaintTool::Sculpt) {
     action.type = ActionType::Sculpt;
     action.tool.level = settings_.level;
@@ -32,11 +34,25 @@ void App::finishStroke() {
     action.brush = settings_.brush;
   }
   session_.paint(std::move(action), captureCamera_, settings_,
-                 [this](bool added) { stats_.strokeEmbedded(session_.document().revision(), added); });
+                 [this](bool added) {
+                   stats_.strokeEmbedded(session_.document().revision(), added);
+                   // Strokes come back in the order they were released.
+                   for (auto it = pendingStrokes_.begin(); it != pendingStrokes_.end(); ++it) {
+                     if (it->embedded) continue;
+                     if (!added) {
+                       pendingStrokes_.erase(it);
+                     } else {
+                       it->embedded = true;
+                       it->revision = session_.document().revision();
+                     }
+                     break;
+                   }
+                 });
 }
 
 void App::setDocument(Document document, const std::string& origin) {
   session_.replaceDocument(std::move(document), origin);
+  pendingStrokes_.clear();  // the new document numbers its revisions afresh
   settings_ = session_.document().state().settings;
   autosavedRevision_ = session_.document().revision();
   const DocumentState& state = session_.document().state();

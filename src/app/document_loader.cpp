@@ -1,7 +1,7 @@
 #include "app/document_loader.h"
 
 #include "paint/input_script.h"
-#include "paint/json_reader.h"
+#include "util/json_reader.h"
 #include "paint/script_replay.h"
 #include "util/error.h"
 

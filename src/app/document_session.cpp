@@ -14,12 +14,6 @@
 namespace overcoat::app {
 namespace {
 
-bool sameCamera(const Camera& a, const Camera& b) {
-  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.projection == b.projection &&
-         a.fovYDeg == b.fovYDeg && a.orthoHeight == b.orthoHeight && a.widthPixels == b.widthPixels &&
-         a.heightPixels == b.heightPixels;
-}
-
 // Distance (pixels) from p to the polyline; infinity for an empty one.
 double distanceToPath(const Vec2& p, const std::vector<Vec2>& path) {
   double best = std::numeric_limits<double>::infinity();
@@ -140,7 +134,7 @@ void DocumentSession::paint(ScriptAction action, const Camera& camera, const Pai
     // The stroke's view: a camera of the document if it is the same view, else a new one.
     std::optional<ScriptCamera> newCamera;
     for (const ScriptCamera& c : state.cameras)
-      if (sameCamera(c.camera, camera)) action.camera = c.name;
+      if (sameView(c.camera, camera)) action.camera = c.name;
     if (action.camera.empty()) {
       newCamera = ScriptCamera{uniqueName("view", [&](const std::string& n) { return state.findCamera(n) != nullptr; }), camera};
       action.camera = newCamera->name;

@@ -17,7 +17,7 @@
 
 #include "app/background_job.h"
 #include "app/message_log.h"
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "geometry/aabb.h"
 #include "paint/document.h"
 #include "paint/document_canvas.h"

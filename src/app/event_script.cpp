@@ -5,7 +5,7 @@
 #include <cctype>
 #include <map>
 
-#include "paint/json_reader.h"
+#include "util/json_reader.h"
 #include "util/error.h"
 
 namespace overcoat::app {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "paint/paint_settings.h"
 
 namespace overcoat::app {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 
 namespace overcoat::app {
 

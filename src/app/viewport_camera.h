@@ -4,7 +4,7 @@
 // the eye towards +X, elevation above the XZ plane). Orbit, pan and zoom take window-pixel
 // drags, so a drag of the same length feels the same at any window size.
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "geometry/aabb.h"
 
 namespace overcoat::app {

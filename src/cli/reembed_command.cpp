@@ -10,7 +10,7 @@
 
 #include "cli/cli_command.h"
 #include "cli/painting_reembed.h"
-#include "render/render_flags.h"
+#include "cli/render_flags.h"
 #include "util/progress_bar.h"
 
 namespace overcoat::cli {

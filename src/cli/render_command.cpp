@@ -14,7 +14,7 @@
 #include "render/orbit_camera.h"
 #include "render/painting_renderer.h"
 #include "render/png_writer.h"
-#include "render/render_flags.h"
+#include "cli/render_flags.h"
 #include "render/render_scene.h"
 #include "util/error.h"
 

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "paint/json_reader.h"
+#include "util/json_reader.h"
 #include "paint/painting.h"
 #include "util/error.h"
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_command.h"
-#include "render/render_flags.h"
+#include "cli/render_flags.h"
 #include "render/render_scene.h"
 #include "render/splat_generator.h"
 

@@ -19,7 +19,7 @@
 #include "util/durable_file.h"
 #include "render/painting_renderer.h"
 #include "render/png_writer.h"
-#include "render/render_flags.h"
+#include "cli/render_flags.h"
 #include "render/render_scene.h"
 #include "render/turntable.h"
 #include "util/error.h"

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "embed/depth_optimizer.h"
 #include "embed/initial_depth.h"
 #include "embed/stroke_energy.h"

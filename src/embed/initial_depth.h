@@ -3,7 +3,7 @@
 // frontmost crossing of the target level, and a reasoned fallback for rays that never
 // reach it (past the silhouette, or aimed away from the proxy).
 
-#include "embed/ray.h"
+#include "geometry/ray.h"
 #include "field/sphere_trace.h"
 
 namespace overcoat {

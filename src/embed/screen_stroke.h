@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 
 namespace overcoat {
 

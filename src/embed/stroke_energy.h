@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 
 #include "embed/embed_tool.h"
-#include "embed/ray.h"
+#include "geometry/ray.h"
 #include "field/canvas_field.h"
 
 namespace overcoat {

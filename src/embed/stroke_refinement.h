@@ -14,7 +14,7 @@
 #include <functional>
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "embed/initial_depth.h"
 
 namespace overcoat {

@@ -2,6 +2,6 @@
 # painting model and its JSON, replay, the report. paint -> embed, field, mesh (DESIGN.md §7).
 
 add_library(overcoat_paint STATIC
-  json_reader.cpp input_script.cpp painting.cpp paint_report.cpp script_replay.cpp
+  input_script.cpp painting.cpp paint_report.cpp script_replay.cpp
   paint_settings.cpp stroke_seed.cpp document.cpp document_commands.cpp compound_command.cpp document_canvas.cpp curve_export.cpp)
 target_link_libraries(overcoat_paint PUBLIC overcoat_embed overcoat_cache overcoat_util nlohmann_json::nlohmann_json)

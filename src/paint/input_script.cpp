@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <set>
 
-#include "paint/json_reader.h"
+#include "util/json_reader.h"
 #include "paint/stroke_seed.h"
 #include "util/error.h"
 

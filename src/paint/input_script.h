@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "embed/embed_tool.h"
 #include "paint/brush.h"
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "util/durable_file.h"
-#include "paint/json_reader.h"
+#include "util/json_reader.h"
 #include "util/error.h"
 
 namespace overcoat {

@@ -14,7 +14,7 @@ set_target_properties(overcoat_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_compile_definitions(overcoat_python PRIVATE OVERCOAT_VERSION="${PROJECT_VERSION}")
 # python -> cli's operations, render, paint, cache, field (DESIGN.md §7).
-target_link_libraries(overcoat_python PRIVATE overcoat_cli_ops overcoat_render overcoat_paint overcoat_cache
+target_link_libraries(overcoat_python PRIVATE overcoat_cli_ops overcoat_cli_render overcoat_render overcoat_paint overcoat_cache
                                               overcoat_field TBB::tbb nlohmann_json::nlohmann_json)
 # The type stubs editors read, beside the module.
 add_custom_command(TARGET overcoat_python POST_BUILD

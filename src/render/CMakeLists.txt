@@ -26,7 +26,7 @@ add_library(overcoat_render STATIC
   gl_functions.cpp gl_context.cpp osmesa_context.cpp egl_context.cpp shader_program.cpp render_target.cpp
   png_writer.cpp camera_projector.cpp brush_shape.cpp brush_textures.cpp render_scene.cpp
   splat_generator.cpp splat_sorter.cpp splat_renderer.cpp sculpted_proxy_mesh.cpp proxy_mesh_renderer.cpp
-  centerline_renderer.cpp orbit_camera.cpp turntable.cpp render_flags.cpp painting_renderer.cpp
+  centerline_renderer.cpp orbit_camera.cpp turntable.cpp painting_renderer.cpp
   ${shader_header})
 target_include_directories(overcoat_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${OSMESA_INCLUDE_DIR}
                                                    ${STB_INCLUDE_DIR})

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 
 namespace overcoat {
 

@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "render/render_scene.h"
 
 namespace overcoat {

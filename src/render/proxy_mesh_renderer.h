@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 
 #include "render/gl_object.h"
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "render/sculpted_proxy_mesh.h"
 #include "render/shader_program.h"
 

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "geometry/vec3.h"
+#include "geometry/vec4.h"
 #include "render/brush_shape.h"
 
 namespace overcoat {
 
-using Vec4 = Eigen::Vector4d;
 
 // How a stroke is stamped, as a brush setting.
 struct BrushSettings {

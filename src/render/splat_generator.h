@@ -21,7 +21,7 @@
 
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "render/render_stroke.h"
 #include "render/splat.h"
 

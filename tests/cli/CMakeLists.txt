@@ -3,3 +3,5 @@ add_dependencies(test_cli overcoat)
 # Hostile inputs (issue 9): every case of the issue's list through the CLI, one test case each.
 overcoat_add_test(test_hostile_inputs SOURCES hostile_inputs_test.cpp LIBS overcoat_geometry nlohmann_json::nlohmann_json LABEL cli)
 add_dependencies(test_hostile_inputs overcoat)
+# The render flags the CLI's render commands and the Python module share.
+overcoat_add_test(test_cli_render_flags SOURCES render_flags_test.cpp LIBS overcoat_cli_render LABEL cli)

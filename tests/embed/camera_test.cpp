@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "embed_fixtures.h"
 #include "util/error.h"
 

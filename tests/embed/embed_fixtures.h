@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "embed/screen_stroke.h"
 #include "field/proxy_field.h"
 #include "test_meshes.h"

@@ -6,7 +6,7 @@
 
 #include "fuzz_scratch.h"
 #include "paint/input_script.h"
-#include "paint/json_reader.h"
+#include "util/json_reader.h"
 #include "util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "paint/json_reader.h"
+#include "util/json_reader.h"
 #include "paint/painting.h"
 #include "run_command.h"
 #include "script_files.h"

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "paint/json_reader.h"
+#include "util/json_reader.h"
 #include "script_files.h"
 
 using namespace overcoat;

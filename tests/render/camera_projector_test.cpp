@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "render/camera_projector.h"
 
 using namespace overcoat;

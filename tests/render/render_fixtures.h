@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "render/gl_context.h"
-#include "embed/camera.h"
+#include "geometry/camera.h"
 #include "paint/document_canvas.h"
 #include "paint/painting.h"
 #include "render/render_scene.h"

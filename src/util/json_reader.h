@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "geometry/vec3.h"
+#include <Eigen/Core>
 
 namespace overcoat {
 
@@ -49,7 +49,7 @@ class JsonReader {
   std::string choice(std::initializer_list<const char*> choices) const;
   bool boolean() const;
   // [x, y, z] of finite numbers.
-  Vec3 vec3() const;
+  Eigen::Vector3d vec3() const;
   // An array of exactly n finite numbers.
   std::vector<double> numbers(std::size_t n) const;
 

@@ -1,4 +1,4 @@
-#include "render/render_flags.h"
+#include "cli/render_flags.h"
 
 #include <cerrno>
 #include <cmath>

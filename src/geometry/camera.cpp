@@ -1,4 +1,4 @@
-#include "embed/camera.h"
+#include "geometry/camera.h"
 
 #include <cmath>
 #include <limits>
@@ -8,6 +8,12 @@
 #include "util/error.h"
 
 namespace overcoat {
+
+bool sameView(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.projection == b.projection &&
+         a.fovYDeg == b.fovYDeg && a.orthoHeight == b.orthoHeight && a.widthPixels == b.widthPixels &&
+         a.heightPixels == b.heightPixels;
+}
 
 const char* projectionName(Projection projection) {
   return projection == Projection::Perspective ? "perspective" : "orthographic";

@@ -10,11 +10,10 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "embed/ray.h"
+#include "geometry/ray.h"
+#include "geometry/vec2.h"
 
 namespace overcoat {
-
-using Vec2 = Eigen::Vector2d;
 
 enum class Projection { Perspective, Orthographic };
 
@@ -74,5 +73,8 @@ struct Camera {
   // Image width over height.
   double aspect() const { return static_cast<double>(widthPixels) / static_cast<double>(heightPixels); }
 };
+
+// Whether a and b are the same view: the same pose, projection, field of view and image size.
+bool sameView(const Camera& a, const Camera& b);
 
 }  // namespace overcoat

@@ -1,4 +1,4 @@
-#include "paint/json_reader.h"
+#include "util/json_reader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -174,7 +174,7 @@ bool JsonReader::boolean() const {
   return value_.get<bool>();
 }
 
-Vec3 JsonReader::vec3() const {
+Eigen::Vector3d JsonReader::vec3() const {
   arraySize(3, 3);
   return {element(0).number(), element(1).number(), element(2).number()};
 }

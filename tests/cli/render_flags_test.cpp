@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "render/render_flags.h"
+#include "cli/render_flags.h"
 #include "render/turntable.h"
-#include "render_fixtures.h"
+#include "render/render_fixtures.h"
 #include "util/error.h"
 
 using namespace overcoat;
