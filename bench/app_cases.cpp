@@ -119,12 +119,13 @@ BenchResults appDensePaintingCase(const BenchOptions& options) {
   out.push_back(total);
 
   BenchResult orbit = timedResult("app.dense_painting.view_frame", statsOf(stats.at("view_frame_ms")), "ms", 1);
-  orbit.peer = "the renderer's own time for the same frames (generate + sort + draw + readback)";
+  orbit.peer = "the renderer's own time for the same frames (generate + sort + draw + overlay + readback)";
   orbit.peerValue = renderMs;
   orbit.extra = {{"gen_sort_share", viewFrameMs > 0 ? genSortMs / viewFrameMs : 0.0},
                  {"generate_ms", parts.at("generate")},
                  {"sort_ms", parts.at("sort")},
                  {"draw_ms", parts.at("draw")},
+                 {"overlay_ms", parts.at("overlay")},
                  {"readback_ms", parts.at("readback")},
                  {"orbit_frames", orbitFrames},
                  {"goal", "ratio <= 1.2; gen_sort_share <= 0.2"}};

@@ -474,7 +474,7 @@ void App::renderView() {
   options.levelPreview = renderedLevelPreview_;
   try {
     try {
-      viewTexture_->upload(renderer_->render(viewCamera(), options, &lastFrame_));
+      showView(options);
     } catch (const Error& e) {
       if (!options.showProxies && !options.levelPreview) throw;
       // A proxy whose file is gone: draw the strokes without the previews, say why once.
@@ -483,13 +483,18 @@ void App::renderView() {
       options.showProxies = false;
       options.levelPreview.reset();
       renderedLevelPreview_.reset();
-      viewTexture_->upload(renderer_->render(viewCamera(), options, &lastFrame_));
+      showView(options);
     }
   } catch (const Error& e) {
     post(MessageLevel::Error, std::string("cannot draw the view: ") + e.what());
   }
   lastRenderMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   context_->gl().BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void App::showView(const RenderOptions& options) {
+  renderer_->renderToTarget(viewCamera(), options, &lastFrame_);
+  viewTexture_->copyFrom(*renderer_->target());  // on the GPU: no readback, no upload
 }
 
 void App::drawViewport() {

@@ -74,6 +74,8 @@ class App {
   bool scriptFinished() const;
   void feedImGuiPointer();
   void renderView();
+  // Renders the view and copies it into the view texture.
+  void showView(const RenderOptions& options);
   void drawViewport();
   // A stroke in 2D on the viewport, as the brush will render it (pressure scales width and
   // opacity); a sculpt as a thin orange line.

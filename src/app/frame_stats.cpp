@@ -52,10 +52,12 @@ void FrameStats::frameEnded(Clock::time_point at, double frameSeconds, std::uint
   if (render) {
     viewFrameMs_.push_back(1e3 * frameSeconds);
     splats_ = std::max(splats_, render->splats);
-    renderMs_.push_back(1e3 * (render->generateSeconds + render->sortSeconds + render->drawSeconds + render->readbackSeconds));
+    renderMs_.push_back(1e3 * (render->generateSeconds + render->sortSeconds + render->drawSeconds +
+                               render->overlaySeconds + render->readbackSeconds));
     generateMs_.push_back(1e3 * render->generateSeconds);
     sortMs_.push_back(1e3 * render->sortSeconds);
     drawMs_.push_back(1e3 * render->drawSeconds);
+    overlayMs_.push_back(1e3 * render->overlaySeconds);
     readbackMs_.push_back(1e3 * render->readbackSeconds);
   }
   while (!pending_.empty() && pending_.front().embedded && pending_.front().revision <= shownRevision) {
@@ -79,6 +81,7 @@ void FrameStats::write(const std::string& path) const {
        {{"generate", quantile(generateMs_, 0.5)},
         {"sort", quantile(sortMs_, 0.5)},
         {"draw", quantile(drawMs_, 0.5)},
+        {"overlay", quantile(overlayMs_, 0.5)},
         {"readback", quantile(readbackMs_, 0.5)}}},
       {"scene_update_ms", summary(sceneUpdateMs_)},
       {"open_ms", openSeconds_ < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(1e3 * openSeconds_)},

@@ -37,7 +37,7 @@ class FrameStats {
 
   // {"frame_ms": {"median", "p95", "max", "count"}, "view_frame_ms": {...} (the frames that
   //  drew the view), "render_ms": {...} (the renderer's part of those), "renderer_ms":
-  //  {"generate", "sort", "draw", "readback"} (medians), "scene_update_ms": {...}, "open_ms",
+  //  {"generate", "sort", "draw", "overlay", "readback"} (medians), "scene_update_ms": {...}, "open_ms",
   //  "strokes": [{"points", "release_to_shown_ms", "release_to_embedded_ms"}, ...],
   //  "strokes_pending": n, "splats": the most drawn in a frame}. Written durably; throws IoError.
   void write(const std::string& path) const;
@@ -56,7 +56,8 @@ class FrameStats {
     double releaseToEmbeddedMs, releaseToShownMs;
   };
   std::vector<Shown> shown_;
-  std::vector<double> sceneUpdateMs_, frameMs_, viewFrameMs_, renderMs_, generateMs_, sortMs_, drawMs_, readbackMs_;
+  std::vector<double> sceneUpdateMs_, frameMs_, viewFrameMs_, renderMs_;
+  std::vector<double> generateMs_, sortMs_, drawMs_, overlayMs_, readbackMs_;
   double openSeconds_ = -1.0;
   std::size_t splats_ = 0;
 };

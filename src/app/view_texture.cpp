@@ -13,6 +13,10 @@ ViewTexture::ViewTexture(const GlContext& context) : gl_(context.gl()) {
   // context has it.
   texImage2D_ = reinterpret_cast<PFNGLTEXIMAGE2DPROC>(glfwGetProcAddress("glTexImage2D"));
   if (!texImage2D_) throw GlError("view texture", "the window's GL context has no glTexImage2D");
+  blitFramebuffer_ = reinterpret_cast<PFNGLBLITFRAMEBUFFERPROC>(glfwGetProcAddress("glBlitFramebuffer"));
+  framebufferTexture2D_ = reinterpret_cast<PFNGLFRAMEBUFFERTEXTURE2DPROC>(glfwGetProcAddress("glFramebufferTexture2D"));
+  if (!blitFramebuffer_ || !framebufferTexture2D_)
+    throw GlError("view texture", "the window's GL context has no glBlitFramebuffer or glFramebufferTexture2D");
   gl_.GenTextures(1, &texture_);
   gl_.BindTexture(GL_TEXTURE_2D, texture_);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -21,7 +25,28 @@ ViewTexture::ViewTexture(const GlContext& context) : gl_(context.gl()) {
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
-ViewTexture::~ViewTexture() { gl_.DeleteTextures(1, &texture_); }
+ViewTexture::~ViewTexture() {
+  if (framebuffer_) gl_.DeleteFramebuffers(1, &framebuffer_);
+  gl_.DeleteTextures(1, &texture_);
+}
+
+void ViewTexture::copyFrom(const RenderTarget& target) {
+  const int w = target.width(), h = target.height();
+  gl_.BindTexture(GL_TEXTURE_2D, texture_);
+  if (w != width_ || h != height_) {
+    texImage2D_(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    width_ = w;
+    height_ = h;
+  }
+  if (!framebuffer_) gl_.GenFramebuffers(1, &framebuffer_);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_);
+  framebufferTexture2D_(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target.framebufferId());
+  // GL keeps the bottom row first; the UI draws v = 0 at the top: flip while copying.
+  blitFramebuffer_(0, 0, w, h, 0, h, w, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  checkGlError(gl_, "copying the view into its texture");
+}
 
 void ViewTexture::upload(const RgbaImage& image) {
   gl_.BindTexture(GL_TEXTURE_2D, texture_);

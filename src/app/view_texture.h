@@ -5,6 +5,7 @@
 #include <GL/glcorearb.h>
 
 #include "render/gl_context.h"
+#include "render/render_target.h"
 #include "render/rgba_image.h"
 
 namespace overcoat::app {
@@ -19,6 +20,9 @@ class ViewTexture {
 
   // Uploads `image` (rows top first, as the renderer gives them; premultiplied).
   void upload(const RgbaImage& image);
+  // Copies the target's colour on the GPU (flipped so row 0 is the top, as upload() leaves
+  // it): no readback. Leaves the default framebuffer bound. Throws GlError on failure.
+  void copyFrom(const RenderTarget& target);
   GLuint id() const { return texture_; }
   int width() const { return width_; }
   int height() const { return height_; }
@@ -26,7 +30,10 @@ class ViewTexture {
  private:
   const GlFunctions& gl_;
   PFNGLTEXIMAGE2DPROC texImage2D_ = nullptr;
+  PFNGLBLITFRAMEBUFFERPROC blitFramebuffer_ = nullptr;
+  PFNGLFRAMEBUFFERTEXTURE2DPROC framebufferTexture2D_ = nullptr;
   GLuint texture_ = 0;
+  GLuint framebuffer_ = 0;  // the texture as a draw target, for copyFrom()
   int width_ = 0, height_ = 0;
 };
 

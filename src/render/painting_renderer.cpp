@@ -132,6 +132,16 @@ const PreviewMesh* PaintingRenderer::levelPreviewMesh(const LevelPreview& previe
 }
 
 RgbaImage PaintingRenderer::render(const Camera& camera, const RenderOptions& options, FrameTimings* timings) {
+  FrameTimings t;
+  renderToTarget(camera, options, &t);
+  const auto t0 = std::chrono::steady_clock::now();
+  RgbaImage image = target_->readPixels();
+  t.readbackSeconds = secondsSince(t0);
+  if (timings) *timings = t;
+  return image;
+}
+
+void PaintingRenderer::renderToTarget(const Camera& camera, const RenderOptions& options, FrameTimings* timings) {
   camera.validate("camera");
   context_.makeCurrent();
   const GlFunctions& gl = context_.gl();
@@ -165,6 +175,7 @@ RgbaImage PaintingRenderer::render(const Camera& camera, const RenderOptions& op
     t.splats = frameSplats_->size();
   }
 
+  const auto overlayStart = std::chrono::steady_clock::now();
   if (options.showProxies || options.showCenterlines || showLevel) {
     Aabb bounds = scene_.contentBounds();
     if (options.showProxies) bounds.extend(proxyBounds_);
@@ -181,11 +192,9 @@ RgbaImage PaintingRenderer::render(const Camera& camera, const RenderOptions& op
     }
   }
 
-  const auto t0 = std::chrono::steady_clock::now();
-  RgbaImage image = target_->readPixels();
-  t.readbackSeconds = secondsSince(t0);
+  gl.Finish();  // the overlays too, so a caller's next step (readback, copy) times only itself
+  t.overlaySeconds = secondsSince(overlayStart);
   if (timings) *timings = t;
-  return image;
 }
 
 RgbaImage renderPainting(const RenderScene& scene, const Camera& camera, const RenderOptions& options) {

@@ -52,6 +52,7 @@ struct FrameTimings {
   double generateSeconds = 0.0;   // splat generation (CPU)
   double sortSeconds = 0.0;       // back-to-front sort (CPU)
   double drawSeconds = 0.0;       // gather + upload + draw, until glFinish returns
+  double overlaySeconds = 0.0;    // proxy and level previews (built when changed) and centerlines
   double readbackSeconds = 0.0;   // glReadPixels into the image
   std::size_t splats = 0;
   double depthOffset = 0.0;       // the C used
@@ -79,6 +80,11 @@ class PaintingRenderer {
   // Renders the painting through `camera` at the camera's size. Throws GlError (size
   // beyond the implementation, GL failure).
   RgbaImage render(const Camera& camera, const RenderOptions& options, FrameTimings* timings = nullptr);
+  // The same frame left in target() (bottom row first, as GL keeps it) without reading it
+  // back: a window copies it on the GPU (readbackSeconds stays 0).
+  void renderToTarget(const Camera& camera, const RenderOptions& options, FrameTimings* timings = nullptr);
+  // The target of the last frame; null before the first.
+  const RenderTarget* target() const { return target_.get(); }
 
   // The scene's strokes or proxies changed (the caller edits the scene in place): the next
   // render draws them. Proxy previews are rebuilt only for proxies whose field or sculpts
