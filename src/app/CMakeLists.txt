@@ -23,8 +23,8 @@ target_link_libraries(overcoat_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBR
 target_compile_options(overcoat_imgui_backends PRIVATE -w -fno-sanitize=undefined)
 set_target_properties(overcoat_imgui_backends PROPERTIES UNITY_BUILD OFF)  # their statics were not written for it
 
-# The document session and what it uses, GL-free: tested without a window (tests/app).
-add_library(overcoat_app_session STATIC document_session.cpp background_job.cpp message_log.cpp)
+# The document session and the script player, GL-free: tested without a window (tests/app).
+add_library(overcoat_app_session STATIC document_session.cpp background_job.cpp message_log.cpp script_player.cpp)
 target_include_directories(overcoat_app_session PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(overcoat_app_session PUBLIC overcoat_paint Threads::Threads)
 

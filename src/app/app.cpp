@@ -45,7 +45,7 @@ int currentMods(GLFWwindow* w) {
 }  // namespace
 
 App::App(AppOptions options, std::vector<InputEvent> events)
-    : options_(std::move(options)), session_(messages_, [] { return glfwGetTime(); }), events_(std::move(events)) {
+    : options_(std::move(options)), session_(messages_, [] { return glfwGetTime(); }), script_(std::move(events)) {
   if (const char* s = std::getenv("OVERCOAT_APP_AUTOSAVE_SECONDS"); s && *s) {
     char* end = nullptr;
     const double v = std::strtod(s, &end);
@@ -167,7 +167,8 @@ void App::frame() {
   const bool playing = !options_.playPath.empty() || !options_.screenshotPath.empty() || options_.scripted();
   // Events start once the file has loaded and the panels have been laid out once.
   if (playing && !session_.busy() && frameCount_ > kSettleFrames) scriptStarted_ = true;
-  if (scriptStarted_) playScriptedEvents();
+  if (scriptStarted_)
+    if (const InputEvent* e = script_.next()) dispatch(*e);
   session_.pump();
   stepTurntable();
   autosaveTick();
@@ -228,7 +229,7 @@ void App::frame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
   // Scripted outputs: after the last event, once every task has finished and the view shows it.
-  if (scriptStarted_ && !scriptOutputsDone_ && scriptFinished() && !session_.busy() && !turntable_ && !viewDirty_) {
+  if (scriptStarted_ && !scriptOutputsDone_ && script_.finished() && !session_.busy() && !turntable_ && !viewDirty_) {
     if (++settleFrames_ >= kSettleFrames) {
       scriptOutputsDone_ = true;
       if (!options_.screenshotPath.empty()) {
@@ -266,17 +267,6 @@ void App::frame() {
                       rendering && renderer_ ? &lastFrame_ : nullptr);
 }
 
-void App::playScriptedEvents() {
-  if (waitFrames_ > 0) {
-    --waitFrames_;
-    return;
-  }
-  // One event per frame, as a hand would: ImGui sees each pointer position for a frame.
-  if (nextEvent_ < events_.size()) dispatch(events_[nextEvent_++]);
-}
-
-bool App::scriptFinished() const { return nextEvent_ >= events_.size() && waitFrames_ == 0; }
-
 void App::dispatch(const InputEvent& e) {
   switch (e.type) {
     case InputEvent::Type::Move:
@@ -301,8 +291,7 @@ void App::dispatch(const InputEvent& e) {
     case InputEvent::Type::Brush:
       onBrushChange(e.brush);
       break;
-    case InputEvent::Type::Wait:
-      waitFrames_ = e.frames;
+    case InputEvent::Type::Wait:  // the player holds the events after it
       break;
   }
 }

@@ -21,6 +21,7 @@
 #include "app/message_log.h"
 #include "app/navigation.h"
 #include "app/recovery_store.h"
+#include "app/script_player.h"
 #include "app/stroke_capture.h"
 #include "app/viewport_camera.h"
 #include "paint/document.h"
@@ -69,9 +70,7 @@ class App {
   void initWindow();
   void initImGui();
   void frame();
-  void playScriptedEvents();
   void dispatch(const InputEvent& event);
-  bool scriptFinished() const;
   void feedImGuiPointer();
   void renderView();
   // Renders the view and copies it into the view texture.
@@ -183,9 +182,7 @@ class App {
   std::string windowTitle_;
 
   // Scripted run.
-  std::vector<InputEvent> events_;
-  std::size_t nextEvent_ = 0;
-  int waitFrames_ = 0;
+  ScriptPlayer script_;
   int settleFrames_ = 0;
   long frameCount_ = 0;
   bool scriptStarted_ = false;
