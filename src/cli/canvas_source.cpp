@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "field/canvas_scene.h"
+#include "paint/document_canvas.h"
 #include "paint/painting.h"
 #include "util/error.h"
 
@@ -12,7 +14,8 @@ namespace overcoat::cli {
 
 namespace {
 
-// A painting's proxy with its sculpt strokes: the canvas its strokes were embedded in.
+// A painting's proxy with its sculpt strokes: the canvas its strokes were embedded in. Only
+// the chosen proxy is loaded.
 std::unique_ptr<CanvasSource> loadPaintingCanvas(const std::string& path, const std::string& proxyName) {
   const Painting painting = loadPainting(path);
   const auto& proxies = painting.input.proxies;
@@ -28,17 +31,14 @@ std::unique_ptr<CanvasSource> loadPaintingCanvas(const std::string& path, const 
   } else if (!(chosen = painting.input.findProxy(proxyName))) {
     throw ArgumentError("--proxy", "no proxy named '" + proxyName + "' in " + path);
   }
+  DocumentState state = Document(painting).state();
+  state.proxies = {*chosen};
+  DocumentCanvas canvas;
+  canvas.sync(state);
+  canvas.rethrowError(chosen->name);  // the loader's own error, naming the mesh file
   auto source = std::make_unique<CanvasSource>();
-  Proxy& proxy = source->scene.addProxy(chosen->name, chosen->path, chosen->worldFromMesh);
-  for (const PaintingSculpt& sculpt : painting.sculpts) {
-    if (sculpt.proxy != chosen->name) continue;
-    SculptStroke stroke;
-    stroke.pointsWorld = sculpt.pointsWorld;
-    stroke.radius = sculpt.radius;
-    stroke.amplitude = sculpt.amplitude;
-    proxy.field->addSculpt(std::move(stroke));
-  }
-  source->proxy = &proxy;
+  source->name = chosen->name;
+  source->field = canvas.sharedExactField(chosen->name);
   return source;
 }
 
@@ -49,12 +49,14 @@ std::unique_ptr<CanvasSource> loadCanvasSource(const std::string& path, const st
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".json") return loadPaintingCanvas(path, proxyName);
-  auto source = std::make_unique<CanvasSource>();
-  const Proxy& proxy = source->scene.addProxy(proxyNameOfMeshFile(path), path);
+  CanvasScene scene;
+  const Proxy& proxy = scene.addProxy(proxyNameOfMeshFile(path), path);
   if (!proxyName.empty() && proxyName != proxy.name)
     throw ArgumentError("--proxy", "no proxy named '" + proxyName + "' in " + path + " (a mesh file holds one proxy, '" +
                                        proxy.name + "')");
-  source->proxy = &proxy;
+  auto source = std::make_unique<CanvasSource>();
+  source->name = proxy.name;
+  source->field = proxy.field;
   return source;
 }
 

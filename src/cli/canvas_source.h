@@ -1,18 +1,18 @@
 #pragma once
-// The canvas a command works on, from its MESH_OR_PAINTING argument: the one place that
-// turns that argument into a proxy's exact field: a mesh file, or a painting's proxy with
-// its sculpt strokes.
+// The canvas a command works on, from its MESH_OR_PAINTING argument: a mesh file's field,
+// or a painting's proxy with its sculpt strokes (through DocumentCanvas, the one owner of
+// "a painting's proxies and sculpts become fields").
 
 #include <memory>
 #include <string>
 
-#include "field/canvas_scene.h"
+#include "field/proxy_field.h"
 
 namespace overcoat::cli {
 
 struct CanvasSource {
-  CanvasScene scene;            // owns the proxies and their fields
-  const Proxy* proxy = nullptr; // the one chosen by --proxy
+  std::string name;                         // the proxy chosen by --proxy
+  std::shared_ptr<const ProxyField> field;  // its exact field, with the painting's sculpts
 };
 
 // Loads `path` and picks the proxy named `proxyName` (empty: the only one). A mesh file

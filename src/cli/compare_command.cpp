@@ -76,7 +76,7 @@ CommandRegistration registerCompareCommand(CLI::App& parent) {
             const std::unique_ptr<CanvasSource> source = loadCanvasSource(opt->source, opt->proxy);
             // Six phases, each a step of the bar: cold fill, exact, cached, batch, errors, eager.
             ProgressBar bar("comparing", 6, opt->quiet);
-            const nlohmann::json j = compareFields(*source->proxy->field, opt->source, source->proxy->name, opt->options,
+            const nlohmann::json j = compareFields(*source->field, opt->source, source->name, opt->options,
                                                    voxelGiven, [&](int k) { bar.update(k); });
             bar.finish();
             if (opt->json)

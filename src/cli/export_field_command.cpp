@@ -43,7 +43,7 @@ int runExportField(const ExportFieldOptions& o, bool voxelGiven) {
     throw ArgumentError("--band", "must be a number of voxels in [1, 64], got " + flagNumber(o.band));
 
   const std::unique_ptr<CanvasSource> source = loadCanvasSource(o.source, o.proxy);
-  const ProxyField& field = *source->proxy->field;
+  const ProxyField& field = *source->field;
   if (voxelGiven) checkVoxelsAcross(field, o.voxel);
   FieldCacheOptions options;
   options.voxelSize = voxelGiven ? o.voxel : 0.0;

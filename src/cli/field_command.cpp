@@ -33,12 +33,11 @@ CommandRegistration registerFieldCommand(CLI::App& parent) {
   return {app, [opt]() {
             const std::vector<Vec3> points = readPointsFile(opt->points);
             const std::unique_ptr<CanvasSource> source = loadCanvasSource(opt->source, opt->proxy);
-            const Proxy& proxy = *source->proxy;
             std::vector<FieldSample> samples;
             if (opt->cached)
-              FieldCache(*proxy.field).sampleBatch(points, samples);
+              FieldCache(*source->field).sampleBatch(points, samples);
             else
-              proxy.field->sampleBatch(points, samples);
+              source->field->sampleBatch(points, samples);
             if (opt->json) {
               nlohmann::json list = nlohmann::json::array();
               for (std::size_t i = 0; i < points.size(); ++i) {
