@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -51,14 +52,26 @@ RepeatStats statsOf(const nlohmann::json& summary) {
           summary.at("count").get<int>()};
 }
 
+// The case's scratch folder, removed when the case ends, however it ends.
+struct ScratchFolder {
+  fs::path path;
+  explicit ScratchFolder(fs::path p) : path(std::move(p)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~ScratchFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
 }  // namespace
 
 BenchResults appDensePaintingCase(const BenchOptions& options) {
   if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
     throw std::runtime_error("app.dense_painting runs the app under Xvfb: install xvfb (xvfb-run)");
-  const fs::path dir = fs::temp_directory_path() / ("overcoat_bench_app_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const ScratchFolder scratch(fs::temp_directory_path() / ("overcoat_bench_app_" + std::to_string(::getpid())));
+  const fs::path& dir = scratch.path;
   const std::string painting = (dir / "creature.json").string();
   const std::string input = std::string(OVERCOAT_DATA_DIR) + "/demos/creature/input.json";
   run(quoted(OVERCOAT_CLI) + " paint " + quoted(input) + " -o " + quoted(painting) + " -q", "painting the demo");
@@ -79,10 +92,17 @@ BenchResults appDensePaintingCase(const BenchOptions& options) {
   // and no autosave falls inside the measured frames.
   const std::string env = "OVERCOAT_APP_STATE_DIR=" + quoted((dir / "state").string()) +
                           " OVERCOAT_APP_AUTOSAVE_SECONDS=1000000 ";
-  run(env + "xvfb-run -a -s '-screen 0 1400x900x24' " + quoted(OVERCOAT_APP) + " " + quoted(painting) + " --size " + size +
-          " --play " + quoted(eventsPath) + " --stats " + quoted(statsPath) + " --quit-after-play >" +
-          quoted((dir / "app.log").string()) + " 2>&1",
-      "overcoat-app (log: " + (dir / "app.log").string() + ")");
+  const std::string log = (dir / "app.log").string();
+  try {
+    run(env + "xvfb-run -a -s '-screen 0 1400x900x24' " + quoted(OVERCOAT_APP) + " " + quoted(painting) + " --size " +
+            size + " --play " + quoted(eventsPath) + " --stats " + quoted(statsPath) + " --quit-after-play >" +
+            quoted(log) + " 2>&1",
+        "overcoat-app");
+  } catch (const std::runtime_error& e) {
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    throw std::runtime_error(std::string(e.what()) + "; its output:\n" + text.substr(text.size() > 2000 ? text.size() - 2000 : 0));
+  }
   nlohmann::json stats;
   std::ifstream(statsPath) >> stats;
 
@@ -93,7 +113,7 @@ BenchResults appDensePaintingCase(const BenchOptions& options) {
   }
   if (shown.size() != static_cast<std::size_t>(strokes))
     throw std::runtime_error("the app showed " + std::to_string(shown.size()) + " of " + std::to_string(strokes) +
-                             " strokes (log: " + (dir / "app.log").string() + ")");
+                             " strokes");
   const auto summary = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return RepeatStats{v[v.size() / 2], v.front(), v.back(), static_cast<int>(v.size())};
@@ -140,7 +160,6 @@ BenchResults appDensePaintingCase(const BenchOptions& options) {
   BenchResult frames = timedResult("app.dense_painting.frame", statsOf(stats.at("frame_ms")), "ms", 1);
   frames.extra = {{"p95_ms", stats.at("frame_ms").at("p95")}, {"frames", stats.at("frame_ms").at("count")}};
   out.push_back(frames);
-  fs::remove_all(dir);
   return out;
 }
 

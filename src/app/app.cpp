@@ -454,7 +454,6 @@ std::optional<LevelPreview> App::wantedLevelPreview() const {
 
 void App::renderView() {
   viewDirty_ = false;
-  shownRevision_ = renderedRevision_;
   renderedLevelPreview_ = wantedLevelPreview();
   if (!renderer_) return;
   const auto t0 = std::chrono::steady_clock::now();
@@ -484,6 +483,7 @@ void App::renderView() {
 void App::showView(const RenderOptions& options) {
   renderer_->renderToTarget(viewCamera(), options, &lastFrame_);
   viewTexture_->copyFrom(*renderer_->target());  // on the GPU: no readback, no upload
+  shownRevision_ = renderedRevision_;
 }
 
 void App::drawViewport() {

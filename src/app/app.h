@@ -161,6 +161,7 @@ class App {
   // Released strokes, drawn in 2D until the frame that shows them embedded (or until
   // they are refused), so the pen's mark never blinks out while the worker embeds.
   struct PendingStroke {
+    std::uint64_t id = 0;            // this run's count of released strokes
     std::vector<Vec2> pointsPixels;  // camera pixels of `camera`
     std::vector<double> pressures;
     Brush brush;
@@ -170,6 +171,7 @@ class App {
     std::uint64_t revision = 0;      // the document revision that holds it, once embedded
   };
   std::deque<PendingStroke> pendingStrokes_;
+  std::uint64_t releasedStrokes_ = 0;
   std::vector<Vec2> erasePath_;     // camera pixels
   bool turntablePreview_ = false;
   ViewportCamera viewport_;

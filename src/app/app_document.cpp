@@ -19,8 +19,9 @@ void App::finishStroke() {
     post(MessageLevel::Info, "a click paints nothing: drag to paint a stroke");
     return;
   }
-  stats_.strokeReleased(FrameStats::Clock::now(), action.sPixels.size());
-  pendingStrokes_.push_back({action.sPixels, action.pressure, settings_.brush, settings_.tool == PaintTool::Sculpt,
+  const std::uint64_t id = ++releasedStrokes_;
+  stats_.strokeReleased(id, FrameStats::Clock::now(), action.sPixels.size());
+  pendingStrokes_.push_back({id, action.sPixels, action.pressure, settings_.brush, settings_.tool == PaintTool::Sculpt,
                              captureCamera_, false, 0});
   if (settings_.tool == PaintTool::Sculpt) {
     action.type = ActionType::Sculpt;
@@ -34,11 +35,10 @@ void App::finishStroke() {
     action.brush = settings_.brush;
   }
   session_.paint(std::move(action), captureCamera_, settings_,
-                 [this](bool added) {
-                   stats_.strokeEmbedded(session_.document().revision(), added);
-                   // Strokes come back in the order they were released.
+                 [this, id](bool added) {
+                   stats_.strokeEmbedded(id, session_.document().revision(), added);
                    for (auto it = pendingStrokes_.begin(); it != pendingStrokes_.end(); ++it) {
-                     if (it->embedded) continue;
+                     if (it->id != id) continue;
                      if (!added) {
                        pendingStrokes_.erase(it);
                      } else {
@@ -53,6 +53,7 @@ void App::finishStroke() {
 void App::setDocument(Document document, const std::string& origin) {
   session_.replaceDocument(std::move(document), origin);
   pendingStrokes_.clear();  // the new document numbers its revisions afresh
+  stats_.documentReplaced();
   settings_ = session_.document().state().settings;
   autosavedRevision_ = session_.document().revision();
   const DocumentState& state = session_.document().state();

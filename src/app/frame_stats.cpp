@@ -25,16 +25,17 @@ nlohmann::json summary(const std::vector<double>& v) {
 
 }  // namespace
 
-void FrameStats::strokeReleased(Clock::time_point at, std::size_t points) {
+void FrameStats::strokeReleased(std::uint64_t id, Clock::time_point at, std::size_t points) {
   Stroke s;
+  s.id = id;
   s.released = at;
   s.points = points;
   pending_.push_back(s);
 }
 
-void FrameStats::strokeEmbedded(std::uint64_t revision, bool embedded) {
+void FrameStats::strokeEmbedded(std::uint64_t id, std::uint64_t revision, bool embedded) {
   for (auto it = pending_.begin(); it != pending_.end(); ++it) {
-    if (it->embedded) continue;
+    if (it->id != id) continue;
     if (!embedded) {
       pending_.erase(it);
       return;

@@ -4,8 +4,7 @@
 // the view, and per painted stroke the time from the pen's release to the first frame on
 // screen that shows the embedded stroke. GL-free; the app feeds it.
 //
-// Strokes are matched in order: the app embeds them one at a time, first in first out, so
-// the n-th stroke released is the n-th one embedded or refused.
+// Strokes are matched by the id the app gives each at release.
 
 #include <chrono>
 #include <cstdint>
@@ -21,11 +20,14 @@ class FrameStats {
  public:
   using Clock = std::chrono::steady_clock;
 
-  // A stroke or sculpt left the pen and was handed to the worker.
-  void strokeReleased(Clock::time_point at, std::size_t points);
-  // The oldest released stroke not yet embedded became document revision `revision`
-  // (embedded: true), or was refused (false: it is dropped from the figures).
-  void strokeEmbedded(std::uint64_t revision, bool embedded);
+  // Stroke `id` (a stroke or sculpt) left the pen and was handed to the worker.
+  void strokeReleased(std::uint64_t id, Clock::time_point at, std::size_t points);
+  // Stroke `id` became document revision `revision` (embedded: true), or was refused
+  // (false: it is dropped from the figures). An id not pending is ignored.
+  void strokeEmbedded(std::uint64_t id, std::uint64_t revision, bool embedded);
+  // Another document was opened: its revisions start afresh, so strokes not yet shown are
+  // dropped from the figures.
+  void documentReplaced() { pending_.clear(); }
   // A frame ended (buffers swapped) at `at` after `frameSeconds` of work, showing the view
   // rendered from document revision `shownRevision`. `render` is set on frames that drew
   // the view.
@@ -44,6 +46,7 @@ class FrameStats {
 
  private:
   struct Stroke {
+    std::uint64_t id = 0;
     Clock::time_point released;
     std::size_t points = 0;
     bool embedded = false;

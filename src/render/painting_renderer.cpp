@@ -121,13 +121,19 @@ const PreviewMesh* PaintingRenderer::levelPreviewMesh(const LevelPreview& previe
   levelFieldKey_ = key;
   levelField_ = proxy ? proxy->field : nullptr;
   if (!levelField_) return nullptr;
-  SculptedPreviewOptions options;
-  options.level = preview.level;
-  levelPreview_ = sculptedPreviewMesh(levelField_->meshDistance().mesh(), *levelField_, options);
+  try {
+    SculptedPreviewOptions options;
+    options.level = preview.level;
+    levelPreview_ = sculptedPreviewMesh(levelField_->meshDistance().mesh(), *levelField_, options);
+    if (!levelMesh_) levelMesh_ = std::make_unique<ProxyMeshRenderer>(context_.gl());
+    levelMesh_->add(levelPreview_);
+  } catch (...) {
+    levelKey_.reset();  // try again next time rather than caching the failure
+    levelPreview_ = PreviewMesh{};
+    throw;
+  }
   ++levelPreviewBuilds_;
   for (const Vec3& p : levelPreview_.positionsWorld) levelBounds_.extend(p);
-  if (!levelMesh_) levelMesh_ = std::make_unique<ProxyMeshRenderer>(context_.gl());
-  levelMesh_->add(levelPreview_);
   return &levelPreview_;
 }
 

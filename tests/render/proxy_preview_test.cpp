@@ -100,5 +100,11 @@ TEST_CASE("A sculpt rebuilds its own proxy's preview only, and new strokes draw 
   renderer.render(camera, options);
   CHECK(renderer.proxyPreviews().size() == 1);
   CHECK(renderer.proxyPreviewBuilds() == 3);
-  CHECK(before.pixels != painted.pixels);
+  // The right proxy's preview is gone from the image; the left one is still drawn. The
+  // spheres' centres are 31 pixels either side of the middle (20.6 pixels a unit at 8 away);
+  // row 72 is below the white stroke.
+  const RgbaImage leftOnly = renderer.render(camera, options);
+  CHECK(pixel(before, 131, 72)[2] > 30);
+  CHECK(pixel(leftOnly, 131, 72) == Eigen::Vector4d(0, 0, 0, 255));
+  CHECK(pixel(leftOnly, 69, 72)[2] > 30);
 }
