@@ -32,6 +32,11 @@ constexpr int kSettleFrames = 3;           // frames for ImGui windows to lay ou
 constexpr double kScriptFrameSeconds = 1.0 / 60.0;  // scripted time per frame (pressure from speed)
 constexpr double kPixelsPerZoomStep = 40.0;          // a zoom drag of this many pixels is one wheel step
 
+// A point in camera pixels in window pixels, as ImGui draws.
+ImVec2 toWindowPoint(const Vec2& pCamera, const Vec2& windowToCamera) {
+  return ImVec2(float(pCamera.x() / windowToCamera.x()), float(pCamera.y() / windowToCamera.y()));
+}
+
 App* appOf(GLFWwindow* window) { return static_cast<App*>(glfwGetWindowUserPointer(window)); }
 
 int currentMods(GLFWwindow* w) {
@@ -500,20 +505,15 @@ void App::drawViewport() {
     if (sameView(p.camera, view)) drawStroke2d(p.pointsPixels, p.pressures, p.brush, p.sculpt);
   if (capture_.active() && !capture_.points().empty())
     drawStroke2d(capture_.points(), capture_.pressures(), settings_.brush, settings_.tool == PaintTool::Sculpt);
-  const auto toWindow = [this](const Vec2& pCamera) {
-    return ImVec2(float(pCamera.x() / windowToCamera_.x()), float(pCamera.y() / windowToCamera_.y()));
-  };
   for (std::size_t i = 1; i < erasePath_.size() && gesture_ == Gesture::Paint; ++i)
-    draw->AddLine(toWindow(erasePath_[i - 1]), toWindow(erasePath_[i]), IM_COL32(230, 40, 40, 120),
+    draw->AddLine(toWindowPoint(erasePath_[i - 1], windowToCamera_), toWindowPoint(erasePath_[i], windowToCamera_),
+                  IM_COL32(230, 40, 40, 120),
                   float(settings_.brush.widthPixels + 8.0));
 }
 
 void App::drawStroke2d(const std::vector<Vec2>& points, const std::vector<double>& pressures, const Brush& b,
                        bool sculpt) const {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
-  const auto toWindow = [this](const Vec2& pCamera) {
-    return ImVec2(float(pCamera.x() / windowToCamera_.x()), float(pCamera.y() / windowToCamera_.y()));
-  };
   for (std::size_t i = 0; i < points.size(); ++i) {
     // Pressure scales width and opacity as the brush says (paint/brush.h), as it will render.
     const double p = std::clamp(i < pressures.size() ? pressures[i] : 1.0, 0.0, 1.0);
@@ -522,8 +522,8 @@ void App::drawStroke2d(const std::vector<Vec2>& points, const std::vector<double
     const ImU32 c = sculpt ? IM_COL32(255, 160, 40, 220)
                            : ImGui::ColorConvertFloat4ToU32(ImVec4(float(b.color[0]), float(b.color[1]), float(b.color[2]),
                                                                    float(b.color[3] * alphaScale)));
-    if (i > 0) draw->AddLine(toWindow(points[i - 1]), toWindow(points[i]), c, w);
-    if (!sculpt) draw->AddCircleFilled(toWindow(points[i]), 0.5f * w, c);
+    if (i > 0) draw->AddLine(toWindowPoint(points[i - 1], windowToCamera_), toWindowPoint(points[i], windowToCamera_), c, w);
+    if (!sculpt) draw->AddCircleFilled(toWindowPoint(points[i], windowToCamera_), 0.5f * w, c);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "app/document_session.h"
+#include "embed/embed_fixtures.h"
 
 using namespace overcoat;
 using namespace overcoat::app;
@@ -12,17 +13,9 @@ namespace {
 
 const std::string kSphere = std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj";
 
-// The unit sphere seen from 5 units away: centred at (320, 240), about 134 pixels across.
-Camera frontCamera() {
-  Camera c;
-  c.eye = Vec3(0, 0, 5);
-  c.target = Vec3::Zero();
-  c.up = Vec3::UnitY();
-  c.fovYDeg = 40.0;
-  c.widthPixels = 640;
-  c.heightPixels = 480;
-  return c;
-}
+// test::frontCamera(): the unit sphere seen from 5 units away, centred at (320, 240),
+// about 134 pixels across.
+using test::frontCamera;
 
 ScriptAction strokeAcross(double yPixels) {
   ScriptAction a;
