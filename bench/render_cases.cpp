@@ -100,7 +100,8 @@ std::vector<RenderStroke> syntheticPainting(const Camera& camera, int strokes, d
 }
 
 // The splat renderer configurations compared: the classic one (one instanced quad per
-// splat, masks from the texture array) and what profiling led to on llvmpipe.
+// splat, masks from the texture array), what profiling led to on llvmpipe with one
+// primitive per splat, and the tile compositor (one primitive per 4x4-pixel tile).
 struct Config {
   const char* name;
   SplatRendererOptions options;
@@ -112,9 +113,16 @@ const std::vector<Config>& configs() {
       {"points+textured", {SplatPrimitive::PointSprites, BrushMaskSource::Textured, 128}},
       {"quads+analytic", {SplatPrimitive::InstancedQuads, BrushMaskSource::Analytic, 128}},
       {"points+analytic", {SplatPrimitive::PointSprites, BrushMaskSource::Analytic, 128}},
+      {"tiles+analytic", {SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, 128}},
   };
   return all;
 }
+
+// The fill baseline's reference: the splats' fragments counted, and full-screen fills timed,
+// through the fastest one-primitive-per-splat configuration on llvmpipe (points + analytic
+// masks), so that every configuration's draw is compared with the same fill cost of the same
+// fragments, as in every earlier run.
+constexpr std::size_t kFillReference = 3;
 
 struct SceneResult {
   std::string name;
@@ -125,6 +133,8 @@ struct SceneResult {
   double sortStdMs = 0, sortTbbMs = 0, paperMs = 0;
   std::vector<RepeatStats> draw;      // ms, per configuration
   std::vector<RepeatStats> baseline;  // fill baseline ms per configuration, for the same fragment count
+  std::vector<double> binMs;          // per configuration: the tile compositor's CPU binning, median ms (0: none)
+  std::size_t tileEntries = 0;        // (tile, splat) pairs the tile compositor binned
   std::size_t autoConfig = 0;         // the configuration SplatPrimitive/BrushMaskSource Auto picks
   std::string kind = "synthetic";     // "synthetic" (Table 1's counts) or "demo" (a bundled painting, replayed)
   double meanDiameterPx = 0.0;        // splat diameter on this image, mean over the splats
@@ -165,6 +175,7 @@ BenchResults renderCases(const BenchOptions& opts) {
   RenderTarget target(gl, width, height);
   std::vector<std::unique_ptr<SplatRenderer>> renderers;
   for (const Config& c : configs()) renderers.push_back(std::make_unique<SplatRenderer>(gl, c.options));
+  SplatRenderer& reference = *renderers[kFillReference];
   std::size_t autoConfig = 0;
   {
     const SplatRenderer automatic(gl);
@@ -199,14 +210,18 @@ BenchResults renderCases(const BenchOptions& opts) {
         repeatSeconds(1, reps, [&] { order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::ParallelRadix); })
             .scaled(1e3);
 
-    renderers[autoConfig]->setCountFragments(true);
+    renderers[autoConfig]->setCountFragments(false);
     target.bind();
     renderers[autoConfig]->draw(splats, order, width, height);
-    r.fragments = renderers[autoConfig]->lastFragmentCount();
     r.drawCalls = renderers[autoConfig]->lastDrawCalls();
+    reference.setCountFragments(true);
+    target.bind();
+    reference.draw(splats, order, width, height);
+    r.fragments = reference.lastFragmentCount();
 
     // Fill baseline: the image tiled with big splats, layer over layer, through the same
-    // program, primitive and blending, timed and scaled to the splats' fragment count. A
+    // program, primitive and blending (per configuration; the reference's is the one the
+    // goal is measured against), timed and scaled to the splats' fragment count. A
     // tile is 2 x kTileRadius pixels a side, within llvmpipe's 255-pixel point size, so
     // point sprites draw it as a point (one draw call), not as the quad that stands in for a
     // point too big (a full-screen splat would be).
@@ -228,17 +243,17 @@ BenchResults renderCases(const BenchOptions& opts) {
           fills.push_back(tile);
         }
     target.bind();
-    renderers[autoConfig]->drawInstances(fills, width, height);
-    r.fillFragments = renderers[autoConfig]->lastFragmentCount();
-    r.fillDrawCalls = renderers[autoConfig]->lastDrawCalls();
-    renderers[autoConfig]->setCountFragments(false);
+    reference.drawInstances(fills, width, height);
+    r.fillFragments = reference.lastFragmentCount();
+    r.fillDrawCalls = reference.lastDrawCalls();
+    reference.setCountFragments(false);
     const double fillScale =
         r.fillFragments > 0 ? static_cast<double>(r.fragments) / static_cast<double>(r.fillFragments) : 0.0;
 
     // Every configuration in turn within each repetition, so that load from elsewhere on the
     // machine hits them alike.
     const std::size_t n = configs().size();
-    std::vector<std::vector<double>> drawTimes(n), fillTimes(n);
+    std::vector<std::vector<double>> drawTimes(n), fillTimes(n), binTimes(n);
     for (int rep = -1; rep < reps; ++rep)  // rep -1: warm-up
       for (std::size_t k = 0; k < n; ++k) {
         target.bind();
@@ -249,6 +264,8 @@ BenchResults renderCases(const BenchOptions& opts) {
         renderers[k]->draw(splats, order, width, height);
         gl.Finish();
         const double drawSeconds = nowSeconds() - t0;
+        const double binSeconds = renderers[k]->lastBinSeconds();
+        r.tileEntries = std::max(r.tileEntries, renderers[k]->lastTileEntries());
         gl.Clear(GL_COLOR_BUFFER_BIT);
         gl.Finish();
         t0 = nowSeconds();
@@ -258,10 +275,12 @@ BenchResults renderCases(const BenchOptions& opts) {
         if (rep < 0) continue;
         drawTimes[k].push_back(ms(drawSeconds));
         fillTimes[k].push_back(ms(fillSeconds) * fillScale);
+        binTimes[k].push_back(ms(binSeconds));
       }
     for (std::size_t k = 0; k < n; ++k) {
       r.draw.push_back(statsOf(drawTimes[k]));
       r.baseline.push_back(statsOf(fillTimes[k]));
+      r.binMs.push_back(statsOf(binTimes[k]).median);
     }
     results.push_back(r);
   };
@@ -310,14 +329,16 @@ BenchResults renderCases(const BenchOptions& opts) {
   }
 
   std::printf("  draw ms by splat renderer configuration, median / fastest (interleaved); in brackets: median draw "
-              "/ fill baseline\n  %-17s",
+              "/ the %s fill baseline\n  %-17s",
+              configs()[kFillReference].name,
               "scene");
   for (const Config& c : configs()) std::printf(" %26s", c.name);
   std::printf("\n");
   for (const SceneResult& r : results) {
     std::printf("  %-17s", r.name.c_str());
     for (std::size_t k = 0; k < configs().size(); ++k)
-      std::printf(" %8.1f / %6.1f (%5.2f)", r.draw[k].median, r.draw[k].min, r.draw[k].median / r.baseline[k].median);
+      std::printf(" %8.1f / %6.1f (%5.2f)", r.draw[k].median, r.draw[k].min,
+                  r.draw[k].median / r.baseline[kFillReference].median);
     std::printf("\n");
   }
   std::printf("  sort of the same keys, ms (median): std::sort | tbb::parallel_sort | parallel radix\n");
@@ -329,9 +350,12 @@ BenchResults renderCases(const BenchOptions& opts) {
   double totalSum = 0.0, paperSum = 0.0, fillSum = 0.0, drawSum = 0.0, worstShare = 0.0;
   for (const SceneResult& r : results) {
     const RepeatStats& draw = r.draw[r.autoConfig];
-    const RepeatStats& fill = r.baseline[r.autoConfig];
+    const RepeatStats& fill = r.baseline[kFillReference];
     const double total = r.generate.median + r.sortRadix.median + draw.median;
-    const double share = (r.generate.median + r.sortRadix.median) / total;
+    // The CPU's part of the frame: generation, sort and (tile compositor) binning, which
+    // the draw time includes.
+    const double binMs = r.binMs[r.autoConfig];
+    const double share = (r.generate.median + r.sortRadix.median + binMs) / total;
     // The frame's spread: generate and sort medians plus the draw's fastest / slowest.
     const RepeatStats frame{total, r.generate.median + r.sortRadix.median + draw.min,
                             r.generate.median + r.sortRadix.median + draw.max, draw.repetitions};
@@ -342,11 +366,13 @@ BenchResults renderCases(const BenchOptions& opts) {
     }
     nlohmann::json perConfig = nlohmann::json::object();
     for (std::size_t k = 0; k < configs().size(); ++k)
-      perConfig[configs()[k].name] = {{"draw_ms", r.draw[k].median}, {"fill_ms", r.baseline[k].median}};
+      perConfig[configs()[k].name] = {
+          {"draw_ms", r.draw[k].median}, {"fill_ms", r.baseline[k].median}, {"bin_ms", r.binMs[k]}};
     t.extra = {{"strokes", r.strokes},         {"splats", r.splats},
                {"fragments", r.fragments},     {"layers", double(r.fragments) / (double(width) * height)},
                {"generate_ms", r.generate.median}, {"sort_ms", r.sortRadix.median},
                {"draw_ms", draw.median},       {"gen_sort_share", share},
+               {"bin_ms", binMs},              {"tile_entries", r.tileEntries},
                {"renderer", configs()[r.autoConfig].name}, {"image", std::to_string(width) + "x" + std::to_string(height)},
                {"paper_scene", r.paperScene},  {"configurations", perConfig},
                {"sort_std_ms", r.sortStdMs},   {"sort_tbb_ms", r.sortTbbMs},
@@ -359,7 +385,10 @@ BenchResults renderCases(const BenchOptions& opts) {
     f.peerValue = draw.median;
     f.extra = {{"draw_over_fill", draw.median / fill.median}, {"fragments", r.fragments},
                {"fill_fragments", r.fillFragments}, {"fill_draw_calls", r.fillDrawCalls},
-               {"fill", "the image tiled with 200-pixel soft round splats, layer over layer, same program and primitive"},
+               {"fill", "the image tiled with 200-pixel soft round splats, layer over layer, through the fill "
+                        "reference's program and primitive"},
+               {"fill_reference", configs()[kFillReference].name},
+               {"own_fill_ms", r.baseline[r.autoConfig].median},
                {"renderer", configs()[r.autoConfig].name}};
     out.push_back(f);
     if (r.paperScene) {

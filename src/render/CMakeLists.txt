@@ -9,7 +9,7 @@ find_path(EGL_INCLUDE_DIR EGL/egl.h)
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
 
 # Shaders are embedded at build time: shaders/*.vert|frag -> generated/render/shader_sources.h.
-set(OVERCOAT_SHADERS brush_masks.glsl splat.vert splat.frag splat_point.vert splat_point.frag proxy.vert proxy.frag line.vert line.frag)
+set(OVERCOAT_SHADERS brush_masks.glsl splat.vert splat.frag splat_point.vert splat_point.frag splat_tile.vert splat_tile.frag proxy.vert proxy.frag line.vert line.frag)
 set(shader_dir ${PROJECT_SOURCE_DIR}/shaders)
 set(shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/shader_sources.h)
 list(TRANSFORM OVERCOAT_SHADERS PREPEND ${shader_dir}/ OUTPUT_VARIABLE shader_files)
@@ -25,7 +25,7 @@ add_custom_command(
 add_library(overcoat_render STATIC
   gl_functions.cpp gl_context.cpp osmesa_context.cpp egl_context.cpp shader_program.cpp render_target.cpp
   png_writer.cpp camera_projector.cpp brush_shape.cpp brush_textures.cpp render_scene.cpp
-  splat_generator.cpp splat_sorter.cpp splat_renderer.cpp sculpted_proxy_mesh.cpp proxy_mesh_renderer.cpp
+  splat_generator.cpp splat_sorter.cpp splat_tile_binner.cpp splat_renderer.cpp sculpted_proxy_mesh.cpp proxy_mesh_renderer.cpp
   centerline_renderer.cpp orbit_camera.cpp turntable.cpp painting_renderer.cpp
   ${shader_header})
 target_include_directories(overcoat_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${OSMESA_INCLUDE_DIR}

@@ -41,6 +41,7 @@ namespace overcoat {
   X(PFNGLGENBUFFERSPROC, GenBuffers)                                 \
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                           \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                                 \
+  X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                         \
   X(PFNGLBUFFERDATAPROC, BufferData)                                 \
   X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                           \
   X(PFNGLMAPBUFFERRANGEPROC, MapBufferRange)                         \

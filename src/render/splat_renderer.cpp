@@ -3,11 +3,14 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstring>
 
 #include "render/brush_textures.h"
 #include "render/gl_error.h"
+#include "util/error.h"
 
 namespace overcoat {
 
@@ -15,8 +18,17 @@ const char* splatPrimitiveName(SplatPrimitive primitive) {
   switch (primitive) {
     case SplatPrimitive::InstancedQuads: return "instanced_quads";
     case SplatPrimitive::PointSprites: return "point_sprites";
+    case SplatPrimitive::TileCompositor: return "tile_compositor";
     default: return "auto";
   }
+}
+
+SplatPrimitive parseSplatPrimitive(const std::string& text, const std::string& where) {
+  for (SplatPrimitive p : {SplatPrimitive::Auto, SplatPrimitive::InstancedQuads, SplatPrimitive::PointSprites,
+                           SplatPrimitive::TileCompositor})
+    if (text == splatPrimitiveName(p)) return p;
+  throw ArgumentError(where, "unknown splat primitive '" + text +
+                                 "' (expected auto, instanced_quads, point_sprites or tile_compositor)");
 }
 
 const char* brushMaskSourceName(BrushMaskSource source) {
@@ -54,16 +66,45 @@ float pointHalfSize(const SplatInstance& s) {
   return s.radiusPixels * reach + 0.5f;
 }
 
+// Storage buffers in fragment shaders (the tile compositor) are OpenGL 4.3.
+bool hasOpenGl43(const GlFunctions& gl) {
+  GLint major = 0, minor = 0;
+  gl.GetIntegerv(GL_MAJOR_VERSION, &major);
+  gl.GetIntegerv(GL_MINOR_VERSION, &minor);
+  return major > 4 || (major == 4 && minor >= 3);
+}
+
+SplatPrimitive chosenPrimitive(const GlFunctions& gl, SplatPrimitive asked) {
+  if (asked == SplatPrimitive::Auto)
+    if (const char* env = std::getenv("OVERCOAT_SPLAT_PRIMITIVE"); env && *env)
+      asked = parseSplatPrimitive(env, "OVERCOAT_SPLAT_PRIMITIVE");
+  if (asked == SplatPrimitive::TileCompositor && !hasOpenGl43(gl))
+    throw GlError("splat renderer", std::string("the tile compositor needs OpenGL 4.3; this context is ") +
+                                        reinterpret_cast<const char*>(gl.GetString(GL_VERSION)));
+  if (asked != SplatPrimitive::Auto) return asked;
+  return isSoftwareRenderer(gl) ? SplatPrimitive::PointSprites : SplatPrimitive::InstancedQuads;
+}
+
+// One splat as splat_tile.frag reads it (std430, 32 bytes).
+struct TileSplatRecord {
+  float xPixels, yPixels;
+  float axisX, axisY;             // the brush x axis over the radius: image pixels to brush units
+  std::uint32_t rgba[2];          // premultiplied RGBA, unorm16 pairs (r | g << 16, b | a << 16)
+  float layer;                    // BrushShape
+  float pixelInBrush;             // one pixel in brush units: the anti-aliasing ramp
+};
+static_assert(sizeof(TileSplatRecord) == 32, "TileSplatRecord is read by splat_tile.frag with a 32-byte stride");
+
+constexpr int kTileSizePixels = 4;
+
 std::vector<std::string> maskDefines(BrushMaskSource source) {
   if (source == BrushMaskSource::Textured) return {"OVERCOAT_TEXTURED_MASKS"};
   return {};
 }
 
-}  // namespace
-
-SplatRenderer::Programs::Programs(const GlFunctions& gl, const std::vector<std::string>& defines)
-    : quad(gl, "splat.vert", "splat.frag", defines), point(gl, "splat_point.vert", "splat_point.frag", defines) {
-  // The same bristle streaks the texture layers were made with.
+// The uniforms of brush_masks.glsl: the texture unit, and the same bristle streaks the
+// texture layers were made with.
+void setBrushMaskUniforms(const GlFunctions& gl, const ShaderProgram& program) {
   float waves[9];
   const std::array<BristleWave, 3> bristle = bristleWaves(kDefaultBrushSeed);
   for (int k = 0; k < 3; ++k) {
@@ -71,29 +112,47 @@ SplatRenderer::Programs::Programs(const GlFunctions& gl, const std::vector<std::
     waves[3 * k + 1] = static_cast<float>(bristle[k].phase);
     waves[3 * k + 2] = static_cast<float>(bristle[k].amplitude);
   }
-  for (const ShaderProgram* p : {&quad, &point}) {
-    p->use();
-    gl.Uniform1i(p->optionalUniform("brushes"), 0);
-    gl.Uniform3fv(p->optionalUniform("bristleWaves"), 3, waves);
-  }
+  program.use();
+  gl.Uniform1i(program.optionalUniform("brushes"), 0);
+  gl.Uniform3fv(program.optionalUniform("bristleWaves"), 3, waves);
+}
+
+}  // namespace
+
+SplatRenderer::Programs::Programs(const GlFunctions& gl, const std::vector<std::string>& defines)
+    : quad(gl, "splat.vert", "splat.frag", defines), point(gl, "splat_point.vert", "splat_point.frag", defines) {
+  setBrushMaskUniforms(gl, quad);
+  setBrushMaskUniforms(gl, point);
   quadImageSize = quad.uniform("imageSizePixels");
   point.use();
   pointViewport = point.uniform("viewportPixels");
   gl.Uniform1i(point.uniform("squareLayer"), static_cast<GLint>(BrushShape::Square));
 }
 
+SplatRenderer::TileProgram::TileProgram(const GlFunctions& gl, const std::vector<std::string>& defines,
+                                        float opaqueAlpha)
+    : program(gl, "splat_tile.vert", "splat_tile.frag", defines) {
+  setBrushMaskUniforms(gl, program);
+  gl.Uniform1f(program.uniform("opaqueAlpha"), opaqueAlpha);
+  viewport = program.uniform("viewportPixels");
+  tileSize = program.uniform("tileSizePixels");
+  imageHeight = program.uniform("imageHeightPixels");
+}
+
 SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& options)
     : gl_(gl),
-      primitive_(options.primitive != SplatPrimitive::Auto ? options.primitive
-                 : isSoftwareRenderer(gl)                    ? SplatPrimitive::PointSprites
-                                                           : SplatPrimitive::InstancedQuads),
+      primitive_(chosenPrimitive(gl, options.primitive)),
       masks_(options.masks != BrushMaskSource::Auto ? options.masks
              : isSoftwareRenderer(gl)                 ? BrushMaskSource::Analytic
                                                     : BrushMaskSource::Textured),
       programs_(gl, maskDefines(masks_)),
       quadVertexArray_(gl),
       pointVertexArray_(gl),
+      tileVertexArray_(gl),
       instances_(gl),
+      tileSplats_(gl),
+      tileEntries_(gl),
+      tiles_(gl),
       brushes_(gl),
       fragmentQuery_(gl) {
   gl.BindBuffer(GL_ARRAY_BUFFER, instances_.id());
@@ -101,6 +160,13 @@ SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& 
   bindSplatAttributes(gl, 1);
   gl.BindVertexArray(pointVertexArray_.id());
   bindSplatAttributes(gl, 0);
+  if (primitive_ == SplatPrimitive::TileCompositor) {
+    tileProgram_ = std::make_unique<TileProgram>(gl, maskDefines(masks_), options.compositorOpaqueAlpha);
+    gl.BindVertexArray(tileVertexArray_.id());
+    gl.BindBuffer(GL_ARRAY_BUFFER, tiles_.id());
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribIPointer(0, 4, GL_UNSIGNED_INT, 4 * sizeof(std::uint32_t), nullptr);
+  }
   gl.BindVertexArray(0);
 
   GLfloat pointRange[2] = {1.0f, 1.0f};
@@ -221,12 +287,105 @@ void SplatRenderer::upload(std::size_t count, At&& at, int widthPixels, int heig
   checkGlError(gl_, "drawing splats");
 }
 
+template <typename At>
+void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int heightPixels) {
+  lastFragments_ = 0;
+  lastDrawCalls_ = 0;
+  lastBinSeconds_ = 0;
+  if (count == 0 || widthPixels <= 0 || heightPixels <= 0) return;
+  const auto binStart = std::chrono::steady_clock::now();
+  ordered_.resize(count);
+  tileRecords_.resize(count * (sizeof(TileSplatRecord) / sizeof(std::uint32_t)));
+  TileSplatRecord* records = reinterpret_cast<TileSplatRecord*>(tileRecords_.data());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1 << 13), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const SplatInstance& s = at(i);
+      ordered_[i] = s;
+      const float perPixel = 1.0f / std::max(s.radiusPixels, 1e-6f);
+      TileSplatRecord& out = records[i];
+      out.xPixels = s.xPixels;
+      out.yPixels = s.yPixels;
+      out.axisX = std::cos(s.angleRadians) * perPixel;
+      out.axisY = std::sin(s.angleRadians) * perPixel;
+      out.rgba[0] = std::uint32_t(s.rgbaPremultiplied[0]) | std::uint32_t(s.rgbaPremultiplied[1]) << 16;
+      out.rgba[1] = std::uint32_t(s.rgbaPremultiplied[2]) | std::uint32_t(s.rgbaPremultiplied[3]) << 16;
+      out.layer = static_cast<float>(s.brushLayer);
+      out.pixelInBrush = perPixel;
+    }
+  });
+  bins_.tileSizePixels = kTileSizePixels;
+  binSplatsIntoTiles(ordered_, widthPixels, heightPixels, bins_);
+  tileList_.clear();
+  for (int ty = 0; ty < bins_.tilesDown; ++ty)
+    for (int tx = 0; tx < bins_.tilesAcross; ++tx) {
+      const std::size_t t = static_cast<std::size_t>(tx) + static_cast<std::size_t>(ty) * bins_.tilesAcross;
+      const std::uint32_t first = bins_.tileStart[t], n = bins_.tileStart[t + 1] - first;
+      if (n == 0) continue;
+      tileList_.insert(tileList_.end(), {static_cast<std::uint32_t>(tx), static_cast<std::uint32_t>(ty), first, n});
+    }
+  lastBinSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - binStart).count();
+  if (tileList_.empty()) return;
+
+  // Storage is grown, not orphaned, each frame: fresh buffer memory costs a page fault per
+  // page on llvmpipe, where the buffer is plain memory.
+  const auto uploadBuffer = [&](GLenum target, const GlBuffer& buffer, std::size_t& capacity, const void* data,
+                                std::size_t bytes) {
+    gl_.BindBuffer(target, buffer.id());
+    if (bytes > capacity) {
+      capacity = bytes + bytes / 4;
+      gl_.BufferData(target, static_cast<GLsizeiptr>(capacity), nullptr, GL_DYNAMIC_DRAW);
+    }
+    gl_.BufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data);
+  };
+  uploadBuffer(GL_SHADER_STORAGE_BUFFER, tileSplats_, tileBufferBytes_[0], records, count * sizeof(TileSplatRecord));
+  uploadBuffer(GL_SHADER_STORAGE_BUFFER, tileEntries_, tileBufferBytes_[1], bins_.entries.data(),
+               bins_.entries.size() * sizeof(std::uint32_t));
+  uploadBuffer(GL_ARRAY_BUFFER, tiles_, tileBufferBytes_[2], tileList_.data(), tileList_.size() * sizeof(std::uint32_t));
+  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, tileSplats_.id());
+  gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileEntries_.id());
+
+  // Points are culled by their centre, and the last tile's centre may lie past the image's
+  // edge: the viewport grows by a tile on every side.
+  const int margin = kTileSizePixels;
+  const float w = static_cast<float>(widthPixels), h = static_cast<float>(heightPixels), m = static_cast<float>(margin);
+  const TileProgram& tiles = *tileProgram_;
+  tiles.program.use();
+  gl_.Uniform4f(tiles.viewport, -m, -m, w + 2 * m, h + 2 * m);
+  gl_.Uniform1f(tiles.tileSize, static_cast<float>(kTileSizePixels));
+  gl_.Uniform1f(tiles.imageHeight, h);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, brushes_.id());
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_CULL_FACE);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // the tile's sum over what is there
+  gl_.Enable(GL_PROGRAM_POINT_SIZE);
+  gl_.Viewport(-margin, -margin, widthPixels + 2 * margin, heightPixels + 2 * margin);
+  gl_.BindVertexArray(tileVertexArray_.id());
+  if (countFragments_) gl_.BeginQuery(GL_SAMPLES_PASSED, fragmentQuery_.id());
+  gl_.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(tileList_.size() / 4));
+  ++lastDrawCalls_;
+  if (countFragments_) {
+    gl_.EndQuery(GL_SAMPLES_PASSED);
+    GLuint64 samples = 0;
+    gl_.GetQueryObjectui64v(fragmentQuery_.id(), GL_QUERY_RESULT, &samples);
+    lastFragments_ = samples;
+  }
+  gl_.BindVertexArray(0);
+  gl_.Viewport(0, 0, widthPixels, heightPixels);
+  checkGlError(gl_, "compositing splat tiles");
+}
+
 void SplatRenderer::draw(const SplatList& splats, const std::vector<std::uint32_t>& order, int w, int h) {
-  upload(order.size(), [&](std::size_t i) -> const SplatInstance& { return splats.splats[order[i]]; }, w, h);
+  const auto at = [&](std::size_t i) -> const SplatInstance& { return splats.splats[order[i]]; };
+  if (primitive_ == SplatPrimitive::TileCompositor) composite(order.size(), at, w, h);
+  else upload(order.size(), at, w, h);
 }
 
 void SplatRenderer::drawInstances(std::span<const SplatInstance> instances, int w, int h) {
-  upload(instances.size(), [&](std::size_t i) -> const SplatInstance& { return instances[i]; }, w, h);
+  const auto at = [&](std::size_t i) -> const SplatInstance& { return instances[i]; };
+  if (primitive_ == SplatPrimitive::TileCompositor) composite(instances.size(), at, w, h);
+  else upload(instances.size(), at, w, h);
 }
 
 }  // namespace overcoat

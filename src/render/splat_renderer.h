@@ -9,7 +9,17 @@
 //                   size limit (255 pixels on llvmpipe) and are culled by their centre, so the
 //                   viewport is grown by the largest point's half size, and splats too big for
 //                   a point are drawn as quads in their place in the order.
-// Auto picks PointSprites on software renderers and InstancedQuads otherwise.
+//   TileCompositor: the splats are binned into 4x4-pixel tiles on the CPU
+//                   (splat_tile_binner.h), and one point per tile composites its list in
+//                   the fragment shader, front to back in registers, stopping where the
+//                   pixel is opaque; one blend per pixel instead of one per splat layer.
+//                   No per-splat primitive, so nothing of llvmpipe's per-primitive cost
+//                   or 4x4-block waste per splat; needs OpenGL 4.3 (storage buffers).
+//                   Measured slower than PointSprites on most scenes (docs/rendering.md):
+//                   not what Auto picks.
+// Auto picks what the environment variable OVERCOAT_SPLAT_PRIMITIVE names when it is set
+// (auto, instanced_quads, point_sprites, tile_compositor), otherwise PointSprites on
+// software renderers and InstancedQuads elsewhere.
 //
 // Brush masks (brush_textures.h) are read from the texture array (Textured) or evaluated
 // from their formulas per pixel (Analytic, shaders/brush_masks.glsl); Auto picks Analytic
@@ -24,15 +34,18 @@
 #include "render/gl_object.h"
 #include "render/shader_program.h"
 #include "render/splat.h"
+#include "render/splat_tile_binner.h"
 
 namespace overcoat {
 
-enum class SplatPrimitive { Auto, InstancedQuads, PointSprites };
+enum class SplatPrimitive { Auto, InstancedQuads, PointSprites, TileCompositor };
 
 enum class BrushMaskSource { Auto, Textured, Analytic };
 
-// "auto", "instanced_quads", "point_sprites".
+// "auto", "instanced_quads", "point_sprites", "tile_compositor".
 const char* splatPrimitiveName(SplatPrimitive primitive);
+// The primitive a name names; throws ArgumentError at `where` (a flag, a variable) otherwise.
+SplatPrimitive parseSplatPrimitive(const std::string& text, const std::string& where);
 // "auto", "textured", "analytic".
 const char* brushMaskSourceName(BrushMaskSource source);
 
@@ -40,6 +53,9 @@ struct SplatRendererOptions {
   SplatPrimitive primitive = SplatPrimitive::Auto;
   BrushMaskSource masks = BrushMaskSource::Auto;
   int brushTexturePixels = 128;  // brush mask resolution, texels a side
+  // TileCompositor: a pixel stops compositing at this alpha (half an 8-bit step short of
+  // opaque: nothing behind can change its 8-bit value by more than one). Above 1: never.
+  float compositorOpaqueAlpha = 1.0f - 0.5f / 255.0f;
 };
 
 class SplatRenderer {
@@ -68,12 +84,18 @@ class SplatRenderer {
   std::uint64_t lastFragmentCount() const { return lastFragments_; }
   // Draw calls the last draw took (more than one when big splats interrupt the points).
   std::size_t lastDrawCalls() const { return lastDrawCalls_; }
+  // TileCompositor: wall seconds of the last draw's CPU binning, and its (tile, splat) entries.
+  double lastBinSeconds() const { return lastBinSeconds_; }
+  std::size_t lastTileEntries() const { return bins_.entries.size(); }
 
  private:
   // Copies splat at(0), at(1), ... into the mapped instance buffer in parallel, marking
   // which are too big for a point, then draws them in order, in runs of one primitive.
   template <typename At>
   void upload(std::size_t count, At&& at, int widthPixels, int heightPixels);
+  // TileCompositor: bins splat at(0), at(1), ... into tiles and composites them.
+  template <typename At>
+  void composite(std::size_t count, At&& at, int widthPixels, int heightPixels);
 
   // The quad and point programs of one shader variant.
   struct Programs {
@@ -81,18 +103,31 @@ class SplatRenderer {
     ShaderProgram quad, point;
     GLint quadImageSize = -1, pointViewport = -1;
   };
+  // The tile compositor's program (compiled only when that primitive is in use).
+  struct TileProgram {
+    TileProgram(const GlFunctions& gl, const std::vector<std::string>& defines, float opaqueAlpha);
+    ShaderProgram program;
+    GLint viewport = -1, tileSize = -1, imageHeight = -1;
+  };
 
   const GlFunctions& gl_;
   SplatPrimitive primitive_;
   BrushMaskSource masks_;
   Programs programs_;
-  GlVertexArray quadVertexArray_, pointVertexArray_;
-  GlBuffer instances_;
+  std::unique_ptr<TileProgram> tileProgram_;
+  GlVertexArray quadVertexArray_, pointVertexArray_, tileVertexArray_;
+  GlBuffer instances_, tileSplats_, tileEntries_, tiles_;
   GlTexture brushes_;
   GlQuery fragmentQuery_;
   std::size_t capacity_ = 0;      // splats the buffer holds
   float maxPointHalfPixels_ = 0;  // the largest point's half size, pixels
   std::vector<std::uint8_t> isQuad_;
+  std::vector<SplatInstance> ordered_;   // TileCompositor: the splats in drawing order
+  std::vector<std::uint32_t> tileRecords_;  // TileCompositor: splat_tile.frag's per-splat records, 8 words each
+  std::size_t tileBufferBytes_[3] = {0, 0, 0};  // capacity of tileSplats_, tileEntries_, tiles_
+  SplatTileBins bins_;
+  std::vector<std::uint32_t> tileList_;  // TileCompositor: (x, y, first entry, count) per non-empty tile
+  double lastBinSeconds_ = 0;
   bool countFragments_ = false;
   std::uint64_t lastFragments_ = 0;
   std::size_t lastDrawCalls_ = 0;

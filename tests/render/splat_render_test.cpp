@@ -3,6 +3,7 @@
 // operator on premultiplied alpha.
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <random>
 
 #include "render/egl_context.h"
@@ -340,7 +341,8 @@ TEST_CASE("Proxies and centerlines draw over the painting; an unreadable proxy i
   CHECK(pixel(none, 60, 35) == Eigen::Vector4d(0, 0, 0, 255));
 }
 
-TEST_CASE("Point sprites and instanced quads, textured and analytic masks, draw the same pixels", "[render][gl]") {
+TEST_CASE("Point sprites, instanced quads and the tile compositor, textured and analytic masks, draw the same pixels",
+          "[render][gl]") {
   auto context = test::testContext();
   const GlFunctions& gl = context->gl();
   const int w = 200, h = 150;
@@ -365,10 +367,12 @@ TEST_CASE("Point sprites and instanced quads, textured and analytic masks, draw 
     s.rgbaPremultiplied[3] = static_cast<std::uint16_t>(65535 * a);
     splats.push_back(s);
   }
-  const auto render = [&](SplatPrimitive primitive, BrushMaskSource masks, std::size_t* drawCalls) {
+  const auto render = [&](SplatPrimitive primitive, BrushMaskSource masks, std::size_t* drawCalls,
+                          float opaqueAlpha = SplatRendererOptions{}.compositorOpaqueAlpha) {
     SplatRendererOptions options;
     options.primitive = primitive;
     options.masks = masks;
+    options.compositorOpaqueAlpha = opaqueAlpha;
     SplatRenderer renderer(gl, options);
     target.bind();
     gl.ClearColor(1, 1, 1, 1);
@@ -385,15 +389,22 @@ TEST_CASE("Point sprites and instanced quads, textured and analytic masks, draw 
     BrushMaskSource masks;
     double meanLimit;   // mean |difference| per channel, 0..255
     int worstLimit;
+    float opaqueAlpha = SplatRendererOptions{}.compositorOpaqueAlpha;
   };
   // Same masks: only the faint blurred rim of minified textures differs (a quad clips it at
   // its edge, a point's square does not). Analytic masks anti-alias over exactly one pixel
   // where textures blur by their mip level, so rims differ by a few levels more.
   for (const Variant& v : {Variant{SplatPrimitive::PointSprites, BrushMaskSource::Textured, 0.05, 16},
                            Variant{SplatPrimitive::InstancedQuads, BrushMaskSource::Analytic, 1.0, 64},
-                           Variant{SplatPrimitive::PointSprites, BrushMaskSource::Analytic, 1.0, 64}}) {
-    const RgbaImage image = render(v.primitive, v.masks, &calls);
+                           Variant{SplatPrimitive::PointSprites, BrushMaskSource::Analytic, 1.0, 64},
+                           // One 8-bit rounding per pixel instead of one per layer, and pixels
+                           // left unfinished once opaque (or not: opaque alpha above 1).
+                           Variant{SplatPrimitive::TileCompositor, BrushMaskSource::Textured, 0.6, 24},
+                           Variant{SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, 1.0, 64},
+                           Variant{SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, 1.0, 64, 2.0f}}) {
+    const RgbaImage image = render(v.primitive, v.masks, &calls, v.opaqueAlpha);
     if (v.primitive == SplatPrimitive::PointSprites) CHECK(calls > 1);  // the 180-px splats went as quads, in order
+    if (v.primitive == SplatPrimitive::TileCompositor) CHECK(calls == 1);
     int worst = 0;
     double sum = 0.0;
     std::size_t off = 0;
@@ -409,6 +420,34 @@ TEST_CASE("Point sprites and instanced quads, textured and analytic masks, draw 
     CHECK(sum / image.pixels.size() < v.meanLimit);
     CHECK(worst <= v.worstLimit);
     CHECK(off < image.pixels.size() / 100);
+  }
+
+  // With the same masks, compositing a tile in registers differs from blending layer after
+  // layer only by the 8-bit rounding of each layer, and by what lies behind opaque pixels.
+  const RgbaImage points = render(SplatPrimitive::PointSprites, BrushMaskSource::Analytic, &calls);
+  // What Auto picks can be named from outside, for a whole CLI or app run.
+  CHECK(parseSplatPrimitive("tile_compositor", "x") == SplatPrimitive::TileCompositor);
+  CHECK(parseSplatPrimitive("point_sprites", "x") == SplatPrimitive::PointSprites);
+  CHECK_THROWS_WITH(parseSplatPrimitive("triangles", "OVERCOAT_SPLAT_PRIMITIVE"),
+                    Catch::Contains("OVERCOAT_SPLAT_PRIMITIVE") && Catch::Contains("triangles"));
+  if (isSoftwareRenderer(gl)) CHECK(SplatRenderer(gl).primitive() == SplatPrimitive::PointSprites);
+  setenv("OVERCOAT_SPLAT_PRIMITIVE", "tile_compositor", 1);
+  CHECK(SplatRenderer(gl).primitive() == SplatPrimitive::TileCompositor);
+  setenv("OVERCOAT_SPLAT_PRIMITIVE", "triangles", 1);
+  CHECK_THROWS_WITH(SplatRenderer(gl), Catch::Contains("OVERCOAT_SPLAT_PRIMITIVE"));
+  unsetenv("OVERCOAT_SPLAT_PRIMITIVE");
+  for (const float opaqueAlpha : {2.0f, SplatRendererOptions{}.compositorOpaqueAlpha}) {
+    const RgbaImage tiles = render(SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, &calls, opaqueAlpha);
+    int worst = 0;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < tiles.pixels.size(); ++i) {
+      const int d = std::abs(int(tiles.pixels[i]) - int(points.pixels[i]));
+      worst = std::max(worst, d);
+      sum += d;
+    }
+    INFO("opaque alpha " << opaqueAlpha << ": largest difference " << worst << ", mean " << sum / tiles.pixels.size());
+    CHECK(sum / tiles.pixels.size() < 0.5);
+    CHECK(worst <= 6);
   }
 }
 
