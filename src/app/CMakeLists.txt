@@ -23,15 +23,17 @@ target_link_libraries(overcoat_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBR
 target_compile_options(overcoat_imgui_backends PRIVATE -w -fno-sanitize=undefined)
 set_target_properties(overcoat_imgui_backends PROPERTIES UNITY_BUILD OFF)  # their statics were not written for it
 
-# The document session and the script player, GL-free: tested without a window (tests/app).
-add_library(overcoat_app_session STATIC document_session.cpp background_job.cpp message_log.cpp script_player.cpp)
+# The document session, its files and the script player, GL-free: tested without a window (tests/app).
+add_library(overcoat_app_session STATIC document_session.cpp document_files.cpp document_loader.cpp painting_exports.cpp
+                                        recent_files.cpp recovery_store.cpp background_job.cpp message_log.cpp
+                                        script_player.cpp)
 target_include_directories(overcoat_app_session PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(overcoat_app_session PUBLIC overcoat_paint Threads::Threads)
+target_link_libraries(overcoat_app_session PUBLIC overcoat_paint overcoat_cache Threads::Threads
+                                           PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(overcoat-app
   main.cpp app.cpp app_document.cpp app_files.cpp app_panels.cpp app_options.cpp app_state_dir.cpp
-  document_loader.cpp event_script.cpp frame_stats.cpp navigation.cpp
-  painting_exports.cpp recent_files.cpp recovery_store.cpp stroke_capture.cpp tablet_pressure.cpp
+  event_script.cpp frame_stats.cpp navigation.cpp stroke_capture.cpp tablet_pressure.cpp
   view_texture.cpp viewport_camera.cpp window_gl_context.cpp)
 # GLFW must not pull in the legacy <GL/gl.h>: the renderer's glcorearb.h declares the GL types.
 target_compile_definitions(overcoat-app PRIVATE GLFW_INCLUDE_NONE)

@@ -14,7 +14,6 @@
 #include <cstdlib>
 
 #include "app/app_state_dir.h"
-#include "app/recent_files.h"
 #include "app/tablet_pressure.h"
 #include "app/view_texture.h"
 #include "app/window_gl_context.h"
@@ -50,30 +49,27 @@ int currentMods(GLFWwindow* w) {
 }  // namespace
 
 App::App(AppOptions options, std::vector<InputEvent> events)
-    : options_(std::move(options)), session_(messages_, [] { return glfwGetTime(); }), script_(std::move(events)) {
+    : options_(std::move(options)),
+      session_(messages_, [] { return glfwGetTime(); }),
+      files_(session_, [this](Document document, const std::string& origin) { setDocument(std::move(document), origin); }),
+      script_(std::move(events)) {
   if (const char* s = std::getenv("OVERCOAT_APP_AUTOSAVE_SECONDS"); s && *s) {
     char* end = nullptr;
     const double v = std::strtod(s, &end);
-    if (end && *end == '\0' && v >= 0.0) autosaveIntervalSeconds_ = v;
+    if (end && *end == '\0' && v >= 0.0) files_.setAutosaveIntervalSeconds(v);
   }
   initWindow();
   initImGui();
   renderOptions_.showProxies = true;
   renderOptions_.background = Vec4(0.93, 0.93, 0.92, 1.0);
   try {
-    const std::string stateDir = appStateDir();
-    recent_ = std::make_unique<RecentFiles>(stateDir + "/recent.json");
-    recovery_ = std::make_unique<RecoveryStore>(stateDir);
-    recoveryOffers_ = recovery_->crashedSessions();
-    for (const RecoveryCandidate& c : recoveryOffers_)
-      post(MessageLevel::Warning, "an earlier session ended without saving; its autosave " + c.autosavePath +
-                                      " (" + c.savedAt + ") can be recovered");
+    files_.useStateDir(appStateDir());
   } catch (const Error& e) {
     post(MessageLevel::Warning, std::string("autosave and recent files are off: ") + e.what());
   }
   if (tablet_->available()) post(MessageLevel::Info, "tablet pressure from " + tablet_->deviceName());
   frameAll();
-  if (!options_.file.empty()) openFile(options_.file);
+  if (!options_.file.empty()) files_.open(options_.file);
 }
 
 App::~App() {
@@ -176,7 +172,7 @@ void App::frame() {
     if (const InputEvent* e = script_.next()) dispatch(*e);
   session_.pump();
   stepTurntable();
-  autosaveTick();
+  files_.autosaveTick(glfwGetTime());
   if (turntablePreview_) {
     viewport_.orbit(-2.0, 0.0);
     viewDirty_ = true;
@@ -248,7 +244,7 @@ void App::frame() {
       }
       if (!options_.savePath.empty()) {
         try {
-          saveTo(options_.savePath);
+          files_.saveNow(options_.savePath, settings_);
         } catch (const Error& e) {
           post(MessageLevel::Error, std::string("--save: ") + e.what());
           exitCode_ = 1;
@@ -397,7 +393,7 @@ void App::onKey(int key, bool pressed, int mods) {
     else if (key == GLFW_KEY_S && shift) openPathDialog(PathPurpose::SaveAs, session_.document().path());
     else if (key == GLFW_KEY_S) save();
     else if (key == GLFW_KEY_O) guardUnsaved([this] { openPathDialog(PathPurpose::Open, ""); });
-    else if (key == GLFW_KEY_N) guardUnsaved([this] { newDocument(); });
+    else if (key == GLFW_KEY_N) guardUnsaved([this] { files_.newDocument(); });
     return;
   }
   if (mods != 0 && mods != kModShift) return;

@@ -5,7 +5,9 @@
 // (--play) call the same input handlers below.
 //
 // The document, its canvas, the worker and the task FIFO are the DocumentSession
-// (document_session.h, GL-free); every change to the document goes through it.
+// (document_session.h, GL-free); every change to the document goes through it. Its files
+// (open, save, recent, autosave, recovery, the exports without GL) are DocumentFiles
+// (document_files.h, GL-free too).
 
 #include <deque>
 #include <functional>
@@ -15,12 +17,12 @@
 #include <vector>
 
 #include "app/app_options.h"
+#include "app/document_files.h"
 #include "app/document_session.h"
 #include "app/frame_stats.h"
 #include "app/input_event.h"
 #include "app/message_log.h"
 #include "app/navigation.h"
-#include "app/recovery_store.h"
 #include "app/script_player.h"
 #include "app/stroke_capture.h"
 #include "app/viewport_camera.h"
@@ -35,7 +37,6 @@ namespace overcoat::app {
 class WindowGlContext;
 class ViewTexture;
 class TabletPressure;
-class RecentFiles;
 
 // What a file-path dialog is asked for.
 enum class PathPurpose { Open, SaveAs, ImportProxy, ReplaceProxy, ExportObj, ExportCurves, ExportVdb, ExportPng, ExportTurntable };
@@ -94,15 +95,10 @@ class App {
   void setDocument(Document document, const std::string& origin);
   void frameAll();
 
-  // --- files (app_files.cpp)
-  void newDocument();
-  void openFile(const std::string& path);
-  void saveTo(const std::string& path);
-  void save();
+  // --- files: what needs the window or GL (app_files.cpp); the rest is files_
+  void save();  // Save, or Save As when the document has no file yet
   void exportTo(PathPurpose purpose, const std::string& path);
   void stepTurntable();
-  void autosaveTick();
-  void offerRecovery();
   void guardUnsaved(std::function<void()> then);
 
   // --- panels (app_panels.cpp)
@@ -134,6 +130,7 @@ class App {
   // The model (messages_ first: the session posts to it) and the view of it.
   MessageLog messages_;
   DocumentSession session_;
+  DocumentFiles files_;
   PaintSettings settings_;          // what the next stroke uses (committed with it)
   std::uint64_t sceneChanges_ = ~std::uint64_t(0);       // session_.changes() scene_ shows
   std::uint64_t renderedRevision_ = ~std::uint64_t(0);  // the document revision scene_ holds
@@ -192,13 +189,7 @@ class App {
   bool finished_ = false;
   int exitCode_ = 0;
 
-  // Files.
-  std::unique_ptr<RecentFiles> recent_;
-  std::unique_ptr<RecoveryStore> recovery_;
-  std::vector<RecoveryCandidate> recoveryOffers_;
-  std::uint64_t autosavedRevision_ = 0;
-  double lastAutosaveSeconds_ = 0.0;
-  double autosaveIntervalSeconds_ = 30.0;
+  // Dialogs and the exports that render.
   bool pathDialogOpen_ = false;
   PathPurpose pathPurpose_ = PathPurpose::Open;
   std::string pathInput_;

@@ -55,7 +55,7 @@ void App::setDocument(Document document, const std::string& origin) {
   pendingStrokes_.clear();  // the new document numbers its revisions afresh
   stats_.documentReplaced();
   settings_ = session_.document().state().settings;
-  autosavedRevision_ = session_.document().revision();
+  files_.documentReplaced();
   const DocumentState& state = session_.document().state();
   if (!state.cameras.empty())
     viewport_.setFrom(state.cameras.front().camera);

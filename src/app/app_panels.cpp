@@ -13,7 +13,6 @@
 #include <numbers>
 
 #include "app/app.h"
-#include "app/recent_files.h"
 #include "app/tablet_pressure.h"
 #include "field/sculpt_kernel.h"
 #include "paint/document_commands.h"
@@ -95,11 +94,12 @@ void App::drawMenuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
   rememberUiRect();
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New", "Ctrl+N")) guardUnsaved([this] { newDocument(); });
+    if (ImGui::MenuItem("New", "Ctrl+N")) guardUnsaved([this] { files_.newDocument(); });
     if (ImGui::MenuItem("Open...", "Ctrl+O")) guardUnsaved([this] { openPathDialog(PathPurpose::Open, ""); });
-    if (ImGui::BeginMenu("Open recent", recent_ && !recent_->paths().empty())) {
-      for (const std::string& p : recent_->paths())
-        if (ImGui::MenuItem(p.c_str())) guardUnsaved([this, p] { openFile(p); });
+    const std::vector<std::string> recent = files_.recentPaths();
+    if (ImGui::BeginMenu("Open recent", !recent.empty())) {
+      for (const std::string& p : recent)
+        if (ImGui::MenuItem(p.c_str())) guardUnsaved([this, p] { files_.open(p); });
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Save", "Ctrl+S")) save();
@@ -420,22 +420,20 @@ void App::drawToast() {
 }
 
 void App::drawRecoveryWindow() {
-  if (recoveryOffers_.empty()) return;
-  const RecoveryCandidate& c = recoveryOffers_.front();
+  if (files_.recoveryOffers().empty()) return;
+  const RecoveryCandidate& c = files_.recoveryOffers().front();
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(display.x - 10.0f, 30.0f), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
   ImGui::Begin("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
   rememberUiRect();
   ImGui::Text("A session ended without saving (autosave of %s).", c.savedAt.c_str());
+  // Text first: the buttons may remove the offer `c` refers to.
   ImGui::Text("It was editing %s.", c.sourcePath.empty() ? "an untitled painting" : c.sourcePath.c_str());
-  if (ImGui::Button("Recover")) guardUnsaved([this] { offerRecovery(); });
+  if (ImGui::Button("Recover")) guardUnsaved([this] { files_.recoverFirstOffer(); });
   ImGui::SameLine();
-  if (ImGui::Button("Discard")) {
-    RecoveryStore::discard(c);
-    recoveryOffers_.erase(recoveryOffers_.begin());
-  }
+  if (ImGui::Button("Discard")) files_.discardFirstOffer();
   ImGui::SameLine();
-  if (ImGui::Button("Later")) recoveryOffers_.clear();
+  if (ImGui::Button("Later")) files_.postponeOffers();
   ImGui::End();
 }
 
@@ -450,8 +448,8 @@ void App::drawPathDialog() {
   ImGui::TextUnformatted(purposeTitle(pathPurpose_));
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   const bool enter = ImGui::InputText("path", &pathInput_, ImGuiInputTextFlags_EnterReturnsTrue);
-  if (pathPurpose_ == PathPurpose::Open && recent_)
-    for (const std::string& p : recent_->paths())
+  if (pathPurpose_ == PathPurpose::Open)
+    for (const std::string& p : files_.recentPaths())
       if (ImGui::Selectable(p.c_str())) pathInput_ = p;
   if (pathPurpose_ == PathPurpose::ExportPng) {
     ImGui::InputInt("width (0: window)", &exportWidth_);
@@ -464,16 +462,8 @@ void App::drawPathDialog() {
   if (ok && !pathInput_.empty()) {
     const std::string path = pathInput_;
     switch (pathPurpose_) {
-      case PathPurpose::Open: openFile(path); break;
-      case PathPurpose::SaveAs:
-        session_.enqueue([this, path] {
-          try {
-            saveTo(path);
-          } catch (const Error& e) {
-            post(MessageLevel::Error, std::string("save failed: ") + e.what());
-          }
-        });
-        break;
+      case PathPurpose::Open: files_.open(path); break;
+      case PathPurpose::SaveAs: files_.saveAs(path, settings_); break;
       case PathPurpose::ImportProxy:
         session_.importProxy(path, [this](const std::string&) {
           if (session_.document().state().proxies.size() == 1) frameAll();

@@ -85,9 +85,11 @@ class DocumentSession {
   // Bounds of every proxy and stroke (world units); empty for an empty document.
   Aabb contentBounds() const;
 
+  // A message to the session's log, stamped with its clock.
+  void post(MessageLevel level, const std::string& text);
+
  private:
   void documentChanged();
-  void post(MessageLevel level, const std::string& text);
 
   MessageLog& messages_;
   std::function<double()> clock_;

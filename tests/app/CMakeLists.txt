@@ -28,4 +28,5 @@ overcoat_add_test(test_app_recovery
 target_include_directories(test_app_recovery PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The document session (document, canvas, worker, undo) without a window.
-overcoat_add_test(test_app_session SOURCES document_session_test.cpp script_player_test.cpp LIBS overcoat_app_session LABEL app)
+overcoat_add_test(test_app_session SOURCES document_session_test.cpp document_files_test.cpp script_player_test.cpp
+                  LIBS overcoat_app_session LABEL app)
