@@ -6,13 +6,15 @@
 
 #include "brush_masks.glsl"
 
-// Per splat, as SplatRenderer writes it (32 bytes): centre (image pixels) and the brush's x
-// axis over its radius; premultiplied RGBA as two unorm16x2; layer; one pixel in brush units.
+// Per splat, as SplatRenderer writes it (16 bytes): the centre in image pixels, x with the
+// brush layer in its 3 lowest mantissa bits (a few ten-thousandths of a pixel); the brush's
+// x axis over its radius as two halves (its length is one pixel in brush units); the
+// premultiplied RGBA as unorm8 x 4.
 struct TileSplat {
-  vec4 frame;
-  uvec2 rgba;
-  float layer;
-  float pixelInBrush;
+  uint xAndLayer;
+  float y;
+  uint axis;
+  uint rgba;
 };
 layout(std430, binding = 0) readonly buffer TileSplats { TileSplat splats[]; };
 layout(std430, binding = 1) readonly buffer TileEntries { uint entries[]; };
@@ -31,10 +33,10 @@ void main() {
   uint end = entryRange.x + entryRange.y;
   for (uint i = entryRange.x; i < end; ++i) {
     TileSplat s = splats[entries[i]];
-    vec2 d = p - s.frame.xy;
-    vec2 q = vec2(dot(d, s.frame.zw), dot(d, vec2(-s.frame.w, s.frame.z)));
-    vec4 color = vec4(unpackUnorm2x16(s.rgba.x), unpackUnorm2x16(s.rgba.y));
-    sum += (1.0 - sum.a) * brushMask(s.layer, q, s.pixelInBrush) * color;
+    vec2 axis = unpackHalf2x16(s.axis);
+    vec2 d = p - vec2(uintBitsToFloat(s.xAndLayer & ~7u), s.y);
+    vec2 q = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x)));
+    sum += (1.0 - sum.a) * brushMask(float(s.xAndLayer & 7u), q, length(axis)) * unpackUnorm4x8(s.rgba);
     if (sum.a >= opaqueAlpha) break;
   }
   fragColor = sum;

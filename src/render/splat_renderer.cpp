@@ -82,20 +82,39 @@ SplatPrimitive chosenPrimitive(const GlFunctions& gl, SplatPrimitive asked) {
     throw GlError("splat renderer", std::string("the tile compositor needs OpenGL 4.3; this context is ") +
                                         reinterpret_cast<const char*>(gl.GetString(GL_VERSION)));
   if (asked != SplatPrimitive::Auto) return asked;
-  return isSoftwareRenderer(gl) ? SplatPrimitive::PointSprites : SplatPrimitive::InstancedQuads;
+  if (!isSoftwareRenderer(gl)) return SplatPrimitive::InstancedQuads;
+  return hasOpenGl43(gl) ? SplatPrimitive::TileCompositor : SplatPrimitive::PointSprites;
 }
 
-// One splat as splat_tile.frag reads it (std430, 32 bytes).
-struct TileSplatRecord {
-  float xPixels, yPixels;
-  float axisX, axisY;             // the brush x axis over the radius: image pixels to brush units
-  std::uint32_t rgba[2];          // premultiplied RGBA, unorm16 pairs (r | g << 16, b | a << 16)
-  float layer;                    // BrushShape
-  float pixelInBrush;             // one pixel in brush units: the anti-aliasing ramp
-};
-static_assert(sizeof(TileSplatRecord) == 32, "TileSplatRecord is read by splat_tile.frag with a 32-byte stride");
-
 constexpr int kTileSizePixels = 4;
+
+// One splat as splat_tile.frag reads it (std430, 16 bytes: each lane of every loop
+// iteration gathers it, so every word counts; 32 bytes with full-precision colour measured
+// 3-5% slower). The colour is rounded to 8 bits, as each blend into the RGBA8 target rounds
+// it in the other primitives.
+struct TileSplatRecord {
+  std::uint32_t xBitsAndLayer;  // x (image pixels) with its 3 lowest mantissa bits replaced by the layer
+  float yPixels;
+  std::uint32_t axisHalf2;      // the brush x axis over the radius, two halves
+  std::uint32_t rgba8;          // premultiplied RGBA, unorm8 x 4
+};
+
+std::uint16_t halfBits(float f) {
+  std::uint32_t b = 0;
+  std::memcpy(&b, &f, sizeof b);
+  const std::uint32_t sign = (b >> 16) & 0x8000u;
+  const int exponent = static_cast<int>((b >> 23) & 0xffu) - 127 + 15;
+  const std::uint32_t mantissa = b & 0x7fffffu;
+  if (exponent <= 0) return static_cast<std::uint16_t>(sign);  // below a half's normals: zero
+  if (exponent >= 31) return static_cast<std::uint16_t>(sign | 0x7bffu);  // the largest half
+  std::uint32_t h = sign | (static_cast<std::uint32_t>(exponent) << 10) | (mantissa >> 13);
+  if (mantissa & 0x1000u) ++h;  // round to nearest (a carry into the exponent is right)
+  return static_cast<std::uint16_t>(h);
+}
+
+std::uint32_t unorm8(std::uint16_t v16) { return (static_cast<std::uint32_t>(v16) * 255u + 32767u) / 65535u; }
+
+static_assert(sizeof(TileSplatRecord) == 16, "TileSplatRecord is read by splat_tile.frag with a 16-byte stride");
 
 std::vector<std::string> maskDefines(BrushMaskSource source) {
   if (source == BrushMaskSource::Textured) return {"OVERCOAT_TEXTURED_MASKS"};
@@ -302,15 +321,15 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
       const SplatInstance& s = at(i);
       ordered_[i] = s;
       const float perPixel = 1.0f / std::max(s.radiusPixels, 1e-6f);
-      TileSplatRecord& out = records[i];
-      out.xPixels = s.xPixels;
-      out.yPixels = s.yPixels;
-      out.axisX = std::cos(s.angleRadians) * perPixel;
-      out.axisY = std::sin(s.angleRadians) * perPixel;
-      out.rgba[0] = std::uint32_t(s.rgbaPremultiplied[0]) | std::uint32_t(s.rgbaPremultiplied[1]) << 16;
-      out.rgba[1] = std::uint32_t(s.rgbaPremultiplied[2]) | std::uint32_t(s.rgbaPremultiplied[3]) << 16;
-      out.layer = static_cast<float>(s.brushLayer);
-      out.pixelInBrush = perPixel;
+      TileSplatRecord& c = records[i];
+      std::uint32_t xBits = 0;
+      std::memcpy(&xBits, &s.xPixels, sizeof xBits);
+      c.xBitsAndLayer = (xBits & ~7u) | (s.brushLayer & 7u);
+      c.yPixels = s.yPixels;
+      c.axisHalf2 = std::uint32_t(halfBits(std::cos(s.angleRadians) * perPixel)) |
+                    std::uint32_t(halfBits(std::sin(s.angleRadians) * perPixel)) << 16;
+      c.rgba8 = unorm8(s.rgbaPremultiplied[0]) | unorm8(s.rgbaPremultiplied[1]) << 8 |
+                unorm8(s.rgbaPremultiplied[2]) << 16 | unorm8(s.rgbaPremultiplied[3]) << 24;
     }
   });
   bins_.tileSizePixels = kTileSizePixels;
@@ -337,7 +356,8 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
     }
     gl_.BufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data);
   };
-  uploadBuffer(GL_SHADER_STORAGE_BUFFER, tileSplats_, tileBufferBytes_[0], records, count * sizeof(TileSplatRecord));
+  uploadBuffer(GL_SHADER_STORAGE_BUFFER, tileSplats_, tileBufferBytes_[0], tileRecords_.data(),
+               count * sizeof(TileSplatRecord));
   uploadBuffer(GL_SHADER_STORAGE_BUFFER, tileEntries_, tileBufferBytes_[1], bins_.entries.data(),
                bins_.entries.size() * sizeof(std::uint32_t));
   uploadBuffer(GL_ARRAY_BUFFER, tiles_, tileBufferBytes_[2], tileList_.data(), tileList_.size() * sizeof(std::uint32_t));

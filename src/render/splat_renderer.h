@@ -15,11 +15,12 @@
 //                   pixel is opaque; one blend per pixel instead of one per splat layer.
 //                   No per-splat primitive, so nothing of llvmpipe's per-primitive cost
 //                   or 4x4-block waste per splat; needs OpenGL 4.3 (storage buffers).
-//                   Measured slower than PointSprites on most scenes (docs/rendering.md):
-//                   not what Auto picks.
+//                   On llvmpipe: faster than PointSprites on the bundled paintings and the
+//                   paint module's brushes, as fast over the Table 1 scenes summed
+//                   (docs/rendering.md).
 // Auto picks what the environment variable OVERCOAT_SPLAT_PRIMITIVE names when it is set
-// (auto, instanced_quads, point_sprites, tile_compositor), otherwise PointSprites on
-// software renderers and InstancedQuads elsewhere.
+// (auto, instanced_quads, point_sprites, tile_compositor); otherwise TileCompositor on
+// software renderers with OpenGL 4.3, PointSprites on older ones, InstancedQuads on GPUs.
 //
 // Brush masks (brush_textures.h) are read from the texture array (Textured) or evaluated
 // from their formulas per pixel (Analytic, shaders/brush_masks.glsl); Auto picks Analytic
@@ -123,7 +124,7 @@ class SplatRenderer {
   float maxPointHalfPixels_ = 0;  // the largest point's half size, pixels
   std::vector<std::uint8_t> isQuad_;
   std::vector<SplatInstance> ordered_;   // TileCompositor: the splats in drawing order
-  std::vector<std::uint32_t> tileRecords_;  // TileCompositor: splat_tile.frag's per-splat records, 8 words each
+  std::vector<std::uint32_t> tileRecords_;  // TileCompositor: splat_tile.frag's per-splat records, 4 words each
   std::size_t tileBufferBytes_[3] = {0, 0, 0};  // capacity of tileSplats_, tileEntries_, tiles_
   SplatTileBins bins_;
   std::vector<std::uint32_t> tileList_;  // TileCompositor: (x, y, first entry, count) per non-empty tile

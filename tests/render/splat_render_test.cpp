@@ -430,7 +430,7 @@ TEST_CASE("Point sprites, instanced quads and the tile compositor, textured and 
   CHECK(parseSplatPrimitive("point_sprites", "x") == SplatPrimitive::PointSprites);
   CHECK_THROWS_WITH(parseSplatPrimitive("triangles", "OVERCOAT_SPLAT_PRIMITIVE"),
                     Catch::Contains("OVERCOAT_SPLAT_PRIMITIVE") && Catch::Contains("triangles"));
-  if (isSoftwareRenderer(gl)) CHECK(SplatRenderer(gl).primitive() == SplatPrimitive::PointSprites);
+  if (isSoftwareRenderer(gl)) CHECK(SplatRenderer(gl).primitive() == SplatPrimitive::TileCompositor);  // llvmpipe: GL 4.5
   setenv("OVERCOAT_SPLAT_PRIMITIVE", "tile_compositor", 1);
   CHECK(SplatRenderer(gl).primitive() == SplatPrimitive::TileCompositor);
   setenv("OVERCOAT_SPLAT_PRIMITIVE", "triangles", 1);
