@@ -122,7 +122,10 @@ BenchResults appDensePaintingCase(const BenchOptions& options) {
   const double viewFrameMs = stats.at("view_frame_ms").at("median").get<double>();
   const double renderMs = stats.at("render_ms").at("median").get<double>();
   const nlohmann::json& parts = stats.at("renderer_ms");
-  const double genSortMs = parts.at("generate").get<double>() + parts.at("sort").get<double>();
+  // The CPU's part of a frame: generation, sort and (tile compositor) binning, which the
+  // draw time includes.
+  const double genSortMs =
+      parts.at("generate").get<double>() + parts.at("sort").get<double>() + parts.at("bin").get<double>();
   const std::size_t splats = stats.at("splats").get<std::size_t>();
 
   BenchResults out;
@@ -145,6 +148,7 @@ BenchResults appDensePaintingCase(const BenchOptions& options) {
                  {"generate_ms", parts.at("generate")},
                  {"sort_ms", parts.at("sort")},
                  {"draw_ms", parts.at("draw")},
+                 {"bin_ms", parts.at("bin")},
                  {"overlay_ms", parts.at("overlay")},
                  {"readback_ms", parts.at("readback")},
                  {"orbit_frames", orbitFrames},

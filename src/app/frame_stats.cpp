@@ -58,6 +58,7 @@ void FrameStats::frameEnded(Clock::time_point at, double frameSeconds, std::uint
     generateMs_.push_back(1e3 * render->generateSeconds);
     sortMs_.push_back(1e3 * render->sortSeconds);
     drawMs_.push_back(1e3 * render->drawSeconds);
+    binMs_.push_back(1e3 * render->binSeconds);
     overlayMs_.push_back(1e3 * render->overlaySeconds);
     readbackMs_.push_back(1e3 * render->readbackSeconds);
   }
@@ -82,6 +83,7 @@ void FrameStats::write(const std::string& path) const {
        {{"generate", quantile(generateMs_, 0.5)},
         {"sort", quantile(sortMs_, 0.5)},
         {"draw", quantile(drawMs_, 0.5)},
+        {"bin", quantile(binMs_, 0.5)},
         {"overlay", quantile(overlayMs_, 0.5)},
         {"readback", quantile(readbackMs_, 0.5)}}},
       {"scene_update_ms", summary(sceneUpdateMs_)},

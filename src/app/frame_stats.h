@@ -60,7 +60,7 @@ class FrameStats {
   };
   std::vector<Shown> shown_;
   std::vector<double> sceneUpdateMs_, frameMs_, viewFrameMs_, renderMs_;
-  std::vector<double> generateMs_, sortMs_, drawMs_, overlayMs_, readbackMs_;
+  std::vector<double> generateMs_, sortMs_, drawMs_, binMs_, overlayMs_, readbackMs_;
   double openSeconds_ = -1.0;
   std::size_t splats_ = 0;
 };

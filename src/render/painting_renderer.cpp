@@ -178,6 +178,7 @@ void PaintingRenderer::renderToTarget(const Camera& camera, const RenderOptions&
     splats_->draw(*frameSplats_, order, camera.widthPixels, camera.heightPixels);
     gl.Finish();
     t.drawSeconds = secondsSince(t0);
+    t.binSeconds = splats_->lastBinSeconds();
     t.splats = frameSplats_->size();
   }
 

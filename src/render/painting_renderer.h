@@ -52,6 +52,7 @@ struct FrameTimings {
   double generateSeconds = 0.0;   // splat generation (CPU)
   double sortSeconds = 0.0;       // back-to-front sort (CPU)
   double drawSeconds = 0.0;       // gather + upload + draw, until glFinish returns
+  double binSeconds = 0.0;        // of drawSeconds, the tile compositor's CPU binning (0 for other primitives)
   double overlaySeconds = 0.0;    // proxy and level previews (built when changed) and centerlines
   double readbackSeconds = 0.0;   // glReadPixels into the image
   std::size_t splats = 0;

@@ -85,7 +85,8 @@ class SplatRenderer {
   std::uint64_t lastFragmentCount() const { return lastFragments_; }
   // Draw calls the last draw took (more than one when big splats interrupt the points).
   std::size_t lastDrawCalls() const { return lastDrawCalls_; }
-  // TileCompositor: wall seconds of the last draw's CPU binning, and its (tile, splat) entries.
+  // TileCompositor: wall seconds of the last draw's CPU binning (after the gather every
+  // primitive does), and its (tile, splat) entries.
   double lastBinSeconds() const { return lastBinSeconds_; }
   std::size_t lastTileEntries() const { return bins_.entries.size(); }
 

@@ -13,10 +13,23 @@ namespace {
 
 using TileFootprint = SplatTileBins::Footprint;
 
+// floor for the pixel range of an image (|x| far below 2^31); std::floor is a libm call
+// on x86-64's baseline instruction set, and this runs several times per splat.
+inline int floorToInt(float x) {
+  const int i = static_cast<int>(x);
+  return i - (x < static_cast<float>(i));
+}
+
 // Pixels px whose centre px + 0.5 lies within [lo, hi], clamped to [0, size).
-void pixelSpan(float lo, float hi, int size, int& first, int& last) {
-  first = std::max(0, static_cast<int>(std::ceil(lo - 0.5f)));
-  last = std::min(size - 1, static_cast<int>(std::floor(hi - 0.5f)));
+inline void pixelSpan(float lo, float hi, int size, int& first, int& last) {
+  // Far off the image (or NaN): an empty span, without overflowing the conversion.
+  if (!(hi >= 0.0f && lo <= static_cast<float>(size))) {
+    first = 0;
+    last = -1;
+    return;
+  }
+  first = std::max(0, -floorToInt(0.5f - std::max(lo, -1.0f)));  // ceil(lo - 0.5)
+  last = std::min(size - 1, floorToInt(std::min(hi, static_cast<float>(size) + 1.0f) - 0.5f));
 }
 
 // Bands of tile rows worked on in parallel (a few per thread, for balance).
@@ -25,9 +38,16 @@ constexpr int kBands = 32;
 }  // namespace
 
 SplatReach splatReach(const SplatInstance& s) {
-  const float r = s.radiusPixels, c = std::abs(std::cos(s.angleRadians)), sn = std::abs(std::sin(s.angleRadians));
+  const float r = s.radiusPixels;
   SplatReach out;
-  switch (static_cast<BrushShape>(s.brushLayer)) {
+  // The angle matters to the boxes only (trigonometry is most of this function's cost).
+  float c = 0.0f, sn = 0.0f;
+  const BrushShape shape = static_cast<BrushShape>(s.brushLayer);
+  if (shape == BrushShape::Flat || shape == BrushShape::Square) {
+    c = std::abs(std::cos(s.angleRadians));
+    sn = std::abs(std::sin(s.angleRadians));
+  }
+  switch (shape) {
     case BrushShape::RoundSoft:  // 1 - smoothstep(0.3, 1, r): nothing at the rim
     case BrushShape::Bristle:    // the envelope 1 - smoothstep(0.55, 1, r)
       out.discPixels = r;
