@@ -97,13 +97,16 @@ void DocumentFiles::exportTo(DocumentExport what, const std::string& path) {
         exportCurvesJson(session_.document().painting(), source, path);
       } else {
         // The band fill takes seconds on a big proxy: on the worker, which reads the canvas only.
+        // It holds the session, not these files: the session outlives its worker, the files
+        // may not (the app destroys them first).
         const std::string proxy = session_.selectedProxy();
         auto error = std::make_shared<std::string>();
+        DocumentSession& session = session_;
         session_.startJob(
             "filling the band and writing " + path,
-            [this, proxy, path, error] {
+            [&session, proxy, path, error] {
               try {
-                exportFieldVdb(session_.canvas(), proxy, path);
+                exportFieldVdb(session.canvas(), proxy, path);
               } catch (const std::exception& e) {
                 *error = e.what();
               }
