@@ -15,8 +15,8 @@
 //                   pixel is opaque; one blend per pixel instead of one per splat layer.
 //                   No per-splat primitive, so nothing of llvmpipe's per-primitive cost
 //                   or 4x4-block waste per splat; needs OpenGL 4.3 (storage buffers).
-//                   On llvmpipe: faster than PointSprites on the bundled paintings and the
-//                   paint module's brushes, as fast over the Table 1 scenes summed
+//                   On llvmpipe: faster than PointSprites on the bundled paintings, level in
+//                   the app, slower on the shallower synthetic Table 1 scenes
 //                   (docs/rendering.md).
 // Auto picks what the environment variable OVERCOAT_SPLAT_PRIMITIVE names when it is set
 // (auto, instanced_quads, point_sprites, tile_compositor); otherwise TileCompositor on
