@@ -7,7 +7,7 @@
 #include "brush_masks.glsl"
 
 // Per splat, as SplatRenderer writes it (16 bytes): the centre in image pixels, x with the
-// brush layer in its 3 lowest mantissa bits (a few ten-thousandths of a pixel); the brush's
+// brush layer in its 3 lowest mantissa bits (under 0.002 px below x = 4096); the brush's
 // x axis over its radius as two halves (its length is one pixel in brush units); the
 // premultiplied RGBA as unorm8 x 4.
 struct TileSplat {

@@ -28,7 +28,7 @@ void App::save() {
     openPathDialog(PathPurpose::SaveAs, "painting.json");
     return;
   }
-  files_.saveAs(session_.document().path(), settings_);
+  files_.saveAs(session_.document().path(), [this] { return settings_; });
 }
 
 void App::exportTo(PathPurpose purpose, const std::string& path) {

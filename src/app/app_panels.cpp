@@ -463,7 +463,7 @@ void App::drawPathDialog() {
     const std::string path = pathInput_;
     switch (pathPurpose_) {
       case PathPurpose::Open: files_.open(path); break;
-      case PathPurpose::SaveAs: files_.saveAs(path, settings_); break;
+      case PathPurpose::SaveAs: files_.saveAs(path, [this] { return settings_; }); break;
       case PathPurpose::ImportProxy:
         session_.importProxy(path, [this](const std::string&) {
           if (session_.document().state().proxies.size() == 1) frameAll();

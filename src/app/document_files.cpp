@@ -77,10 +77,10 @@ void DocumentFiles::saveNow(const std::string& path, const PaintSettings& settin
   rememberRecent(path);
 }
 
-void DocumentFiles::saveAs(const std::string& path, const PaintSettings& settings) {
-  session_.enqueue([this, path, settings] {
+void DocumentFiles::saveAs(const std::string& path, std::function<PaintSettings()> settings) {
+  session_.enqueue([this, path, settings = std::move(settings)] {
     try {
-      saveNow(path, settings);
+      saveNow(path, settings());
     } catch (const Error& e) {
       session_.post(MessageLevel::Error, std::string("save failed, the file was left as it was: ") + e.what());
     }

@@ -34,8 +34,9 @@ class DocumentFiles {
   // Each queued as a session task; failures are messages.
   void newDocument();
   void open(const std::string& path);
-  // Saves the document with `settings` (the tools in use, so it reopens ready to go on).
-  void saveAs(const std::string& path, const PaintSettings& settings);
+  // Saves the document with the tools in use when the task runs (`settings()`, so it
+  // reopens ready to go on; an open queued before it may have changed them).
+  void saveAs(const std::string& path, std::function<PaintSettings()> settings);
   void exportTo(DocumentExport what, const std::string& path);
 
   // Immediate: saves, or throws Error (the file is left as it was).

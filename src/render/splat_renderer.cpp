@@ -88,24 +88,23 @@ SplatPrimitive chosenPrimitive(const GlFunctions& gl, SplatPrimitive asked) {
 
 constexpr int kTileSizePixels = 4;
 
-// One splat as splat_tile.frag reads it (std430, 16 bytes: each lane of every loop
-// iteration gathers it, so every word counts; 32 bytes with full-precision colour measured
-// 3-5% slower). The colour is rounded to 8 bits, as each blend into the RGBA8 target rounds
-// it in the other primitives.
-struct TileSplatRecord {
-  std::uint32_t xBitsAndLayer;  // x (image pixels) with its 3 lowest mantissa bits replaced by the layer
-  float yPixels;
-  std::uint32_t axisHalf2;      // the brush x axis over the radius, two halves
-  std::uint32_t rgba8;          // premultiplied RGBA, unorm8 x 4
-};
-
+// IEEE half bits of f, rounded to nearest, subnormals kept (an axis component near zero
+// is what sets the brush's angle).
 std::uint16_t halfBits(float f) {
   std::uint32_t b = 0;
   std::memcpy(&b, &f, sizeof b);
   const std::uint32_t sign = (b >> 16) & 0x8000u;
   const int exponent = static_cast<int>((b >> 23) & 0xffu) - 127 + 15;
   const std::uint32_t mantissa = b & 0x7fffffu;
-  if (exponent <= 0) return static_cast<std::uint16_t>(sign);  // below a half's normals: zero
+  if (exponent < -10) return static_cast<std::uint16_t>(sign);  // below the smallest subnormal half
+  if (exponent <= 0) {
+    // A subnormal half: the mantissa with its implicit bit, shifted down, rounded.
+    const std::uint32_t full = mantissa | 0x800000u;
+    const int shift = 14 - exponent;
+    std::uint32_t h = full >> shift;
+    if ((full >> (shift - 1)) & 1u) ++h;
+    return static_cast<std::uint16_t>(sign | h);
+  }
   if (exponent >= 31) return static_cast<std::uint16_t>(sign | 0x7bffu);  // the largest half
   std::uint32_t h = sign | (static_cast<std::uint32_t>(exponent) << 10) | (mantissa >> 13);
   if (mantissa & 0x1000u) ++h;  // round to nearest (a carry into the exponent is right)
@@ -114,7 +113,6 @@ std::uint16_t halfBits(float f) {
 
 std::uint32_t unorm8(std::uint16_t v16) { return (static_cast<std::uint32_t>(v16) * 255u + 32767u) / 65535u; }
 
-static_assert(sizeof(TileSplatRecord) == 16, "TileSplatRecord is read by splat_tile.frag with a 16-byte stride");
 
 std::vector<std::string> maskDefines(BrushMaskSource source) {
   if (source == BrushMaskSource::Textured) return {"OVERCOAT_TEXTURED_MASKS"};
@@ -161,9 +159,12 @@ SplatRenderer::TileProgram::TileProgram(const GlFunctions& gl, const std::vector
 SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& options)
     : gl_(gl),
       primitive_(chosenPrimitive(gl, options.primitive)),
-      masks_(options.masks != BrushMaskSource::Auto ? options.masks
-             : isSoftwareRenderer(gl)                 ? BrushMaskSource::Analytic
-                                                    : BrushMaskSource::Textured),
+      // The compositor evaluates the masks: a texture fetch inside its per-pixel loop would
+      // need explicit derivatives, and texture rims reach past the masks' support it bins by.
+      masks_(primitive_ == SplatPrimitive::TileCompositor ? BrushMaskSource::Analytic
+             : options.masks != BrushMaskSource::Auto     ? options.masks
+             : isSoftwareRenderer(gl)                     ? BrushMaskSource::Analytic
+                                                          : BrushMaskSource::Textured),
       programs_(gl, maskDefines(masks_)),
       quadVertexArray_(gl),
       pointVertexArray_(gl),
@@ -313,8 +314,8 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
   lastBinSeconds_ = 0;
   if (count == 0 || widthPixels <= 0 || heightPixels <= 0) return;
   ordered_.resize(count);
-  tileRecords_.resize(count * (sizeof(TileSplatRecord) / sizeof(std::uint32_t)));
-  TileSplatRecord* records = reinterpret_cast<TileSplatRecord*>(tileRecords_.data());
+  tileRecords_.resize(count);
+  TileSplatRecord* records = tileRecords_.data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1 << 13), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const SplatInstance& s = at(i);
@@ -323,7 +324,8 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
       TileSplatRecord& c = records[i];
       std::uint32_t xBits = 0;
       std::memcpy(&xBits, &s.xPixels, sizeof xBits);
-      c.xBitsAndLayer = (xBits & ~7u) | (s.brushLayer & 7u);
+      // Layers past the last shape draw as it (brush_masks.glsl), and the binner bins them so.
+      c.xBitsAndLayer = (xBits & ~7u) | std::min(s.brushLayer, static_cast<std::uint32_t>(kBrushShapeCount - 1));
       c.yPixels = s.yPixels;
       c.axisHalf2 = std::uint32_t(halfBits(std::cos(s.angleRadians) * perPixel)) |
                     std::uint32_t(halfBits(std::sin(s.angleRadians) * perPixel)) << 16;
@@ -345,6 +347,18 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
     }
   lastBinSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - binStart).count();
   if (tileList_.empty()) return;
+
+  // Beyond what this context can hold (a storage block over its limit, or an image so near
+  // the viewport limit that the tiles' margin does not fit): this frame as instanced quads.
+  GLint maxViewport[2] = {0, 0}, maxBlockBytes = 0;
+  gl_.GetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+  gl_.GetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlockBytes);
+  const std::size_t blockLimit = static_cast<std::size_t>(std::max(maxBlockBytes, 0));
+  if (std::min(maxViewport[0], maxViewport[1]) - std::max(widthPixels, heightPixels) < 2 * kTileSizePixels ||
+      count * sizeof(TileSplatRecord) > blockLimit || bins_.entries.size() * sizeof(std::uint32_t) > blockLimit) {
+    upload(count, [&](std::size_t i) -> const SplatInstance& { return ordered_[i]; }, widthPixels, heightPixels);
+    return;
+  }
 
   // Storage is grown, not orphaned, each frame: fresh buffer memory costs a page fault per
   // page on llvmpipe, where the buffer is plain memory.

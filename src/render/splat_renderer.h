@@ -14,7 +14,8 @@
 //                   the fragment shader, front to back in registers, stopping where the
 //                   pixel is opaque; one blend per pixel instead of one per splat layer.
 //                   No per-splat primitive, so nothing of llvmpipe's per-primitive cost
-//                   or 4x4-block waste per splat; needs OpenGL 4.3 (storage buffers).
+//                   or 4x4-block waste per splat; needs OpenGL 4.3 (storage buffers), and
+//                   always evaluates the masks (Analytic).
 //                   On llvmpipe: faster than PointSprites on the bundled paintings, level in
 //                   the app, slower on the shallower synthetic Table 1 scenes
 //                   (docs/rendering.md).
@@ -125,7 +126,18 @@ class SplatRenderer {
   float maxPointHalfPixels_ = 0;  // the largest point's half size, pixels
   std::vector<std::uint8_t> isQuad_;
   std::vector<SplatInstance> ordered_;   // TileCompositor: the splats in drawing order
-  std::vector<std::uint32_t> tileRecords_;  // TileCompositor: splat_tile.frag's per-splat records, 4 words each
+  // One splat as splat_tile.frag reads it (std430, 16 bytes: each lane of every loop
+  // iteration gathers it, so every word counts; 32 bytes with 16-bit colour measured 3-5%
+  // slower). The colour is rounded to 8 bits, as each blend into the RGBA8 target rounds it
+  // in the other primitives.
+  struct TileSplatRecord {
+    std::uint32_t xBitsAndLayer;  // x (image pixels) with its 3 lowest mantissa bits replaced by the layer
+    float yPixels;
+    std::uint32_t axisHalf2;      // the brush x axis over the radius, two halves
+    std::uint32_t rgba8;          // premultiplied RGBA, unorm8 x 4
+  };
+  static_assert(sizeof(TileSplatRecord) == 16, "TileSplatRecord is read by splat_tile.frag with a 16-byte stride");
+  std::vector<TileSplatRecord> tileRecords_;  // TileCompositor
   std::size_t tileBufferBytes_[3] = {0, 0, 0};  // capacity of tileSplats_, tileEntries_, tiles_
   SplatTileBins bins_;
   std::vector<std::uint32_t> tileList_;  // TileCompositor: (x, y, first entry, count) per non-empty tile

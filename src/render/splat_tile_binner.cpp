@@ -43,7 +43,7 @@ SplatReach splatReach(const SplatInstance& s) {
   // The angle matters to the boxes only (trigonometry is most of this function's cost).
   float c = 0.0f, sn = 0.0f;
   const BrushShape shape = static_cast<BrushShape>(s.brushLayer);
-  if (shape == BrushShape::Flat || shape == BrushShape::Square) {
+  if (shape != BrushShape::RoundSoft && shape != BrushShape::RoundHard && shape != BrushShape::Bristle) {
     c = std::abs(std::cos(s.angleRadians));
     sn = std::abs(std::sin(s.angleRadians));
   }
@@ -60,9 +60,10 @@ SplatReach splatReach(const SplatInstance& s) {
       break;
     }
     case BrushShape::Square:     // the whole square, plus half a pixel
+    default:                     // layers past the last shape draw as the square (brush_masks.glsl)
       out.xPixels = out.yPixels = (c + sn) * (r + 0.5f);
       break;
-    default:                     // RoundHard: the disc, anti-aliased over half a pixel outside
+    case BrushShape::RoundHard:  // the disc, anti-aliased over half a pixel outside
       out.discPixels = r + 0.5f;
       out.xPixels = out.yPixels = r + 0.5f;
       break;
@@ -84,7 +85,14 @@ void binSplatsIntoTiles(std::span<const SplatInstance> splats, int widthPixels, 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, splats.size(), 1 << 13), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const SplatInstance& s = splats[i];
-      const SplatReach reach = splatReach(s);
+      SplatReach reach = splatReach(s);
+      // The tile compositor's brush axis is half precision: a brush may come out larger by
+      // a part in 2^11, and an axis component below the smallest normal half shifts its
+      // angle by as little; r / 1024 more covers both.
+      const float pad = s.radiusPixels / 1024.0f;
+      reach.xPixels += pad;
+      reach.yPixels += pad;
+      if (reach.discPixels >= 0.0f) reach.discPixels += pad;
       int px0, px1, py0, py1;
       pixelSpan(s.xPixels - reach.xPixels, s.xPixels + reach.xPixels, widthPixels, px0, px1);
       pixelSpan(s.yPixels - reach.yPixels, s.yPixels + reach.yPixels, heightPixels, py0, py1);

@@ -6,7 +6,8 @@
 // A splat touches the pixels whose centres lie in its mask's support (where its coverage
 // can be above zero; the formulas of brush_textures.h): a disc for the round brushes, a box
 // for the others. A tile lists the splat when one of its pixel centres lies in that disc, or
-// in the box's bounding rectangle.
+// in the box's bounding rectangle, grown by a part in 1024 of the radius (the compositor's
+// half-precision brush axis).
 
 #include <cstdint>
 #include <span>

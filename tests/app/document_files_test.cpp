@@ -58,7 +58,7 @@ TEST_CASE("Files open and save through the session and remember what they touche
 
   PaintSettings settings;
   settings.brush.widthPixels = 17.0;
-  f.files.saveAs(f.path("a.json"), settings);
+  f.files.saveAs(f.path("a.json"), [&] { return settings; });
   f.session.finish();
   REQUIRE(fs::exists(f.path("a.json")));
   CHECK(!f.session.document().modified());
@@ -89,7 +89,7 @@ TEST_CASE("Files open and save through the session and remember what they touche
 
   // Saving where no file can be: the error is thrown (or, queued, a message).
   CHECK_THROWS(g.files.saveNow(g.path("no/such/folder/b.json"), settings));
-  g.files.saveAs(g.path("no/such/folder/b.json"), settings);
+  g.files.saveAs(g.path("no/such/folder/b.json"), [&] { return settings; });
   g.session.finish();
   CHECK(g.hasMessage("save failed, the file was left as it was"));
 

@@ -399,7 +399,6 @@ TEST_CASE("Point sprites, instanced quads and the tile compositor, textured and 
                            Variant{SplatPrimitive::PointSprites, BrushMaskSource::Analytic, 1.0, 64},
                            // One 8-bit rounding per pixel instead of one per layer, and pixels
                            // left unfinished once opaque (or not: opaque alpha above 1).
-                           Variant{SplatPrimitive::TileCompositor, BrushMaskSource::Textured, 0.6, 24},
                            Variant{SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, 1.0, 64},
                            Variant{SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, 1.0, 64, 2.0f}}) {
     const RgbaImage image = render(v.primitive, v.masks, &calls, v.opaqueAlpha);
@@ -425,17 +424,69 @@ TEST_CASE("Point sprites, instanced quads and the tile compositor, textured and 
   // With the same masks, compositing a tile in registers differs from blending layer after
   // layer only by the 8-bit rounding of each layer, and by what lies behind opaque pixels.
   const RgbaImage points = render(SplatPrimitive::PointSprites, BrushMaskSource::Analytic, &calls);
+  // Opaque splats piled deep, so that most pixels stop early: what the stop leaves out must
+  // not show (a stop too soon, or one that skipped nearer splats, would).
+  {
+    std::vector<SplatInstance> pile;
+    for (int i = 0; i < 300; ++i) {
+      SplatInstance p;
+      p.xPixels = static_cast<float>(20.0 + 160.0 * next());
+      p.yPixels = static_cast<float>(15.0 + 120.0 * next());
+      p.radiusPixels = static_cast<float>(10.0 + 20.0 * next());
+      p.brushLayer = static_cast<std::uint32_t>(i % 2 ? BrushShape::RoundHard : BrushShape::Square);
+      for (int c = 0; c < 3; ++c) p.rgbaPremultiplied[c] = static_cast<std::uint16_t>(65535 * next());
+      p.rgbaPremultiplied[3] = 65535;
+      pile.push_back(p);
+    }
+    const auto draw = [&](SplatPrimitive primitive) {
+      SplatRendererOptions options;
+      options.primitive = primitive;
+      options.masks = BrushMaskSource::Analytic;
+      SplatRenderer renderer(gl, options);
+      target.bind();
+      gl.ClearColor(1, 1, 1, 1);
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+      renderer.drawInstances(pile, w, h);
+      return target.readPixels();
+    };
+    const RgbaImage pointsPile = draw(SplatPrimitive::PointSprites), tilesPile = draw(SplatPrimitive::TileCompositor);
+    int worst = 0;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < tilesPile.pixels.size(); ++i) {
+      const int d = std::abs(int(tilesPile.pixels[i]) - int(pointsPile.pixels[i]));
+      worst = std::max(worst, d);
+      sum += d;
+    }
+    INFO("opaque pile: largest difference " << worst << ", mean " << sum / tilesPile.pixels.size());
+    CHECK(sum / tilesPile.pixels.size() < 0.5);
+    CHECK(worst <= 8);
+  }
+
   // What Auto picks can be named from outside, for a whole CLI or app run.
   CHECK(parseSplatPrimitive("tile_compositor", "x") == SplatPrimitive::TileCompositor);
   CHECK(parseSplatPrimitive("point_sprites", "x") == SplatPrimitive::PointSprites);
   CHECK_THROWS_WITH(parseSplatPrimitive("triangles", "OVERCOAT_SPLAT_PRIMITIVE"),
                     Catch::Contains("OVERCOAT_SPLAT_PRIMITIVE") && Catch::Contains("triangles"));
-  if (isSoftwareRenderer(gl)) CHECK(SplatRenderer(gl).primitive() == SplatPrimitive::TileCompositor);  // llvmpipe: GL 4.5
-  setenv("OVERCOAT_SPLAT_PRIMITIVE", "tile_compositor", 1);
-  CHECK(SplatRenderer(gl).primitive() == SplatPrimitive::TileCompositor);
+  // The compositor evaluates its masks whatever is asked.
+  SplatRendererOptions texturedTiles;
+  texturedTiles.primitive = SplatPrimitive::TileCompositor;
+  texturedTiles.masks = BrushMaskSource::Textured;
+  CHECK(SplatRenderer(gl, texturedTiles).masks() == BrushMaskSource::Analytic);
+  // The variable as the run found it is put back afterwards.
+  const char* before = std::getenv("OVERCOAT_SPLAT_PRIMITIVE");
+  const std::string saved = before ? before : "";
+  GLint major = 0, minor = 0;
+  gl.GetIntegerv(GL_MAJOR_VERSION, &major);
+  gl.GetIntegerv(GL_MINOR_VERSION, &minor);
+  unsetenv("OVERCOAT_SPLAT_PRIMITIVE");
+  if (isSoftwareRenderer(gl) && (major > 4 || (major == 4 && minor >= 3)))
+    CHECK(SplatRenderer(gl).primitive() == SplatPrimitive::TileCompositor);
+  setenv("OVERCOAT_SPLAT_PRIMITIVE", "point_sprites", 1);
+  CHECK(SplatRenderer(gl).primitive() == SplatPrimitive::PointSprites);
   setenv("OVERCOAT_SPLAT_PRIMITIVE", "triangles", 1);
   CHECK_THROWS_WITH(SplatRenderer(gl), Catch::Contains("OVERCOAT_SPLAT_PRIMITIVE"));
-  unsetenv("OVERCOAT_SPLAT_PRIMITIVE");
+  if (before) setenv("OVERCOAT_SPLAT_PRIMITIVE", saved.c_str(), 1);
+  else unsetenv("OVERCOAT_SPLAT_PRIMITIVE");
   for (const float opaqueAlpha : {2.0f, SplatRendererOptions{}.compositorOpaqueAlpha}) {
     const RgbaImage tiles = render(SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, &calls, opaqueAlpha);
     int worst = 0;
