@@ -210,10 +210,6 @@ BenchResults renderCases(const BenchOptions& opts) {
         repeatSeconds(1, reps, [&] { order = backToFrontOrder(splats.depthKeys, SplatSortAlgorithm::ParallelRadix); })
             .scaled(1e3);
 
-    renderers[autoConfig]->setCountFragments(false);
-    target.bind();
-    renderers[autoConfig]->draw(splats, order, width, height);
-    r.drawCalls = renderers[autoConfig]->lastDrawCalls();
     reference.setCountFragments(true);
     target.bind();
     reference.draw(splats, order, width, height);
@@ -266,6 +262,7 @@ BenchResults renderCases(const BenchOptions& opts) {
         const double drawSeconds = nowSeconds() - t0;
         const double binSeconds = renderers[k]->lastBinSeconds();
         r.tileEntries = std::max(r.tileEntries, renderers[k]->lastTileEntries());
+        if (k == autoConfig) r.drawCalls = renderers[k]->lastDrawCalls();
         gl.Clear(GL_COLOR_BUFFER_BIT);
         gl.Finish();
         t0 = nowSeconds();

@@ -212,6 +212,28 @@ SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& 
   checkGlError(gl, "splat renderer setup");
 }
 
+void SplatRenderer::beginBlendedDraw() {
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, brushes_.id());
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_CULL_FACE);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // over, premultiplied
+  if (countFragments_) gl_.BeginQuery(GL_SAMPLES_PASSED, fragmentQuery_.id());
+}
+
+void SplatRenderer::endBlendedDraw(int widthPixels, int heightPixels, const char* what) {
+  if (countFragments_) {
+    gl_.EndQuery(GL_SAMPLES_PASSED);
+    GLuint64 samples = 0;
+    gl_.GetQueryObjectui64v(fragmentQuery_.id(), GL_QUERY_RESULT, &samples);
+    lastFragments_ = samples;
+  }
+  gl_.BindVertexArray(0);
+  gl_.Viewport(0, 0, widthPixels, heightPixels);
+  checkGlError(gl_, what);
+}
+
 template <typename At>
 void SplatRenderer::upload(std::size_t count, At&& at, int widthPixels, int heightPixels) {
   lastFragments_ = 0;
@@ -248,13 +270,7 @@ void SplatRenderer::upload(std::size_t count, At&& at, int widthPixels, int heig
   if (!gl_.UnmapBuffer(GL_ARRAY_BUFFER)) throw GlError("splat renderer", "the instance buffer was lost while mapped");
 
   const float w = static_cast<float>(widthPixels), h = static_cast<float>(heightPixels);
-  gl_.ActiveTexture(GL_TEXTURE0);
-  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, brushes_.id());
-  gl_.Disable(GL_DEPTH_TEST);
-  gl_.Disable(GL_CULL_FACE);
-  gl_.Enable(GL_BLEND);
-  gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // over, premultiplied
-  if (countFragments_) gl_.BeginQuery(GL_SAMPLES_PASSED, fragmentQuery_.id());
+  beginBlendedDraw();
 
   const auto drawQuads = [&](std::size_t first, std::size_t n) {
     programs.quad.use();
@@ -296,15 +312,7 @@ void SplatRenderer::upload(std::size_t count, At&& at, int widthPixels, int heig
       start = i;
     }
   }
-  if (countFragments_) {
-    gl_.EndQuery(GL_SAMPLES_PASSED);
-    GLuint64 samples = 0;
-    gl_.GetQueryObjectui64v(fragmentQuery_.id(), GL_QUERY_RESULT, &samples);
-    lastFragments_ = samples;
-  }
-  gl_.BindVertexArray(0);
-  gl_.Viewport(0, 0, widthPixels, heightPixels);
-  checkGlError(gl_, "drawing splats");
+  endBlendedDraw(widthPixels, heightPixels, "drawing splats");
 }
 
 template <typename At>
@@ -388,27 +396,13 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
   gl_.Uniform4f(tiles.viewport, -m, -m, w + 2 * m, h + 2 * m);
   gl_.Uniform1f(tiles.tileSize, static_cast<float>(kTileSizePixels));
   gl_.Uniform1f(tiles.imageHeight, h);
-  gl_.ActiveTexture(GL_TEXTURE0);
-  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, brushes_.id());
-  gl_.Disable(GL_DEPTH_TEST);
-  gl_.Disable(GL_CULL_FACE);
-  gl_.Enable(GL_BLEND);
-  gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // the tile's sum over what is there
+  beginBlendedDraw();  // the tile's sum, over what is there
   gl_.Enable(GL_PROGRAM_POINT_SIZE);
   gl_.Viewport(-margin, -margin, widthPixels + 2 * margin, heightPixels + 2 * margin);
   gl_.BindVertexArray(tileVertexArray_.id());
-  if (countFragments_) gl_.BeginQuery(GL_SAMPLES_PASSED, fragmentQuery_.id());
   gl_.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(tileList_.size() / 4));
   ++lastDrawCalls_;
-  if (countFragments_) {
-    gl_.EndQuery(GL_SAMPLES_PASSED);
-    GLuint64 samples = 0;
-    gl_.GetQueryObjectui64v(fragmentQuery_.id(), GL_QUERY_RESULT, &samples);
-    lastFragments_ = samples;
-  }
-  gl_.BindVertexArray(0);
-  gl_.Viewport(0, 0, widthPixels, heightPixels);
-  checkGlError(gl_, "compositing splat tiles");
+  endBlendedDraw(widthPixels, heightPixels, "compositing splat tiles");
 }
 
 void SplatRenderer::draw(const SplatList& splats, const std::vector<std::uint32_t>& order, int w, int h) {

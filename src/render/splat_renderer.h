@@ -96,6 +96,11 @@ class SplatRenderer {
   // which are too big for a point, then draws them in order, in runs of one primitive.
   template <typename At>
   void upload(std::size_t count, At&& at, int widthPixels, int heightPixels);
+  // The state every splat draw blends with (premultiplied over, the brush texture, no
+  // depth), and the fragment count started; the end reads the count and restores the
+  // viewport to the image.
+  void beginBlendedDraw();
+  void endBlendedDraw(int widthPixels, int heightPixels, const char* what);
   // TileCompositor: bins splat at(0), at(1), ... into tiles and composites them.
   template <typename At>
   void composite(std::size_t count, At&& at, int widthPixels, int heightPixels);

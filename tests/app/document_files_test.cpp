@@ -11,6 +11,7 @@
 
 #include "app/document_files.h"
 #include "paint/document_commands.h"
+#include "app_fixtures.h"
 
 using namespace overcoat;
 using namespace overcoat::app;
@@ -39,11 +40,7 @@ struct Files {
   }
   ~Files() { fs::remove_all(dir); }
   std::string path(const std::string& name) const { return (dir / name).string(); }
-  bool hasMessage(const std::string& part) const {
-    for (const Message& m : messages.messages())
-      if (m.text.find(part) != std::string::npos) return true;
-    return false;
-  }
+  bool hasMessage(const std::string& part) const { return test::hasMessage(messages, part); }
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "app/document_session.h"
 #include "embed/embed_fixtures.h"
+#include "app_fixtures.h"
 
 using namespace overcoat;
 using namespace overcoat::app;
@@ -31,11 +32,7 @@ ScriptAction strokeAcross(double yPixels) {
 struct Session {
   MessageLog messages;
   DocumentSession session{messages, [] { return 0.0; }};
-  bool hasMessage(const std::string& part) const {
-    for (const Message& m : messages.messages())
-      if (m.text.find(part) != std::string::npos) return true;
-    return false;
-  }
+  bool hasMessage(const std::string& part) const { return test::hasMessage(messages, part); }
 };
 
 }  // namespace

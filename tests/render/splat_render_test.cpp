@@ -39,6 +39,26 @@ double thicknessAt(const RgbaImage& image, int x) {
   return n;
 }
 
+// How far two images of the same size are apart, per channel, in 8-bit levels.
+struct ImageDifference {
+  int worst = 0;
+  double mean = 0.0;
+  std::size_t over16 = 0;  // channels off by more than 16
+};
+
+ImageDifference differenceOf(const RgbaImage& a, const RgbaImage& b) {
+  ImageDifference out;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const int d = std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+    out.worst = std::max(out.worst, d);
+    sum += d;
+    out.over16 += d > 16;
+  }
+  out.mean = a.pixels.empty() ? 0.0 : sum / static_cast<double>(a.pixels.size());
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("A single stroke renders its colour where it was painted, and nothing elsewhere", "[render][gl]") {
@@ -367,8 +387,8 @@ TEST_CASE("Point sprites, instanced quads and the tile compositor, textured and 
     s.rgbaPremultiplied[3] = static_cast<std::uint16_t>(65535 * a);
     splats.push_back(s);
   }
-  const auto render = [&](SplatPrimitive primitive, BrushMaskSource masks, std::size_t* drawCalls,
-                          float opaqueAlpha = SplatRendererOptions{}.compositorOpaqueAlpha) {
+  const auto renderOf = [&](const std::vector<SplatInstance>& input, SplatPrimitive primitive, BrushMaskSource masks,
+                            std::size_t* drawCalls, float opaqueAlpha = SplatRendererOptions{}.compositorOpaqueAlpha) {
     SplatRendererOptions options;
     options.primitive = primitive;
     options.masks = masks;
@@ -377,9 +397,13 @@ TEST_CASE("Point sprites, instanced quads and the tile compositor, textured and 
     target.bind();
     gl.ClearColor(1, 1, 1, 1);
     gl.Clear(GL_COLOR_BUFFER_BIT);
-    renderer.drawInstances(splats, w, h);
+    renderer.drawInstances(input, w, h);
     *drawCalls = renderer.lastDrawCalls();
     return target.readPixels();
+  };
+  const auto render = [&](SplatPrimitive primitive, BrushMaskSource masks, std::size_t* drawCalls,
+                          float opaqueAlpha = SplatRendererOptions{}.compositorOpaqueAlpha) {
+    return renderOf(splats, primitive, masks, drawCalls, opaqueAlpha);
   };
   std::size_t calls = 0;
   const RgbaImage reference = render(SplatPrimitive::InstancedQuads, BrushMaskSource::Textured, &calls);
@@ -404,26 +428,25 @@ TEST_CASE("Point sprites, instanced quads and the tile compositor, textured and 
     const RgbaImage image = render(v.primitive, v.masks, &calls, v.opaqueAlpha);
     if (v.primitive == SplatPrimitive::PointSprites) CHECK(calls > 1);  // the 180-px splats went as quads, in order
     if (v.primitive == SplatPrimitive::TileCompositor) CHECK(calls == 1);
-    int worst = 0;
-    double sum = 0.0;
-    std::size_t off = 0;
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-      const int d = std::abs(int(image.pixels[i]) - int(reference.pixels[i]));
-      worst = std::max(worst, d);
-      sum += d;
-      off += d > 16;
-    }
-    INFO(splatPrimitiveName(v.primitive) << " + " << brushMaskSourceName(v.masks) << ": largest difference " << worst
-                                         << ", mean " << sum / image.pixels.size() << ", " << off
-                                         << " channels off by > 16");
-    CHECK(sum / image.pixels.size() < v.meanLimit);
-    CHECK(worst <= v.worstLimit);
-    CHECK(off < image.pixels.size() / 100);
+    const ImageDifference d = differenceOf(image, reference);
+    INFO(splatPrimitiveName(v.primitive) << " + " << brushMaskSourceName(v.masks) << ": largest difference " << d.worst
+                                         << ", mean " << d.mean << ", " << d.over16 << " channels off by > 16");
+    CHECK(d.mean < v.meanLimit);
+    CHECK(d.worst <= v.worstLimit);
+    CHECK(d.over16 < image.pixels.size() / 100);
   }
 
   // With the same masks, compositing a tile in registers differs from blending layer after
   // layer only by the 8-bit rounding of each layer, and by what lies behind opaque pixels.
   const RgbaImage points = render(SplatPrimitive::PointSprites, BrushMaskSource::Analytic, &calls);
+  for (const float opaqueAlpha : {2.0f, SplatRendererOptions{}.compositorOpaqueAlpha}) {
+    const ImageDifference d =
+        differenceOf(render(SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, &calls, opaqueAlpha), points);
+    INFO("opaque alpha " << opaqueAlpha << ": largest difference " << d.worst << ", mean " << d.mean);
+    CHECK(d.mean < 0.5);
+    CHECK(d.worst <= 6);
+  }
+
   // Opaque splats piled deep, so that most pixels stop early: what the stop leaves out must
   // not show (a stop too soon, or one that skipped nearer splats, would).
   {
@@ -438,28 +461,12 @@ TEST_CASE("Point sprites, instanced quads and the tile compositor, textured and 
       p.rgbaPremultiplied[3] = 65535;
       pile.push_back(p);
     }
-    const auto draw = [&](SplatPrimitive primitive) {
-      SplatRendererOptions options;
-      options.primitive = primitive;
-      options.masks = BrushMaskSource::Analytic;
-      SplatRenderer renderer(gl, options);
-      target.bind();
-      gl.ClearColor(1, 1, 1, 1);
-      gl.Clear(GL_COLOR_BUFFER_BIT);
-      renderer.drawInstances(pile, w, h);
-      return target.readPixels();
-    };
-    const RgbaImage pointsPile = draw(SplatPrimitive::PointSprites), tilesPile = draw(SplatPrimitive::TileCompositor);
-    int worst = 0;
-    double sum = 0.0;
-    for (std::size_t i = 0; i < tilesPile.pixels.size(); ++i) {
-      const int d = std::abs(int(tilesPile.pixels[i]) - int(pointsPile.pixels[i]));
-      worst = std::max(worst, d);
-      sum += d;
-    }
-    INFO("opaque pile: largest difference " << worst << ", mean " << sum / tilesPile.pixels.size());
-    CHECK(sum / tilesPile.pixels.size() < 0.5);
-    CHECK(worst <= 8);
+    const ImageDifference d =
+        differenceOf(renderOf(pile, SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, &calls),
+                     renderOf(pile, SplatPrimitive::PointSprites, BrushMaskSource::Analytic, &calls));
+    INFO("opaque pile: largest difference " << d.worst << ", mean " << d.mean);
+    CHECK(d.mean < 0.5);
+    CHECK(d.worst <= 8);
   }
 
   // What Auto picks can be named from outside, for a whole CLI or app run.
@@ -487,19 +494,6 @@ TEST_CASE("Point sprites, instanced quads and the tile compositor, textured and 
   CHECK_THROWS_WITH(SplatRenderer(gl), Catch::Contains("OVERCOAT_SPLAT_PRIMITIVE"));
   if (before) setenv("OVERCOAT_SPLAT_PRIMITIVE", saved.c_str(), 1);
   else unsetenv("OVERCOAT_SPLAT_PRIMITIVE");
-  for (const float opaqueAlpha : {2.0f, SplatRendererOptions{}.compositorOpaqueAlpha}) {
-    const RgbaImage tiles = render(SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, &calls, opaqueAlpha);
-    int worst = 0;
-    double sum = 0.0;
-    for (std::size_t i = 0; i < tiles.pixels.size(); ++i) {
-      const int d = std::abs(int(tiles.pixels[i]) - int(points.pixels[i]));
-      worst = std::max(worst, d);
-      sum += d;
-    }
-    INFO("opaque alpha " << opaqueAlpha << ": largest difference " << worst << ", mean " << sum / tiles.pixels.size());
-    CHECK(sum / tiles.pixels.size() < 0.5);
-    CHECK(worst <= 6);
-  }
 }
 
 TEST_CASE("The EGL backend renders what OSMesa renders (where an EGL display exists)", "[render][gl]") {
