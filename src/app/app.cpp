@@ -332,7 +332,7 @@ void App::onCursorPos(const Vec2& pWindow) {
       viewDirty_ = true;
       break;
     case Gesture::Paint:
-      if (settings_.tool == PaintTool::Erase)
+      if (picksStrokes(settings_.tool))
         erasePath_.push_back(toCameraPixels(pWindow));
       else
         capture_.add(toCameraPixels(pWindow), inputTimeSeconds(), tablet_->sample(), settings_.pressureFromSpeed);
@@ -356,7 +356,7 @@ void App::onMouseButton(MouseButton button, bool pressed, int mods) {
         return;
       }
       captureCamera_ = viewCamera();
-      if (settings_.tool == PaintTool::Erase)
+      if (picksStrokes(settings_.tool))
         erasePath_.assign(1, toCameraPixels(pointerWindow_));
       else
         capture_.begin(toCameraPixels(pointerWindow_), inputTimeSeconds());
@@ -409,6 +409,7 @@ void App::onKey(int key, bool pressed, int mods) {
     case GLFW_KEY_F: settings_.tool = PaintTool::Feather; break;
     case GLFW_KEY_S: settings_.tool = PaintTool::Sculpt; break;
     case GLFW_KEY_E: settings_.tool = PaintTool::Erase; break;
+    case GLFW_KEY_P: settings_.tool = PaintTool::Pin; break;
     default: break;
   }
 }
@@ -449,7 +450,7 @@ std::optional<LevelPreview> App::wantedLevelPreview() const {
   // Shown while a tool that embeds on the level is active and the level is not 0 (at 0 it
   // is the proxy preview itself), for the selected proxy.
   if (!showLevelPreview_ || proxyPreviewFailed_ || session_.selectedProxy().empty() || settings_.level == 0.0) return std::nullopt;
-  if (settings_.tool == PaintTool::Erase) return std::nullopt;
+  if (picksStrokes(settings_.tool)) return std::nullopt;
   return LevelPreview{session_.selectedProxy(), settings_.level};
 }
 

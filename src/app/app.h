@@ -169,7 +169,8 @@ class App {
   };
   std::deque<PendingStroke> pendingStrokes_;
   std::uint64_t releasedStrokes_ = 0;
-  std::vector<Vec2> erasePath_;     // camera pixels
+  std::vector<Vec2> erasePath_;     // camera pixels (the eraser's or the pin tool's path)
+  bool unpinning_ = false;          // the pin tool unpins
   bool turntablePreview_ = false;
   ViewportCamera viewport_;
   Vec2 windowToCamera_ = Vec2::Ones();

@@ -8,8 +8,12 @@
 namespace overcoat::app {
 
 void App::finishStroke() {
-  if (settings_.tool == PaintTool::Erase) {
-    session_.erase(erasePath_, 0.5 * settings_.brush.widthPixels + 4.0, captureCamera_);
+  if (picksStrokes(settings_.tool)) {
+    const double radiusPixels = 0.5 * settings_.brush.widthPixels + 4.0;
+    if (settings_.tool == PaintTool::Erase)
+      session_.erase(erasePath_, radiusPixels, captureCamera_);
+    else
+      session_.pin(erasePath_, radiusPixels, captureCamera_, !unpinning_);
     erasePath_.clear();
     return;
   }

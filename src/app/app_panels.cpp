@@ -164,6 +164,9 @@ void App::drawToolSection() {
   ImGui::SameLine();
   ImGui::RadioButton("Sculpt (S)", &tool, int(PaintTool::Sculpt));
   ImGui::RadioButton("Erase strokes (E)", &tool, int(PaintTool::Erase));
+  ImGui::SameLine();
+  ImGui::RadioButton("Pin strokes (P)", &tool, int(PaintTool::Pin));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Pinned strokes stay where they are when the canvas is sculpted under them");
   settings_.tool = static_cast<PaintTool>(tool);
 
   float level = float(settings_.level);
@@ -175,7 +178,8 @@ void App::drawToolSection() {
     float end = float(settings_.endLevel);
     if (ImGui::DragFloat("end level", &end, 0.002f, -2.0f, 2.0f, "%.3f")) settings_.endLevel = end;
   }
-  if (settings_.tool != PaintTool::Sculpt && settings_.tool != PaintTool::Erase) {
+  if (settings_.tool == PaintTool::Pin) ImGui::Checkbox("unpin instead", &unpinning_);
+  if (settings_.tool != PaintTool::Sculpt && !picksStrokes(settings_.tool)) {
     float jitter = float(settings_.jitter.amount);
     if (ImGui::DragFloat("jitter", &jitter, 0.001f, 0.0f, 1.0f, "%.3f")) settings_.jitter.amount = std::max(0.0f, jitter);
     int per = settings_.jitter.per == JitterPer::Point ? 1 : 0;

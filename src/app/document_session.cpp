@@ -1,12 +1,14 @@
 #include "app/document_session.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <optional>
 
 #include "paint/compound_command.h"
 #include "paint/document_commands.h"
+#include "paint/sculpt_carry.h"
 #include "paint/script_replay.h"
 #include "paint/stroke_seed.h"
 #include "util/error.h"
@@ -28,6 +30,30 @@ double distanceToPath(const Vec2& p, const std::vector<Vec2>& path) {
     best = std::min(best, (p - (a + t * ab)).norm());
   }
   return best;
+}
+
+// The actions with a stroke point within `radiusPixels` of the path (pixels of `camera`).
+std::vector<std::size_t> strokesUnderPath(const DocumentState& state, const std::vector<Vec2>& pathPixels,
+                                          double radiusPixels, const Camera& camera) {
+  std::vector<std::size_t> hit;
+  for (std::size_t i = 0; i < state.actions.size(); ++i) {
+    bool touched = false;
+    for (const PaintingStroke& piece : state.actions[i].pieces)
+      for (const Vec3& p : piece.pointsWorld) {
+        if (touched) break;
+        if (camera.projection == Projection::Perspective && camera.viewDepth(p) <= 0.0) continue;
+        const Vec2 s = camera.project(p);
+        touched = s.allFinite() && distanceToPath(s, pathPixels) <= radiusPixels;
+      }
+    if (touched) hit.push_back(i);
+  }
+  return hit;
+}
+
+std::string worldUnits(double d) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", d);
+  return text;
 }
 
 std::string uniqueName(const std::string& base, const std::function<bool(const std::string&)>& taken) {
@@ -176,31 +202,81 @@ void DocumentSession::paint(ScriptAction action, const Camera& camera, const Pai
             if (!embedding.reports.front().anyHit)
               post(MessageLevel::Warning, "the stroke missed the level it was aimed at; it was placed by the fallback depth");
           }
-          if (done) done(document_.revision() != before);
+          const bool added = document_.revision() != before;
+          if (added && action.type == ActionType::Sculpt) carryStrokes();
+          if (done) done(added);
         });
   });
 }
 
+void DocumentSession::carryStrokes() {
+  // The sculpt is the last action and in the canvas now (execute synced it): the strokes it
+  // reaches are embedded again on the worker and join the sculpt's history entry.
+  const DocumentState& state = document_.state();
+  std::vector<std::size_t> reached = strokesReachedBySculpt(state, state.actions.size() - 1);
+  if (reached.empty()) return;
+  DocumentState view;  // what the worker reads: the views, the proxies and those strokes
+  view.proxies = state.proxies;
+  view.cameras = state.cameras;
+  view.actions.resize(state.actions.size());
+  for (std::size_t a : reached) view.actions[a] = state.actions[a];
+  auto carried = std::make_shared<std::vector<CarriedStroke>>();
+  auto error = std::make_shared<std::string>();
+  const std::uint64_t sculpted = document_.revision();
+  startJob(
+      "moving " + std::to_string(reached.size()) + (reached.size() == 1 ? " stroke" : " strokes") + " with the sculpt",
+      [this, view = std::move(view), reached = std::move(reached), carried, error] {
+        try {
+          *carried = overcoat::carryStrokes(*canvas_, view, reached);
+        } catch (const std::exception& e) {
+          *error = e.what();
+        }
+      },
+      [this, carried, error, sculpted] {
+        if (!error->empty()) {
+          post(MessageLevel::Error, "the strokes under the sculpt were not moved: " + *error);
+          return;
+        }
+        // Nothing else can have changed the document meanwhile (tasks wait for the worker),
+        // but a sculpt that is no longer the last entry is not amended.
+        if (document_.revision() != sculpted) return;
+        std::vector<StrokePieces> pieces;
+        double largest = 0.0;
+        for (CarriedStroke& c : *carried) {
+          largest = std::max(largest, c.moved.maxWorld);
+          pieces.push_back({c.action, std::move(c.embedded.pieces)});
+        }
+        document_.amendLast(replacePiecesCommand(std::move(pieces)));
+        documentChanged();
+        post(MessageLevel::Info, "the sculpt moved " + std::to_string(carried->size()) +
+                                     (carried->size() == 1 ? " stroke" : " strokes") + ", the farthest by " +
+                                     worldUnits(largest) + " world units");
+      });
+}
+
 void DocumentSession::erase(std::vector<Vec2> pathPixels, double radiusPixels, const Camera& camera) {
   enqueue([this, pathPixels = std::move(pathPixels), radiusPixels, camera] {
-    const DocumentState& state = document_.state();
-    std::vector<std::size_t> hit;
-    for (std::size_t i = 0; i < state.actions.size(); ++i) {
-      bool touched = false;
-      for (const PaintingStroke& piece : state.actions[i].pieces)
-        for (const Vec3& p : piece.pointsWorld) {
-          if (touched) break;
-          if (camera.projection == Projection::Perspective && camera.viewDepth(p) <= 0.0) continue;
-          const Vec2 s = camera.project(p);
-          touched = s.allFinite() && distanceToPath(s, pathPixels) <= radiusPixels;
-        }
-      if (touched) hit.push_back(i);
-    }
+    const std::vector<std::size_t> hit = strokesUnderPath(document_.state(), pathPixels, radiusPixels, camera);
     if (hit.empty()) {
       post(MessageLevel::Info, "the eraser touched no stroke");
       return;
     }
     execute(removeActionsCommand(hit));
+  });
+}
+
+void DocumentSession::pin(std::vector<Vec2> pathPixels, double radiusPixels, const Camera& camera, bool pinned) {
+  enqueue([this, pathPixels = std::move(pathPixels), radiusPixels, camera, pinned] {
+    std::vector<std::size_t> hit;
+    for (std::size_t i : strokesUnderPath(document_.state(), pathPixels, radiusPixels, camera))
+      if (document_.state().actions[i].input.pinned != pinned) hit.push_back(i);
+    if (hit.empty()) {
+      post(MessageLevel::Info, pinned ? "no unpinned stroke was touched" : "no pinned stroke was touched");
+      return;
+    }
+    execute(setPinnedCommand(hit, pinned));
+    post(MessageLevel::Info, std::string(pinned ? "pinned " : "unpinned ") + std::to_string(hit.size()) +
+                                 (hit.size() == 1 ? " stroke" : " strokes"));
   });
 }
 

@@ -63,11 +63,15 @@ class DocumentSession {
   // camera left empty) as
   // seen through `camera` with `settings` on the worker, then adds it with the settings and,
   // when the view is new, a camera. `done(true)` once it is in the document, `done(false)`
-  // when it was refused (a message says why).
+  // when it was refused (a message says why). A sculpt then moves the strokes it reaches,
+  // in a second job that joins the same history entry.
   void paint(ScriptAction action, const Camera& camera, const PaintSettings& settings,
              std::function<void(bool added)> done = {});
   // Removes every stroke with a point within `radiusPixels` of the path (pixels of `camera`).
   void erase(std::vector<Vec2> pathPixels, double radiusPixels, const Camera& camera);
+  // Pins (or unpins) every stroke with a point within `radiusPixels` of the path: sculpts
+  // leave pinned strokes where they are.
+  void pin(std::vector<Vec2> pathPixels, double radiusPixels, const Camera& camera, bool pinned);
   void setCanvasMode(FieldMode mode);
   // Adds the mesh file as a proxy and selects it; `imported(name)` after it was added.
   void importProxy(const std::string& path, std::function<void(const std::string& name)> imported = {});
@@ -90,6 +94,9 @@ class DocumentSession {
 
  private:
   void documentChanged();
+  // After a sculpt was added: re-embeds the strokes it reaches on the worker and folds
+  // them into the sculpt's history entry (paint/sculpt_carry.h).
+  void carryStrokes();
 
   MessageLog& messages_;
   std::function<double()> clock_;

@@ -1,8 +1,6 @@
 #include "cli/painting_reembed.h"
 
-#include <cmath>
 #include <filesystem>
-#include <limits>
 
 #include "paint/document_commands.h"
 #include "paint/script_replay.h"
@@ -15,41 +13,8 @@ namespace {
 std::vector<StrokeMove> strokeMoves(const std::vector<DocumentAction>& before, const std::vector<DocumentAction>& after) {
   std::vector<StrokeMove> moves;
   for (std::size_t a = 0; a < before.size(); ++a) {
-    const auto& oldPieces = before[a].pieces;
-    const auto& newPieces = after[a].pieces;
-    if (oldPieces.empty()) continue;
-    if (oldPieces.size() != newPieces.size()) {
-      // Split differently: compare each old point with the nearest new one.
-      StrokeMove m{a, 0, 0.0, 0.0, true};
-      std::size_t n = 0;
-      for (const PaintingStroke& o : oldPieces)
-        for (const Vec3& p : o.pointsWorld) {
-          double best = std::numeric_limits<double>::infinity();
-          for (const PaintingStroke& s : newPieces)
-            for (const Vec3& q : s.pointsWorld) best = std::min(best, (p - q).norm());
-          if (!std::isfinite(best)) best = 0.0;
-          m.maxMoveWorld = std::max(m.maxMoveWorld, best);
-          m.meanMoveWorld += best;
-          ++n;
-        }
-      if (n) m.meanMoveWorld /= double(n);
-      moves.push_back(m);
-      continue;
-    }
-    for (std::size_t k = 0; k < oldPieces.size(); ++k) {
-      const auto& p = oldPieces[k].pointsWorld;
-      const auto& q = newPieces[k].pointsWorld;
-      StrokeMove m{a, k, 0.0, 0.0, p.size() != q.size()};
-      // Points correspond through the input: compare along the shorter list.
-      const std::size_t n = std::min(p.size(), q.size());
-      for (std::size_t i = 0; i < n; ++i) {
-        const double d = (p[i] - q[i]).norm();
-        m.maxMoveWorld = std::max(m.maxMoveWorld, d);
-        m.meanMoveWorld += d;
-      }
-      if (n) m.meanMoveWorld /= double(n);
-      moves.push_back(m);
-    }
+    const std::vector<StrokeDisplacement> pieces = pieceDisplacements(before[a].pieces, after[a].pieces);
+    for (std::size_t k = 0; k < pieces.size(); ++k) moves.push_back({a, pieces[k].resplit ? 0 : k, pieces[k]});
   }
   return moves;
 }
@@ -116,13 +81,14 @@ nlohmann::json reembedOutcomeJson(const ReembedOutcome& outcome, const std::stri
   double largest = 0.0;
   nlohmann::json list = nlohmann::json::array();
   for (const StrokeMove& m : outcome.moves) {
-    if (m.maxMoveWorld > 1e-9) ++moved;
-    largest = std::max(largest, m.maxMoveWorld);
+    if (m.moved.maxWorld > 1e-9) ++moved;
+    largest = std::max(largest, m.moved.maxWorld);
     list.push_back({{"action", m.action},
                     {"piece", m.piece},
-                    {"max_move", m.maxMoveWorld},
-                    {"mean_move", m.meanMoveWorld},
-                    {"resplit", m.resplit}});
+                    {"max_move", m.moved.maxWorld},
+                    {"median_move", m.moved.medianWorld},
+                    {"mean_move", m.moved.meanWorld},
+                    {"resplit", m.moved.resplit}});
   }
   return {{"output", output},
           {"proxy", outcome.proxy},

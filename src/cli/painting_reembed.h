@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "paint/document.h"
+#include "paint/stroke_displacement.h"
 
 namespace overcoat::cli {
 
@@ -23,9 +24,9 @@ struct ProxyChange {
 };
 
 struct StrokeMove {
-  std::size_t action = 0, piece = 0;
-  double maxMoveWorld = 0.0, meanMoveWorld = 0.0;
-  bool resplit = false;  // the number of pieces changed: compared as a whole polyline
+  std::size_t action = 0, piece = 0;  // piece 0 and moved.resplit: the stroke split otherwise,
+                                      // compared as a whole
+  StrokeDisplacement moved;
 };
 
 struct ReembedOutcome {

@@ -68,9 +68,10 @@ CommandRegistration registerReembedCommand(CLI::App& parent) {
                           opt->output.c_str(), doc.state().actions.size(), outcome.proxy.c_str(),
                           j["moved"].get<std::size_t>(), outcome.moves.size(), j["largest_move"].get<double>());
               for (const StrokeMove& m : outcome.moves)
-                if (m.maxMoveWorld > 1e-9)
-                  std::printf("  action %zu piece %zu: max %.6g, mean %.6g%s\n", m.action, m.piece, m.maxMoveWorld,
-                              m.meanMoveWorld, m.resplit ? " (split differently)" : "");
+                if (m.moved.maxWorld > 1e-9)
+                  std::printf("  action %zu piece %zu: max %.6g, median %.6g, mean %.6g%s\n", m.action, m.piece,
+                              m.moved.maxWorld, m.moved.medianWorld, m.moved.meanWorld,
+                              m.moved.resplit ? " (split differently)" : "");
             }
             return 0;
           }};

@@ -1,5 +1,6 @@
 #include "paint/document.h"
 
+#include "paint/compound_command.h"
 #include "util/error.h"
 
 namespace overcoat {
@@ -69,6 +70,19 @@ Painting paintingOf(const DocumentState& state) {
 void Document::execute(std::unique_ptr<DocumentCommand> command) {
   command->apply(state_);
   undo_.push_back({std::move(command), nextId_++});
+  redo_.clear();
+  ++revision_;
+}
+
+void Document::amendLast(std::unique_ptr<DocumentCommand> command) {
+  if (undo_.empty()) throw ArgumentError("history", "there is no command to amend");
+  command->apply(state_);
+  // Both are applied; the compound only undoes and redoes them together from here on.
+  std::vector<std::unique_ptr<DocumentCommand>> parts;
+  std::string name = undo_.back().command->name();
+  parts.push_back(std::move(undo_.back().command));
+  parts.push_back(std::move(command));
+  undo_.back() = {compoundCommand(std::move(name), std::move(parts)), nextId_++};
   redo_.clear();
   ++revision_;
 }

@@ -61,6 +61,10 @@ class Document {
 
   // Applies the command and puts it on the undo stack (clearing redo). Throws as apply().
   void execute(std::unique_ptr<DocumentCommand> command);
+  // Applies the command and folds it into the last history entry, so that one undo takes
+  // both back (a sculpt, then the strokes it carried, embedded once the sculpt was in the
+  // field). Throws ArgumentError when the history is empty, or as apply().
+  void amendLast(std::unique_ptr<DocumentCommand> command);
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
   // false when there was nothing to undo / redo.

@@ -198,6 +198,58 @@ class ReplaceCanvas final : public DocumentCommand {
   std::vector<DocumentAction> actions_;
 };
 
+
+// Gives stroke actions new pieces (strokes a sculpt carried), keeping the old ones for undo.
+class ReplacePieces final : public DocumentCommand {
+ public:
+  explicit ReplacePieces(std::vector<StrokePieces> pieces) : pieces_(std::move(pieces)) {}
+  std::string name() const override {
+    return pieces_.size() == 1 ? "Move stroke" : "Move " + std::to_string(pieces_.size()) + " strokes";
+  }
+  void apply(DocumentState& state) override {
+    for (const StrokePieces& p : pieces_)
+      if (p.action >= state.actions.size() || state.actions[p.action].input.type != ActionType::Stroke)
+        throw ArgumentError("move strokes", "action " + std::to_string(p.action) + " is not a stroke of the painting");
+    for (StrokePieces& p : pieces_) std::swap(state.actions[p.action].pieces, p.pieces);
+  }
+  void revert(DocumentState& state) override {
+    for (StrokePieces& p : pieces_) std::swap(state.actions[p.action].pieces, p.pieces);  // swapping back
+  }
+
+ private:
+  std::vector<StrokePieces> pieces_;
+};
+
+class SetPinned final : public DocumentCommand {
+ public:
+  SetPinned(std::vector<std::size_t> indices, bool pinned) : indices_(std::move(indices)), pinned_(pinned) {
+    std::sort(indices_.begin(), indices_.end());
+    indices_.erase(std::unique(indices_.begin(), indices_.end()), indices_.end());
+  }
+  std::string name() const override {
+    const std::string what = indices_.size() == 1 ? "stroke" : std::to_string(indices_.size()) + " strokes";
+    return (pinned_ ? "Pin " : "Unpin ") + what;
+  }
+  void apply(DocumentState& state) override {
+    for (std::size_t i : indices_)
+      if (i >= state.actions.size() || state.actions[i].input.type != ActionType::Stroke)
+        throw ArgumentError(pinned_ ? "pin" : "unpin", "action " + std::to_string(i) + " is not a stroke of the painting");
+    old_.clear();
+    for (std::size_t i : indices_) {
+      old_.push_back(state.actions[i].input.pinned);
+      state.actions[i].input.pinned = pinned_;
+    }
+  }
+  void revert(DocumentState& state) override {
+    for (std::size_t k = 0; k < indices_.size(); ++k) state.actions[indices_[k]].input.pinned = old_[k];
+  }
+
+ private:
+  std::vector<std::size_t> indices_;
+  bool pinned_;
+  std::vector<bool> old_;
+};
+
 }  // namespace
 
 std::unique_ptr<DocumentCommand> addActionCommand(DocumentAction action) {
@@ -247,6 +299,14 @@ std::unique_ptr<DocumentCommand> setBrushesCommand(std::vector<NamedBrush> brush
 std::unique_ptr<DocumentCommand> replaceCanvasCommand(std::string name, std::vector<ScriptProxy> proxies,
                                                       std::vector<DocumentAction> actions) {
   return std::make_unique<ReplaceCanvas>(std::move(name), std::move(proxies), std::move(actions));
+}
+
+std::unique_ptr<DocumentCommand> replacePiecesCommand(std::vector<StrokePieces> pieces) {
+  return std::make_unique<ReplacePieces>(std::move(pieces));
+}
+
+std::unique_ptr<DocumentCommand> setPinnedCommand(std::vector<std::size_t> indices, bool pinned) {
+  return std::make_unique<SetPinned>(std::move(indices), pinned);
 }
 
 }  // namespace overcoat

@@ -18,6 +18,18 @@ std::unique_ptr<DocumentCommand> addActionCommand(DocumentAction action);
 // sculpts alike. Throws ArgumentError on apply for an index out of range.
 std::unique_ptr<DocumentCommand> removeActionsCommand(std::vector<std::size_t> indices);
 
+// New pieces for stroke actions (strokes a sculpt carried: paint/sculpt_carry.h). Throws
+// ArgumentError on apply for an index that is not a stroke.
+struct StrokePieces {
+  std::size_t action = 0;
+  std::vector<PaintingStroke> pieces;
+};
+std::unique_ptr<DocumentCommand> replacePiecesCommand(std::vector<StrokePieces> pieces);
+
+// Pins strokes (sculpts leave them where they are) or unpins them. Throws ArgumentError on
+// apply for an index that is not a stroke.
+std::unique_ptr<DocumentCommand> setPinnedCommand(std::vector<std::size_t> indices, bool pinned);
+
 // Adds a proxy (ArgumentError: a name already used).
 std::unique_ptr<DocumentCommand> addProxyCommand(ScriptProxy proxy);
 // Removes a proxy with every action painted on it.

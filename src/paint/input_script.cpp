@@ -114,10 +114,10 @@ ScriptAction parseAction(const JsonReader& r, const InputScript& script, const I
     const std::string tool = toolName.choice({"level_set", "hair", "feather"});
     a.tool.tool = *parseTool(tool);
     if (a.tool.tool == EmbedTool::LevelSet) {
-      r.allowOnly({"type", "camera", "proxy", "tool", "level", "jitter", "brush", "points"});
+      r.allowOnly({"type", "camera", "proxy", "tool", "level", "jitter", "brush", "pinned", "points"});
       a.tool.level = r.member("level").numberIn(-kMaxCoordinate, kMaxCoordinate);
     } else {
-      r.allowOnly({"type", "camera", "proxy", "tool", "levels", "jitter", "brush", "points"});
+      r.allowOnly({"type", "camera", "proxy", "tool", "levels", "jitter", "brush", "pinned", "points"});
       const JsonReader levels = r.member("levels");
       levels.arraySize(2, 2);
       a.tool.level = levels.element(0).numberIn(-kMaxCoordinate, kMaxCoordinate);
@@ -128,6 +128,7 @@ ScriptAction parseAction(const JsonReader& r, const InputScript& script, const I
       a.hasJitter = true;
     }
     a.brush = parseBrush(r.member("brush"));
+    if (auto pinned = r.optionalMember("pinned")) a.pinned = pinned->boolean();
   }
   const JsonReader camera = r.member("camera");
   a.camera = camera.string();
@@ -281,6 +282,7 @@ nlohmann::json inputScriptToJson(const InputScript& script,
       if (a.brush.pressureToWidth != defaults.pressureToWidth) j["brush"]["pressure_to_width"] = a.brush.pressureToWidth;
       if (a.brush.pressureToOpacity != defaults.pressureToOpacity)
         j["brush"]["pressure_to_opacity"] = a.brush.pressureToOpacity;
+      if (a.pinned) j["pinned"] = true;  // written only when pinned, as "visible"
     }
     j["points"] = points;
     actions.push_back(std::move(j));

@@ -41,6 +41,7 @@ struct ScriptAction {
   ToolSettings tool;
   bool hasJitter = false;            // the script gave a "jitter" object
   Brush brush;
+  bool pinned = false;               // stroke: sculpts leave it where it is (paint/sculpt_carry.h)
   // Sculpt: tool.level is the level the centerline is embedded on.
   double heightWorld = 0.0;          // along the outward gradient; negative sculpts inward
   double radiusWorld = 0.0;

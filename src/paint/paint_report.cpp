@@ -36,6 +36,7 @@ nlohmann::json paintReportToJson(const PaintReport& report) {
   nlohmann::json strokes = nlohmann::json::array();
   std::size_t fallbackCount = 0, polishedCount = 0, splitCount = 0;
   double worstError = 0.0;
+  std::size_t movedCount = 0;
   for (const StrokeReport& s : report.strokes) {
     nlohmann::json fallbacks = nlohmann::json::array();
     for (const DepthFallback& f : s.fallbacks)
@@ -68,6 +69,17 @@ nlohmann::json paintReportToJson(const PaintReport& report) {
       j["polish"] = {{"iterations", s.polish->iterations},
                      {"energy", termsJson(s.polish->final)},
                      {"solver_note", s.polish->note}};
+    if (s.kind == "sculpt" && s.piece == 0) {
+      nlohmann::json moved = nlohmann::json::array();
+      for (const CarriedStrokeMove& m : s.movedStrokes)
+        moved.push_back({{"action", m.action},
+                         {"max_move", m.moved.maxWorld},
+                         {"median_move", m.moved.medianWorld},
+                         {"resplit", m.moved.resplit}});
+      movedCount += s.movedStrokes.size();
+      j["moved_strokes"] = std::move(moved);
+      j["carry_ms"] = s.carryMilliseconds;
+    }
     strokes.push_back(std::move(j));
   }
   nlohmann::json caches = nlohmann::json::array();
@@ -86,6 +98,7 @@ nlohmann::json paintReportToJson(const PaintReport& report) {
             {"fallbacks", fallbackCount},
             {"splits", splitCount},
             {"polished", polishedCount},
+            {"moved_strokes", movedCount},
             {"max_error_voxels", report.mode == "cached" ? nlohmann::json(worstError) : nlohmann::json(nullptr)}}},
           {"strokes", strokes},
           {"caches", caches}};

@@ -10,8 +10,15 @@
 
 #include "cache/field_cache.h"
 #include "embed/embedded_stroke.h"
+#include "paint/stroke_displacement.h"
 
 namespace overcoat {
+
+// A stroke that a sculpt moved, and how far.
+struct CarriedStrokeMove {
+  std::size_t action = 0;
+  StrokeDisplacement moved;
+};
 
 struct StrokeReport {
   std::string kind = "stroke";      // "stroke" (index into Painting::strokes) or "sculpt" (into sculpts)
@@ -29,6 +36,10 @@ struct StrokeReport {
   bool polished = false;
   std::optional<DepthOptimizerResult> polish;
   double milliseconds = 0.0;        // embedding wall time of the whole action
+  // A sculpt (its first piece): the earlier strokes it moved, and the time their
+  // re-embedding took (milliseconds).
+  std::vector<CarriedStrokeMove> movedStrokes;
+  double carryMilliseconds = 0.0;
 };
 
 struct ProxyCacheReport {

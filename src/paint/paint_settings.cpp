@@ -5,11 +5,12 @@
 namespace overcoat {
 
 namespace {
-constexpr std::array<std::pair<PaintTool, const char*>, 5> kToolNames = {{{PaintTool::LevelSet, "level_set"},
+constexpr std::array<std::pair<PaintTool, const char*>, 6> kToolNames = {{{PaintTool::LevelSet, "level_set"},
                                                                           {PaintTool::Hair, "hair"},
                                                                           {PaintTool::Feather, "feather"},
                                                                           {PaintTool::Sculpt, "sculpt"},
-                                                                          {PaintTool::Erase, "erase"}}};
+                                                                          {PaintTool::Erase, "erase"},
+                                                                          {PaintTool::Pin, "pin"}}};
 }  // namespace
 
 const char* paintToolName(PaintTool tool) {

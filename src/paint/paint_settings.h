@@ -12,7 +12,10 @@
 namespace overcoat {
 
 // The active tool: one of the embedding tools, sculpting, or erasing/selecting strokes.
-enum class PaintTool { LevelSet, Hair, Feather, Sculpt, Erase };
+enum class PaintTool { LevelSet, Hair, Feather, Sculpt, Erase, Pin };
+
+// Erase and Pin pick existing strokes by a screen path; they embed nothing.
+inline bool picksStrokes(PaintTool tool) { return tool == PaintTool::Erase || tool == PaintTool::Pin; }
 
 // "level_set", "hair", "feather", "sculpt", "erase".
 const char* paintToolName(PaintTool tool);

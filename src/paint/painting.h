@@ -41,7 +41,7 @@ struct PaintingStroke {
 };
 
 // The painting format version this build writes, and the oldest it reads.
-inline constexpr int kPaintingVersion = 2;
+inline constexpr int kPaintingVersion = 3;
 inline constexpr int kOldestPaintingVersion = 1;
 
 struct Painting {

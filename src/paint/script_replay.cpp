@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "paint/sculpt_carry.h"
 #include "util/error.h"
 
 namespace overcoat {
@@ -14,7 +15,8 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 std::string actionPath(std::size_t i) { return "actions[" + std::to_string(i) + "]"; }
 
 // Embeds `actions` one after another onto `state` (whose actions start empty), sculpts
-// going into the canvas as they come. Reports go to `reports` when given.
+// going into the canvas as they come, each carrying the strokes before it that it reaches
+// (paint/sculpt_carry.h). Reports go to `reports` when given.
 void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, const std::string& file,
               DocumentCanvas& canvas, std::vector<StrokeReport>* reports,
               const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -28,7 +30,7 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
     for (const ScriptProxy& p : state.proxies) canvas.addLevels(p.name, actionLevels(actions, p.name));
   }
 
-  std::size_t strokes = 0, sculpts = 0;
+  std::vector<std::vector<StrokeReport>> actionReports;  // a carried stroke's are replaced
   for (std::size_t ai = 0; ai < actions.size(); ++ai) {
     ActionEmbedding embedded;
     try {
@@ -36,16 +38,36 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
     } catch (const ArgumentError& e) {
       throw FormatError(file, actionPath(ai), e.problem());
     }
-    for (StrokeReport& r : embedded.reports) {
-      r.action = ai;
-      r.index = r.kind == "stroke" ? strokes++ : sculpts++;
-      if (reports) reports->push_back(std::move(r));
-    }
     const bool sculpted = !embedded.action.sculpts.empty();
     state.actions.push_back(std::move(embedded.action));
-    if (sculpted) canvas.sync(state);  // the kernel goes into the exact field; caches forget what it covers
+    actionReports.push_back(std::move(embedded.reports));
+    if (sculpted) {
+      canvas.sync(state);  // the kernel goes into the exact field and the cache
+      const auto start = std::chrono::steady_clock::now();
+      std::vector<CarriedStroke> carried;
+      try {
+        carried = carryStrokes(canvas, state, strokesReachedBySculpt(state, ai));
+      } catch (const ArgumentError& e) {
+        throw FormatError(file, actionPath(ai), "moving the strokes under the sculpt: " + e.problem());
+      }
+      StrokeReport& sculptReport = actionReports.back().front();
+      for (CarriedStroke& c : carried) {
+        sculptReport.movedStrokes.push_back({c.action, c.moved});
+        state.actions[c.action] = std::move(c.embedded);
+        actionReports[c.action] = std::move(c.reports);
+      }
+      sculptReport.carryMilliseconds = millisecondsSince(start);
+    }
     if (progress) progress(ai + 1, actions.size());
   }
+  if (!reports) return;
+  std::size_t strokes = 0, sculpts = 0;
+  for (std::size_t ai = 0; ai < actionReports.size(); ++ai)
+    for (StrokeReport& r : actionReports[ai]) {
+      r.action = ai;
+      r.index = r.kind == "stroke" ? strokes++ : sculpts++;
+      reports->push_back(std::move(r));
+    }
 }
 
 }  // namespace

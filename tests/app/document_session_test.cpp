@@ -100,3 +100,54 @@ TEST_CASE("The session refuses what it cannot do with a message, and changes not
   s.session.finish();
   CHECK(s.hasMessage("nothing to undo"));
 }
+
+TEST_CASE("A sculpt in the session moves the strokes under it, and one undo takes both back", "[app][session]") {
+  Session s;
+  s.session.importProxy(kSphere);
+  s.session.finish();
+  PaintSettings settings;
+  s.session.paint(strokeAcross(240), frontCamera(), settings);
+  s.session.paint(strokeAcross(180), frontCamera(), settings);
+  s.session.finish();
+  REQUIRE(s.session.document().state().actions.size() == 2);
+  const std::string painted = paintingToJson(s.session.document().painting(), "/tmp").dump();
+  const std::vector<Vec3> under = s.session.document().state().actions[0].pieces.at(0).pointsWorld;
+  const std::vector<Vec3> above = s.session.document().state().actions[1].pieces.at(0).pointsWorld;
+  // Pinned: the stroke at y = 180 stays, though the bump reaches it.
+  s.session.pin({Vec2(300, 170), Vec2(300, 190)}, 5.0, frontCamera(), true);
+  s.session.finish();
+  REQUIRE(s.session.document().state().actions[1].input.pinned);
+  CHECK(s.hasMessage("pinned 1 stroke"));
+
+  ScriptAction sculpt;
+  sculpt.type = ActionType::Sculpt;
+  for (int i = 0; i < 5; ++i) {
+    sculpt.sPixels.push_back(Vec2(270.0 + 25.0 * i, 215.0));
+    sculpt.pressure.push_back(1.0);
+  }
+  sculpt.heightWorld = 0.1;
+  sculpt.radiusWorld = 0.45;
+  const std::size_t historyBefore = s.session.document().undoNames().size();
+  s.session.paint(sculpt, frontCamera(), settings);
+  s.session.finish();
+  const DocumentState& state = s.session.document().state();
+  REQUIRE(state.actions.size() == 3);
+  CHECK(s.session.document().undoNames().size() == historyBefore + 1);
+  CHECK(s.hasMessage("the sculpt moved 1 stroke"));
+  // The carried stroke lies on the sculpted surface: f of the canvas's field about 0.
+  REQUIRE(state.actions[0].pieces.size() >= 1);
+  CHECK(state.actions[0].pieces[0].pointsWorld != under);
+  for (const PaintingStroke& piece : state.actions[0].pieces)
+    for (const Vec3& p : piece.pointsWorld) CHECK(std::abs(s.session.canvas().exactField("sphere")->sample(p).value) < 2e-3);
+  CHECK(state.actions[1].pieces.at(0).pointsWorld == above);
+
+  s.session.undo();  // the sculpt and the move together
+  s.session.undo();  // the pin
+  s.session.finish();
+  CHECK(paintingToJson(s.session.document().painting(), "/tmp").dump() == painted);
+  s.session.redo();
+  s.session.redo();
+  s.session.finish();
+  CHECK(s.session.document().state().actions.size() == 3);
+  CHECK(s.session.document().state().actions[0].pieces[0].pointsWorld != under);
+}

@@ -187,7 +187,16 @@ TEST_CASE("a version 1 painting loads with default settings; newer and older ver
   const std::string path = folder.file("p.json");
   savePainting(replayed(folder), path);
   nlohmann::json j = nlohmann::json::parse(test::slurp(path));
-  CHECK(j["version"] == 2);
+  CHECK(j["version"] == 3);
+
+  // Version 2 (before pinned strokes and sculpts that carry them) reads as it was stored.
+  nlohmann::json v2 = j;
+  v2["version"] = 2;
+  test::writeJson(path, v2);
+  const Painting second = loadPainting(path);
+  CHECK(second.loadedVersion == 2);
+  CHECK(second.strokes.size() == 2);
+  CHECK(second.strokes[0].pointsWorld == replayed(folder).strokes[0].pointsWorld);
 
   nlohmann::json v1 = j;
   v1["version"] = 1;
@@ -204,7 +213,7 @@ TEST_CASE("a version 1 painting loads with default settings; newer and older ver
   test::writeJson(path, v1WithSettings);
   CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("brushes"));  // version 1 had no brushes
 
-  for (int version : {0, 3}) {
+  for (int version : {0, 4}) {
     nlohmann::json bad = j;
     bad["version"] = version;
     test::writeJson(path, bad);
@@ -215,7 +224,7 @@ TEST_CASE("a version 1 painting loads with default settings; newer and older ver
       const std::string what = e.what();
       CHECK(what.find(path) != std::string::npos);
       CHECK(what.find("version") != std::string::npos);
-      CHECK(what.find(version == 3 ? "newer" : "unsupported") != std::string::npos);
+      CHECK(what.find(version == 4 ? "newer" : "unsupported") != std::string::npos);
     }
   }
 }

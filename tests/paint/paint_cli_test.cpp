@@ -34,7 +34,7 @@ TEST_CASE("overcoat paint writes a painting and a report with the documented key
                    folder.file("log.txt")) == 0);
     const nlohmann::json p = readJsonFile(painting);
     CHECK(p["format"] == "overcoat-painting");
-    CHECK(p["version"] == 2);
+    CHECK(p["version"] == 3);
     for (const char* key : {"input", "proxies", "cameras", "sculpts", "strokes"}) CHECK(p.contains(key));
     CHECK(p["input"]["format"] == "overcoat-input");
     REQUIRE(p["sculpts"].size() == 1);
@@ -52,6 +52,14 @@ TEST_CASE("overcoat paint writes a painting and a report with the documented key
       for (const char* key : {"iterations", "energy", "fallbacks", "splits", "max_error_voxels", "polished"})
         CHECK(s.contains(key));
     CHECK(r["strokes"][0]["energy"].contains("angle"));
+    CHECK(r["summary"].contains("moved_strokes"));
+    for (const auto& s : r["strokes"])
+      if (s["kind"] == "sculpt" && s["piece"] == 0) {
+        CHECK(s.contains("carry_ms"));
+        REQUIRE(s["moved_strokes"].is_array());
+        for (const auto& m : s["moved_strokes"])
+          for (const char* key : {"action", "max_move", "median_move", "resplit"}) CHECK(m.contains(key));
+      }
     CHECK(r["mode"] == (std::string(mode) == "--cached" ? "cached" : "exact"));
   }
 }
