@@ -77,6 +77,7 @@ nlohmann::json paintReportToJson(const PaintReport& report) {
                          {"median_move", m.moved.medianWorld},
                          {"resplit", m.moved.resplit}});
       movedCount += s.movedStrokes.size();
+      j["reembedded_strokes"] = s.reembeddedStrokes;
       j["moved_strokes"] = std::move(moved);
       j["carry_ms"] = s.carryMilliseconds;
     }

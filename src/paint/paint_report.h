@@ -36,8 +36,9 @@ struct StrokeReport {
   bool polished = false;
   std::optional<DepthOptimizerResult> polish;
   double milliseconds = 0.0;        // embedding wall time of the whole action
-  // A sculpt (its first piece): the earlier strokes it moved, and the time their
-  // re-embedding took (milliseconds).
+  // A sculpt (its first piece): how many earlier strokes it reached and embedded again,
+  // those that moved, and the time their re-embedding took (milliseconds).
+  std::size_t reembeddedStrokes = 0;
   std::vector<CarriedStrokeMove> movedStrokes;
   double carryMilliseconds = 0.0;
 };

@@ -51,8 +51,9 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
         throw FormatError(file, actionPath(ai), "moving the strokes under the sculpt: " + e.problem());
       }
       StrokeReport& sculptReport = actionReports.back().front();
+      sculptReport.reembeddedStrokes = carried.size();
       for (CarriedStroke& c : carried) {
-        sculptReport.movedStrokes.push_back({c.action, c.moved});
+        if (c.moved.maxWorld > 0.0) sculptReport.movedStrokes.push_back({c.action, c.moved});
         state.actions[c.action] = std::move(c.embedded);
         actionReports[c.action] = std::move(c.reports);
       }

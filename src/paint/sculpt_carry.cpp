@@ -1,19 +1,46 @@
 #include "paint/sculpt_carry.h"
 
 #include <algorithm>
+#include <limits>
 
-#include "field/sculpt_index.h"
+#include "geometry/segment_distance.h"
 #include "util/error.h"
 
 namespace overcoat {
 namespace {
 
-bool reaches(const SculptStroke& kernel, const Aabb& support, const PaintingStroke& piece) {
+// A segment's bounds.
+Aabb boundsOf(const Vec3& a, const Vec3& b) {
+  Aabb box;
+  box.extend(a);
+  box.extend(b);
+  return box;
+}
+
+// The distance from the segment [a, b] to the kernel's centerline.
+double centerlineDistance(const Vec3& a, const Vec3& b, const SculptStroke& kernel) {
+  const std::vector<Vec3>& c = kernel.pointsWorld;
+  if (c.size() == 1) return segmentSegmentDistance(a, b, c[0], c[0]);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < c.size(); ++k) best = std::min(best, segmentSegmentDistance(a, b, c[k], c[k + 1]));
+  return best;
+}
+
+// Whether the kernel changes the field anywhere the stroke's embedding looks: within half
+// the stroke's width of a point, or of its view ray between the camera and the point (a
+// bump raised in front of a stroke takes its hit; a hair slides along its rays).
+bool reaches(const SculptStroke& kernel, const Aabb& support, const PaintingStroke& piece, const Camera* camera) {
   for (std::size_t i = 0; i < piece.pointsWorld.size(); ++i) {
     const Vec3& p = piece.pointsWorld[i];
     const double halfWidth = i < piece.widthWorld.size() ? 0.5 * piece.widthWorld[i] : 0.0;
-    if (!support.expanded(halfWidth).contains(p)) continue;
-    if (polylineDistance(p, kernel) < kernel.radius + halfWidth) return true;
+    Vec3 start = p;
+    if (camera && i < piece.rays.size()) {
+      // Back along the ray to the eye (perspective) or the eye's plane (orthographic).
+      const double along = piece.rays[i].dot(camera->forward());
+      if (along > 0.0) start = p - piece.rays[i] * (camera->viewDepth(p) / along);
+    }
+    if (!support.expanded(halfWidth).intersects(boundsOf(start, p))) continue;
+    if (centerlineDistance(start, p, kernel) < kernel.radius + halfWidth) return true;
   }
   return false;
 }
@@ -36,9 +63,10 @@ std::vector<std::size_t> strokesReachedBySculpt(const DocumentState& state, std:
     if (action.input.type != ActionType::Stroke || action.input.pinned || action.input.proxy != sculpt.input.proxy)
       continue;
     bool hit = false;
+    const ScriptCamera* camera = state.findCamera(action.input.camera);
     for (std::size_t k = 0; k < kernels.size() && !hit; ++k)
       for (const PaintingStroke& piece : action.pieces)
-        if (reaches(kernels[k], supports[k], piece)) {
+        if (reaches(kernels[k], supports[k], piece, camera ? &camera->camera : nullptr)) {
           hit = true;
           break;
         }

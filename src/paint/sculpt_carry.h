@@ -14,8 +14,9 @@
 namespace overcoat {
 
 // The stroke actions before `sculptAction` (a sculpt of `state`) that it reaches: on its
-// proxy, not pinned, with a point closer to one of its kernels' centerlines than the
-// kernel's radius plus half the stroke's width at that point. Ascending.
+// proxy, not pinned, with a point, or the view ray in front of it, closer to one of its
+// kernels' centerlines than the kernel's radius plus half the stroke's width there (the
+// field changes only there, and embedding reads the field along the rays). Ascending.
 std::vector<std::size_t> strokesReachedBySculpt(const DocumentState& state, std::size_t sculptAction);
 
 struct CarriedStroke {

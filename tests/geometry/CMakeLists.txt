@@ -1,1 +1,1 @@
-overcoat_add_test(test_geometry SOURCES triangle_closest_point_test.cpp LIBS overcoat_geometry LABEL geometry)
+overcoat_add_test(test_geometry SOURCES triangle_closest_point_test.cpp segment_distance_test.cpp LIBS overcoat_geometry LABEL geometry)

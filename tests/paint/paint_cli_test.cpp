@@ -56,6 +56,7 @@ TEST_CASE("overcoat paint writes a painting and a report with the documented key
     for (const auto& s : r["strokes"])
       if (s["kind"] == "sculpt" && s["piece"] == 0) {
         CHECK(s.contains("carry_ms"));
+        CHECK(s["reembedded_strokes"] >= s["moved_strokes"].size());
         REQUIRE(s["moved_strokes"].is_array());
         for (const auto& m : s["moved_strokes"])
           for (const char* key : {"action", "max_move", "median_move", "resplit"}) CHECK(m.contains(key));

@@ -146,6 +146,23 @@ TEST_CASE("which strokes a sculpt reaches: its proxy, before it, unpinned, withi
   state.actions.push_back(sculpt);
   state.actions.push_back(stroke("ball", Vec3(0.5, 0, 0), 0.2, false));      // after the sculpt
   CHECK(strokesReachedBySculpt(state, 5) == std::vector<std::size_t>{0, 2});
+
+  // Seen from above, a stroke 3 below the kernel is reached through its rays; one whose
+  // rays pass 2 to the side is not.
+  ScriptCamera above;
+  above.name = "above";
+  above.camera.eye = Vec3(0.5, 5, 0);
+  above.camera.target = Vec3(0.5, 0, 0);
+  above.camera.up = Vec3(0, 0, 1);
+  state.cameras.push_back(above);
+  for (const double x : {0.5, 2.5}) {
+    DocumentAction behind = stroke("ball", Vec3(x, -3, 0), 0.0, false);
+    behind.input.camera = "above";
+    for (const Vec3& p : behind.pieces[0].pointsWorld) behind.pieces[0].rays.push_back((p - above.camera.eye).normalized());
+    state.actions.insert(state.actions.begin() + 5, behind);
+  }
+  // Now: 0..4 as before, 5 (x = 2.5), 6 (x = 0.5), the sculpt at 7.
+  CHECK(strokesReachedBySculpt(state, 7) == std::vector<std::size_t>{0, 2, 6});
   CHECK_THROWS_AS(strokesReachedBySculpt(state, 0), ArgumentError);
 }
 
