@@ -67,7 +67,7 @@ InputEvent parseEvent(const JsonReader& e) {
     ev.type = InputEvent::Type::Tool;
     const JsonReader name = e.member("name");
     if (!parsePaintTool(name.string(), ev.tool.tool))
-      name.fail("unknown tool '" + name.string() + "' (level_set, hair, feather, sculpt, erase)");
+      name.fail("unknown tool '" + name.string() + "' (level_set, hair, feather, sculpt, erase, pin)");
     if (auto l = e.optionalMember("level")) ev.tool.level = l->numberIn(-1e6, 1e6);
     if (auto ls = e.optionalMember("levels")) {
       const std::size_t n = ls->arraySize(1, 2);

@@ -30,7 +30,7 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
   app->add_option("INPUT", opt->input,
                   "Input script (JSON, format overcoat-input, version 1), or a painting whose input to replay")
       ->required();
-  app->add_option("-o,--output", opt->output, "Painting to write (JSON, format overcoat-painting, version 2)")
+  app->add_option("-o,--output", opt->output, "Painting to write (JSON, format overcoat-painting, version 3)")
       ->required();
   CLI::Option* exact = app->add_flag("--exact", opt->exact, "Embed on the exact field (the default)");
   CLI::Option* cached =

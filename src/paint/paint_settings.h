@@ -1,7 +1,7 @@
 #pragma once
 // What the artist has chosen to paint with next (paper 3.3.3, 3.4): the tool, its levels
 // and jitter, the sculpt radius and height, the brush, and the named brush presets. Saved
-// with the painting (version 2) so a reopened painting continues with the same tools.
+// with the painting (since version 2) so a reopened painting continues with the same tools.
 
 #include <string>
 #include <vector>

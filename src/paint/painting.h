@@ -1,9 +1,11 @@
 #pragma once
-// A painting (format "overcoat-painting", version 2; paper 3.2, DESIGN.md §5): its input
+// A painting (format "overcoat-painting", version 3; paper 3.2, DESIGN.md §5): its input
 // (so it can be replayed), the proxies and cameras, the sculpt strokes, the embedded paint
 // strokes in paint order, the brush presets and the current tool settings. Paths inside a
-// painting are relative to its own folder. Version 1 files (no brushes, no settings) load
-// with default settings and are saved as version 2.
+// painting are relative to its own folder. Version 3 strokes may be pinned, and its sculpts
+// carry the strokes painted before them (paint/sculpt_carry.h). Version 2 files (embedded
+// without the carry) load with their strokes as stored; version 1 files (no brushes, no
+// settings) with default settings. Both are saved as version 3.
 
 #include <nlohmann/json.hpp>
 #include <string>
