@@ -436,6 +436,26 @@ TEST_CASE("twenty strokes on the dense bee demo are all kept, each shown once em
   CHECK(stats.at("splats").get<double>() > 200000);
   for (const char* key : {"frame_ms", "view_frame_ms", "render_ms"})
     for (const char* q : {"median", "p95", "max"}) CHECK(stats.at(key).at(q).is_number());
+
+  // The same session, then a sculpt across the new rows, which moves the strokes under it,
+  // then Ctrl+Z: the painting is the one saved without the sculpt, point for point.
+  json sculpted = events;
+  sculpted.push_back({{"type", "tool"}, {"name", "sculpt"}, {"level", 0.0}, {"height", 0.05}, {"radius", 0.2}});
+  drag(sculpted, "left", 420, 300, 540, 300, 12);
+  sculpted.push_back(wait(2));
+  sculpted.push_back({{"type", "key"}, {"key", "Z"}, {"mods", {"ctrl"}}});
+  sculpted.push_back(wait(2));
+  const CommandResult undone = app.run(sculpted, "--save '" + app.path("undone.json").string() + "'", painting);
+  REQUIRE(undone.exitCode == 0);
+  INFO(undone.err);
+  CHECK(undone.err.find("the sculpt moved") != std::string::npos);  // it re-embedded strokes
+  const overcoat::Painting restored = loadSaved(app.path("undone.json"));
+  CHECK(restored.sculpts.empty());
+  REQUIRE(restored.strokes.size() == saved.strokes.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < saved.strokes.size(); ++i)
+    if (restored.strokes[i].pointsWorld != saved.strokes[i].pointsWorld) ++differing;
+  CHECK(differing == 0);
 }
 
 TEST_CASE("a --stats file in a missing folder is refused before the window opens", "[app]") {
