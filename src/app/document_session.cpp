@@ -50,7 +50,7 @@ std::vector<std::size_t> strokesUnderPath(const DocumentState& state, const std:
   return hit;
 }
 
-std::string worldUnits(double d) {
+std::string formatWorldUnits(double d) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", d);
   return text;
@@ -213,7 +213,8 @@ void DocumentSession::carryStrokes() {
   // The sculpt is the last action and in the canvas now (execute synced it): the strokes it
   // reaches are embedded again on the worker and join the sculpt's history entry.
   const DocumentState& state = document_.state();
-  std::vector<std::size_t> reached = strokesReachedBySculpt(state, state.actions.size() - 1);
+  std::vector<std::size_t> reached =
+      strokesReachedBySculpt(state, state.actions.size() - 1, carryMarginWorld(*canvas_, state.actions.back().input.proxy));
   if (reached.empty()) return;
   DocumentState view;  // what the worker reads: the views, the proxies and those strokes
   view.proxies = state.proxies;
@@ -242,15 +243,21 @@ void DocumentSession::carryStrokes() {
         if (document_.revision() != sculpted) return;
         std::vector<StrokePieces> pieces;
         double largest = 0.0;
+        std::size_t moved = 0;
         for (CarriedStroke& c : *carried) {
           largest = std::max(largest, c.moved.maxWorld);
+          if (c.moved.maxWorld > 0.0 || c.moved.resplit) ++moved;
           pieces.push_back({c.action, std::move(c.embedded.pieces)});
         }
-        document_.amendLast(replacePiecesCommand(std::move(pieces)));
+        try {
+          document_.amendLast(replacePiecesCommand(std::move(pieces)));
+        } catch (const std::exception& e) {
+          post(MessageLevel::Error, std::string("the strokes under the sculpt were not moved: ") + e.what());
+          return;
+        }
         documentChanged();
-        post(MessageLevel::Info, "the sculpt moved " + std::to_string(carried->size()) +
-                                     (carried->size() == 1 ? " stroke" : " strokes") + ", the farthest by " +
-                                     worldUnits(largest) + " world units");
+        post(MessageLevel::Info, "the sculpt moved " + std::to_string(moved) + (moved == 1 ? " stroke" : " strokes") +
+                                     ", the farthest by " + formatWorldUnits(largest) + " world units");
       });
 }
 

@@ -14,7 +14,8 @@ std::vector<StrokeMove> strokeMoves(const std::vector<DocumentAction>& before, c
   std::vector<StrokeMove> moves;
   for (std::size_t a = 0; a < before.size(); ++a) {
     const std::vector<StrokeDisplacement> pieces = pieceDisplacements(before[a].pieces, after[a].pieces);
-    for (std::size_t k = 0; k < pieces.size(); ++k) moves.push_back({a, pieces[k].resplit ? 0 : k, pieces[k]});
+    // One entry a piece when the stroke kept its pieces, else one for the whole stroke.
+    for (std::size_t k = 0; k < pieces.size(); ++k) moves.push_back({a, k, pieces[k]});
   }
   return moves;
 }

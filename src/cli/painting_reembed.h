@@ -24,8 +24,8 @@ struct ProxyChange {
 };
 
 struct StrokeMove {
-  std::size_t action = 0, piece = 0;  // piece 0 and moved.resplit: the stroke split otherwise,
-                                      // compared as a whole
+  std::size_t action = 0, piece = 0;  // piece 0 stands for the whole stroke when it split
+                                      // into another number of pieces
   StrokeDisplacement moved;
 };
 

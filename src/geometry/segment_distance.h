@@ -23,9 +23,9 @@ inline double segmentSegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3&
       s = std::clamp(-c / a, 0.0, 1.0);
     } else {
       const double b = d1.dot(d2), denom = a * e - b * b;
-      // Closest points of the two lines, then clamped onto each segment in turn; parallel
-      // segments (denom 0) start from s = 0.
-      s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      // Closest points of the two lines, then clamped onto each segment in turn. Parallel
+      // segments (denom lost to rounding) start from s = 0: every s is as close there.
+      s = denom > 1e-12 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
       t = (b * s + f) / e;
       if (t < 0.0) {
         t = 0.0;

@@ -17,6 +17,10 @@ struct Brush {
   // the opacity ignored pressure.
   double pressureToWidth = 1.0;
   double pressureToOpacity = 0.0;
+  // A brush tip image (render/brush_tip_image.h): its absolute path; when set it replaces
+  // `shape`. Files write it relative to their own folder; bundled tips are in
+  // data/brushes/. Empty: the procedural shape.
+  std::string tip{};
 
   bool operator==(const Brush&) const = default;
 };

@@ -198,7 +198,6 @@ class ReplaceCanvas final : public DocumentCommand {
   std::vector<DocumentAction> actions_;
 };
 
-
 // Gives stroke actions new pieces (strokes a sculpt carried), keeping the old ones for undo.
 class ReplacePieces final : public DocumentCommand {
  public:
@@ -220,6 +219,7 @@ class ReplacePieces final : public DocumentCommand {
   std::vector<StrokePieces> pieces_;
 };
 
+// Pins or unpins strokes: sculpts leave pinned ones where they are (paint/sculpt_carry.h).
 class SetPinned final : public DocumentCommand {
  public:
   SetPinned(std::vector<std::size_t> indices, bool pinned) : indices_(std::move(indices)), pinned_(pinned) {

@@ -66,8 +66,8 @@ void parsePoints(const JsonReader& r, ScriptAction& a, const InputScriptLimits& 
   }
 }
 
-Brush parseBrush(const JsonReader& r) {
-  r.allowOnly({"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"});
+Brush parseBrush(const JsonReader& r, const std::string& folder, bool checkFiles) {
+  r.allowOnly({"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"});
   Brush b;
   const JsonReader color = r.member("color");
   color.arraySize(4, 4);
@@ -76,6 +76,14 @@ Brush parseBrush(const JsonReader& r) {
   if (auto shape = r.optionalMember("shape")) b.shape = shape->choice({"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"});
   if (auto k = r.optionalMember("pressure_to_width")) b.pressureToWidth = k->numberIn(0.0, 1.0);
   if (auto k = r.optionalMember("pressure_to_opacity")) b.pressureToOpacity = k->numberIn(0.0, 1.0);
+  if (auto tip = r.optionalMember("tip")) {
+    const std::string name = tip->string();
+    if (name.empty()) tip->fail("the brush tip file name is empty");
+    b.tip = resolveFileIn(folder, name);
+    std::error_code ec;
+    if (checkFiles && !std::filesystem::is_regular_file(b.tip, ec))
+      throw IoError(tip->file(), tip->path(), "brush tip file '" + name + "' not found (looked for " + b.tip + ")");
+  }
   return b;
 }
 
@@ -94,8 +102,8 @@ LevelJitter parseJitter(const JsonReader& r, bool& seedGiven) {
   return j;
 }
 
-ScriptAction parseAction(const JsonReader& r, const InputScript& script, const InputScriptLimits& limits,
-                         bool& seedGiven) {
+ScriptAction parseAction(const JsonReader& r, const InputScript& script, const std::string& folder, bool checkFiles,
+                         const InputScriptLimits& limits, bool& seedGiven) {
   seedGiven = false;
   ScriptAction a;
   const std::string type = r.member("type").choice({"stroke", "sculpt"});
@@ -127,7 +135,7 @@ ScriptAction parseAction(const JsonReader& r, const InputScript& script, const I
       a.tool.jitter = parseJitter(*jitter, seedGiven);
       a.hasJitter = true;
     }
-    a.brush = parseBrush(r.member("brush"));
+    a.brush = parseBrush(r.member("brush"), folder, checkFiles);
     if (auto pinned = r.optionalMember("pinned")) a.pinned = pinned->boolean();
   }
   const JsonReader camera = r.member("camera");
@@ -141,6 +149,11 @@ ScriptAction parseAction(const JsonReader& r, const InputScript& script, const I
 }
 
 }  // namespace
+
+std::string resolveFileIn(const std::string& folder, const std::string& name) {
+  const std::filesystem::path p(name);
+  return (p.is_absolute() ? p : std::filesystem::path(folder) / p).lexically_normal().string();
+}
 
 const ScriptProxy* InputScript::findProxy(const std::string& name) const {
   for (const ScriptProxy& p : proxies)
@@ -179,12 +192,9 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
     const JsonReader fileField = r.member("file");
     p.file = fileField.string();
     if (p.file.empty()) fileField.fail("the file name is empty");
-    const std::filesystem::path resolved = std::filesystem::path(p.file).is_absolute()
-                                               ? std::filesystem::path(p.file)
-                                               : std::filesystem::path(folder) / p.file;
-    p.path = resolved.lexically_normal().string();
+    p.path = resolveFileIn(folder, p.file);
     std::error_code ec;
-    p.missing = !std::filesystem::is_regular_file(resolved, ec);
+    p.missing = !std::filesystem::is_regular_file(p.path, ec);
     if (checkFiles && p.missing)
       throw IoError(file, fileField.path(), "mesh file '" + p.file + "' not found (looked for " + p.path + ")");
     if (auto t = r.optionalMember("transform")) p.worldFromMesh = parseTransform(*t);
@@ -209,7 +219,7 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
   StrokeSeeder seeder(script.seed);
   for (std::size_t i = 0; i < nActions; ++i) {
     bool seedGiven = false;
-    script.actions.push_back(parseAction(actions.element(i), script, limits, seedGiven));
+    script.actions.push_back(parseAction(actions.element(i), script, folder, checkFiles, limits, seedGiven));
     ScriptAction& a = script.actions.back();
     if (a.type != ActionType::Stroke) continue;
     const std::uint64_t derived = seeder.next(a);
@@ -245,7 +255,8 @@ nlohmann::json cameraToJson(const ScriptCamera& sc) {
 }
 
 nlohmann::json inputScriptToJson(const InputScript& script,
-                                 const std::function<std::string(const ScriptProxy&)>& proxyFile) {
+                                 const std::function<std::string(const ScriptProxy&)>& proxyFile,
+                                 const std::function<std::string(const std::string&)>& tipFile) {
   nlohmann::json proxies = nlohmann::json::array();
   for (const ScriptProxy& p : script.proxies) {
     nlohmann::json transform = nlohmann::json::array();
@@ -282,6 +293,7 @@ nlohmann::json inputScriptToJson(const InputScript& script,
       if (a.brush.pressureToWidth != defaults.pressureToWidth) j["brush"]["pressure_to_width"] = a.brush.pressureToWidth;
       if (a.brush.pressureToOpacity != defaults.pressureToOpacity)
         j["brush"]["pressure_to_opacity"] = a.brush.pressureToOpacity;
+      if (!a.brush.tip.empty()) j["brush"]["tip"] = tipFile(a.brush.tip);
       if (a.pinned) j["pinned"] = true;  // written only when pinned, as "visible"
     }
     j["points"] = points;

@@ -82,9 +82,14 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
                              bool checkFiles = true, const std::string& pathPrefix = "",
                              const InputScriptLimits& limits = {});
 
-// The script as JSON (version 1), proxy files written as `proxyFile(proxy)`.
-nlohmann::json inputScriptToJson(const InputScript& script,
-                                 const std::function<std::string(const ScriptProxy&)>& proxyFile);
+// The script as JSON (version 1), proxy files written as `proxyFile(proxy)` and brush tip
+// images as `tipFile(absolute path)` (by default as they are).
+nlohmann::json inputScriptToJson(
+    const InputScript& script, const std::function<std::string(const ScriptProxy&)>& proxyFile,
+    const std::function<std::string(const std::string&)>& tipFile = [](const std::string& path) { return path; });
+
+// `name` as a file of `folder`: itself when absolute, else folder/name; normalised.
+std::string resolveFileIn(const std::string& folder, const std::string& name);
 
 // Why `worldFromMesh` cannot be a proxy transform ("" when it can): its bottom row must be
 // 0 0 0 1 (affine) and its 3x3 part invertible.

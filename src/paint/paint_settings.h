@@ -17,7 +17,7 @@ enum class PaintTool { LevelSet, Hair, Feather, Sculpt, Erase, Pin };
 // Erase and Pin pick existing strokes by a screen path; they embed nothing.
 inline bool picksStrokes(PaintTool tool) { return tool == PaintTool::Erase || tool == PaintTool::Pin; }
 
-// "level_set", "hair", "feather", "sculpt", "erase".
+// "level_set", "hair", "feather", "sculpt", "erase", "pin".
 const char* paintToolName(PaintTool tool);
 // The tool of that name; false when there is none.
 bool parsePaintTool(const std::string& name, PaintTool& tool);

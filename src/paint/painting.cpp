@@ -42,17 +42,20 @@ std::string relativeTo(const std::string& path, const std::string& folder) {
 
 // The pressure settings are written only where they differ from the defaults, so files
 // from before they existed save unchanged.
-nlohmann::json brushToJson(const Brush& b) {
+// A brush tip image is written relative to the painting's folder, as proxy files are.
+nlohmann::json brushToJson(const Brush& b, const std::string& folder) {
   nlohmann::json j = {{"color", b.color}, {"width_px", b.widthPixels}, {"shape", b.shape}};
   const Brush defaults;
   if (b.pressureToWidth != defaults.pressureToWidth) j["pressure_to_width"] = b.pressureToWidth;
   if (b.pressureToOpacity != defaults.pressureToOpacity) j["pressure_to_opacity"] = b.pressureToOpacity;
+  if (!b.tip.empty()) j["tip"] = relativeTo(b.tip, folder);
   return j;
 }
 
 // `keys`: what the object may hold (a version-1 stroke brush may not hold the optional
 // pressure_to_width / pressure_to_opacity, which version 2 added).
-Brush readBrush(const JsonReader& r, std::initializer_list<const char*> keys) {
+// A tip file need not exist: the painting opens, and drawing it says what is missing.
+Brush readBrush(const JsonReader& r, std::initializer_list<const char*> keys, const std::string& folder) {
   r.allowOnly(keys);
   Brush b;
   const std::vector<double> color = readNumberArray(r.member("color"), 4, 0.0, 1.0);
@@ -61,17 +64,21 @@ Brush readBrush(const JsonReader& r, std::initializer_list<const char*> keys) {
   b.shape = r.member("shape").choice({"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"});
   if (auto k = r.optionalMember("pressure_to_width")) b.pressureToWidth = k->numberIn(0.0, 1.0);
   if (auto k = r.optionalMember("pressure_to_opacity")) b.pressureToOpacity = k->numberIn(0.0, 1.0);
+  if (auto tip = r.optionalMember("tip")) {
+    if (tip->string().empty()) tip->fail("the brush tip file name is empty");
+    b.tip = resolveFileIn(folder, tip->string());
+  }
   return b;
 }
 
-nlohmann::json settingsToJson(const PaintSettings& s) {
+nlohmann::json settingsToJson(const PaintSettings& s, const std::string& folder) {
   nlohmann::json j = {{"tool", paintToolName(s.tool)},
           {"level", s.level},
           {"end_level", s.endLevel},
           {"jitter", {{"amount", s.jitter.amount}, {"per", jitterPerName(s.jitter.per)}, {"seed", s.jitter.seed}}},
           {"sculpt_height", s.sculptHeightWorld},
           {"sculpt_radius", s.sculptRadiusWorld},
-          {"brush", brushToJson(s.brush)},
+          {"brush", brushToJson(s.brush, folder)},
           {"pressure_from_speed", s.pressureFromSpeed}};
   // Written only where it is not the default, so older files save unchanged.
   if (s.depthOffsetWorld != kDefaultDepthOffsetWorld) j["depth_offset"] = s.depthOffsetWorld;
@@ -87,11 +94,13 @@ LevelJitter readJitter(const JsonReader& r) {
   return j;
 }
 
-PaintSettings readSettings(const JsonReader& r) {
+PaintSettings readSettings(const JsonReader& r, const std::string& folder, long long version) {
   r.allowOnly({"tool", "level", "end_level", "jitter", "sculpt_height", "sculpt_radius", "brush",
                "pressure_from_speed", "depth_offset"});
   PaintSettings s;
-  parsePaintTool(r.member("tool").choice({"level_set", "hair", "feather", "sculpt", "erase"}), s.tool);
+  const JsonReader tool = r.member("tool");
+  parsePaintTool(tool.choice({"level_set", "hair", "feather", "sculpt", "erase", "pin"}), s.tool);
+  if (s.tool == PaintTool::Pin && version < 3) tool.fail("the pin tool came with version 3");
   s.level = r.member("level").number();
   s.endLevel = r.member("end_level").number();
   s.jitter = readJitter(r.member("jitter"));
@@ -100,7 +109,8 @@ PaintSettings readSettings(const JsonReader& r) {
   s.sculptHeightWorld = height.number();
   if (!(std::abs(s.sculptHeightWorld) < s.sculptRadiusWorld))
     height.fail("the sculpt height must be below the sculpt radius in magnitude");
-  s.brush = readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"});
+  s.brush = version == 2 ? readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"}, folder)
+                         : readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"}, folder);
   s.pressureFromSpeed = r.member("pressure_from_speed").boolean();
   if (auto c = r.optionalMember("depth_offset")) s.depthOffsetWorld = c->numberIn(0.0, 1e12);
   return s;
@@ -110,7 +120,8 @@ PaintSettings readSettings(const JsonReader& r) {
 
 nlohmann::json paintingToJson(const Painting& painting, const std::string& folder) {
   const auto proxyFile = [&](const ScriptProxy& p) { return relativeTo(p.path, folder); };
-  const nlohmann::json input = inputScriptToJson(painting.input, proxyFile);
+  const auto tipFile = [&](const std::string& path) { return relativeTo(path, folder); };
+  const nlohmann::json input = inputScriptToJson(painting.input, proxyFile, tipFile);
 
   nlohmann::json sculpts = nlohmann::json::array();
   for (const PaintingSculpt& s : painting.sculpts)
@@ -138,7 +149,7 @@ nlohmann::json paintingToJson(const Painting& painting, const std::string& folde
     else
       j["levels"] = {s.tool.level, s.tool.endLevel};
     j["jitter"] = {{"amount", s.tool.jitter.amount}, {"per", jitterPerName(s.tool.jitter.per)}, {"seed", s.tool.jitter.seed}};
-    j["brush"] = brushToJson(s.brush);
+    j["brush"] = brushToJson(s.brush, folder);
     j["color"] = s.brush.color;
     j["opacity"] = s.brush.color[3];
     j["points"] = vec3Array(s.pointsWorld);
@@ -150,7 +161,7 @@ nlohmann::json paintingToJson(const Painting& painting, const std::string& folde
   }
   nlohmann::json brushes = nlohmann::json::array();
   for (const NamedBrush& b : painting.brushes) {
-    nlohmann::json j = brushToJson(b.brush);
+    nlohmann::json j = brushToJson(b.brush, folder);
     j["name"] = b.name;
     brushes.push_back(std::move(j));
   }
@@ -163,7 +174,7 @@ nlohmann::json paintingToJson(const Painting& painting, const std::string& folde
           {"sculpts", sculpts},
           {"strokes", strokes},
           {"brushes", brushes},
-          {"settings", settingsToJson(painting.settings)}};
+          {"settings", settingsToJson(painting.settings, folder)}};
 }
 
 void savePainting(const Painting& painting, const std::string& path) {
@@ -267,9 +278,9 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
       s.tool.endLevel = l[1];
     }
     s.tool.jitter = readJitter(r.member("jitter"));
-    s.brush = version == 1 ? readBrush(r.member("brush"), {"color", "width_px", "shape"})
-                           : readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width",
-                                                           "pressure_to_opacity"});
+    s.brush = version == 1 ? readBrush(r.member("brush"), {"color", "width_px", "shape"}, folder)
+              : version == 2 ? readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"}, folder)
+                             : readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"}, folder);
     const std::vector<double> topColor = readNumberArray(r.member("color"), 4, 0.0, 1.0);
     for (std::size_t k = 0; k < 4; ++k)
       if (topColor[k] != s.brush.color[k]) r.member("color").fail("does not match brush.color");
@@ -298,7 +309,8 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
     for (std::size_t i = 0, n = brushes.arraySize(0, 10000); i < n; ++i) {
       const JsonReader r = brushes.element(i);
       NamedBrush b;
-      b.brush = readBrush(r, {"name", "color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"});
+      b.brush = version == 2 ? readBrush(r, {"name", "color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"}, folder)
+                             : readBrush(r, {"name", "color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"}, folder);
       const JsonReader name = r.member("name");
       b.name = name.string();
       if (b.name.empty()) name.fail("a brush name must not be empty");
@@ -306,7 +318,7 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
         if (other.name == b.name) name.fail("duplicate brush name '" + b.name + "'");
       painting.brushes.push_back(std::move(b));
     }
-    painting.settings = readSettings(root.member("settings"));
+    painting.settings = readSettings(root.member("settings"), folder, version);
   }
   return painting;
 }

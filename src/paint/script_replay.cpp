@@ -45,15 +45,18 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
       canvas.sync(state);  // the kernel goes into the exact field and the cache
       const auto start = std::chrono::steady_clock::now();
       std::vector<CarriedStroke> carried;
-      try {
-        carried = carryStrokes(canvas, state, strokesReachedBySculpt(state, ai));
-      } catch (const ArgumentError& e) {
-        throw FormatError(file, actionPath(ai), "moving the strokes under the sculpt: " + e.problem());
+      for (std::size_t stroke : strokesReachedBySculpt(state, ai, carryMarginWorld(canvas, actions[ai].proxy))) {
+        try {
+          std::vector<CarriedStroke> one = carryStrokes(canvas, state, {stroke});
+          carried.push_back(std::move(one.front()));
+        } catch (const ArgumentError& e) {
+          throw FormatError(file, actionPath(stroke), "moving it with the sculpt " + actionPath(ai) + ": " + e.problem());
+        }
       }
       StrokeReport& sculptReport = actionReports.back().front();
       sculptReport.reembeddedStrokes = carried.size();
       for (CarriedStroke& c : carried) {
-        if (c.moved.maxWorld > 0.0) sculptReport.movedStrokes.push_back({c.action, c.moved});
+        if (c.moved.maxWorld > 0.0 || c.moved.resplit) sculptReport.movedStrokes.push_back({c.action, c.moved});
         state.actions[c.action] = std::move(c.embedded);
         actionReports[c.action] = std::move(c.reports);
       }

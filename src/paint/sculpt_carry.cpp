@@ -1,6 +1,7 @@
 #include "paint/sculpt_carry.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "geometry/segment_distance.h"
@@ -29,15 +30,16 @@ double centerlineDistance(const Vec3& a, const Vec3& b, const SculptStroke& kern
 // Whether the kernel changes the field anywhere the stroke's embedding looks: within half
 // the stroke's width of a point, or of its view ray between the camera and the point (a
 // bump raised in front of a stroke takes its hit; a hair slides along its rays).
-bool reaches(const SculptStroke& kernel, const Aabb& support, const PaintingStroke& piece, const Camera* camera) {
+bool reaches(const SculptStroke& kernel, const Aabb& support, const PaintingStroke& piece, const Camera* camera,
+             double marginWorld) {
   for (std::size_t i = 0; i < piece.pointsWorld.size(); ++i) {
     const Vec3& p = piece.pointsWorld[i];
-    const double halfWidth = i < piece.widthWorld.size() ? 0.5 * piece.widthWorld[i] : 0.0;
+    const double halfWidth = (i < piece.widthWorld.size() ? 0.5 * piece.widthWorld[i] : 0.0) + marginWorld;
     Vec3 start = p;
     if (camera && i < piece.rays.size()) {
       // Back along the ray to the eye (perspective) or the eye's plane (orthographic).
-      const double along = piece.rays[i].dot(camera->forward());
-      if (along > 0.0) start = p - piece.rays[i] * (camera->viewDepth(p) / along);
+      const double along = piece.rays[i].dot(camera->forward()), depth = camera->viewDepth(p);
+      if (along > 0.0 && depth > 0.0) start = p - piece.rays[i] * (depth / along);
     }
     if (!support.expanded(halfWidth).intersects(boundsOf(start, p))) continue;
     if (centerlineDistance(start, p, kernel) < kernel.radius + halfWidth) return true;
@@ -47,7 +49,7 @@ bool reaches(const SculptStroke& kernel, const Aabb& support, const PaintingStro
 
 }  // namespace
 
-std::vector<std::size_t> strokesReachedBySculpt(const DocumentState& state, std::size_t sculptAction) {
+std::vector<std::size_t> strokesReachedBySculpt(const DocumentState& state, std::size_t sculptAction, double marginWorld) {
   if (sculptAction >= state.actions.size() || state.actions[sculptAction].input.type != ActionType::Sculpt)
     throw ArgumentError("sculpt", "action " + std::to_string(sculptAction) + " is not a sculpt");
   const DocumentAction& sculpt = state.actions[sculptAction];
@@ -66,7 +68,7 @@ std::vector<std::size_t> strokesReachedBySculpt(const DocumentState& state, std:
     const ScriptCamera* camera = state.findCamera(action.input.camera);
     for (std::size_t k = 0; k < kernels.size() && !hit; ++k)
       for (const PaintingStroke& piece : action.pieces)
-        if (reaches(kernels[k], supports[k], piece, camera ? &camera->camera : nullptr)) {
+        if (reaches(kernels[k], supports[k], piece, camera ? &camera->camera : nullptr, marginWorld)) {
           hit = true;
           break;
         }
@@ -81,6 +83,7 @@ std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const Docu
   for (std::size_t a : strokeActions) {
     if (a >= state.actions.size()) throw ArgumentError("sculpt", "no stroke action " + std::to_string(a));
     const DocumentAction& before = state.actions[a];
+    if (before.input.type != ActionType::Stroke) throw ArgumentError("sculpt", "action " + std::to_string(a) + " is not a stroke");
     ActionEmbedding again = embedAction(canvas, state, before.input);
     CarriedStroke c;
     c.action = a;
@@ -90,6 +93,11 @@ std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const Docu
     carried.push_back(std::move(c));
   }
   return carried;
+}
+
+double carryMarginWorld(const DocumentCanvas& canvas, const std::string& proxy) {
+  const FieldCache* cache = canvas.cache(proxy);
+  return cache ? std::sqrt(3.0) * cache->voxelSize() : 0.0;
 }
 
 }  // namespace overcoat

@@ -16,8 +16,14 @@ namespace overcoat {
 // The stroke actions before `sculptAction` (a sculpt of `state`) that it reaches: on its
 // proxy, not pinned, with a point, or the view ray in front of it, closer to one of its
 // kernels' centerlines than the kernel's radius plus half the stroke's width there (the
-// field changes only there, and embedding reads the field along the rays). Ascending.
-std::vector<std::size_t> strokesReachedBySculpt(const DocumentState& state, std::size_t sculptAction);
+// field changes only there, and embedding reads the field along the rays), the radius
+// grown by `marginWorld` (carryMarginWorld). Ascending.
+std::vector<std::size_t> strokesReachedBySculpt(const DocumentState& state, std::size_t sculptAction,
+                                                double marginWorld = 0.0);
+
+// How far beyond R a sculpt changes the field `canvas` paints `proxy` on: a cache's
+// interpolant reads corners up to a voxel diagonal away; the exact field, nothing.
+double carryMarginWorld(const DocumentCanvas& canvas, const std::string& proxy);
 
 struct CarriedStroke {
   std::size_t action = 0;

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "app/document_session.h"
+#include "paint/sculpt_carry.h"
 #include "embed/embed_fixtures.h"
 #include "app_fixtures.h"
 
@@ -140,6 +141,10 @@ TEST_CASE("A sculpt in the session moves the strokes under it, and one undo take
   for (const PaintingStroke& piece : state.actions[0].pieces)
     for (const Vec3& p : piece.pointsWorld) CHECK(std::abs(s.session.canvas().exactField("sphere")->sample(p).value) < 2e-3);
   CHECK(state.actions[1].pieces.at(0).pointsWorld == above);
+  // Control: unpinned, the sculpt would have reached it.
+  DocumentState unpinned = state;
+  unpinned.actions[1].input.pinned = false;
+  CHECK(strokesReachedBySculpt(unpinned, 2) == std::vector<std::size_t>{0, 1});
 
   s.session.undo();  // the sculpt and the move together
   s.session.undo();  // the pin

@@ -41,11 +41,13 @@ TEST_CASE("segment distance matches a brute force", "[geometry][segment]") {
     if (k % 6 == 3) p1 = p0;                           // a point and a segment
     if (k % 6 == 4) p1 = p0, q1 = q0;                  // two points
     if (k % 6 == 5) q0 = p1 + Vec3(0, 0, 0.2), q1 = q0 + (p1 - p0);  // collinear-ish, past the end
+    if (k % 12 == 7) q1 = q0 + (p1 - p0) + Vec3(1e-9, -1e-9, 2e-9);  // nearly parallel
+    if (k % 12 == 9) p1 = p0 + Vec3(1e-7, 0, 0);                     // tiny
     const double fast = segmentSegmentDistance(p0, p1, q0, q1);
     const double slow = bruteForceDistance(p0, p1, q0, q1);
     INFO("case " << k);
     CHECK(fast == Approx(slow).margin(1e-5));
-    CHECK(fast <= slow + 1e-12);  // never more than a point pair it could have found
+    CHECK(fast <= slow + 1e-8);  // never more than a point pair it could have found, to rounding
     CHECK(segmentSegmentDistance(q0, q1, p0, p1) == Approx(fast).margin(1e-12));
   }
 }

@@ -192,11 +192,16 @@ TEST_CASE("a version 1 painting loads with default settings; newer and older ver
   // Version 2 (before pinned strokes and sculpts that carry them) reads as it was stored.
   nlohmann::json v2 = j;
   v2["version"] = 2;
+  v2["strokes"][0]["points"][0] = {0.25, 0.5, 2.0};  // what an older build stored stays
   test::writeJson(path, v2);
   const Painting second = loadPainting(path);
   CHECK(second.loadedVersion == 2);
   CHECK(second.strokes.size() == 2);
-  CHECK(second.strokes[0].pointsWorld == replayed(folder).strokes[0].pointsWorld);
+  CHECK(second.strokes[0].pointsWorld[0] == Vec3(0.25, 0.5, 2.0));
+  nlohmann::json v2Pin = v2;
+  v2Pin["settings"]["tool"] = "pin";
+  test::writeJson(path, v2Pin);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("version 3"));
 
   nlohmann::json v1 = j;
   v1["version"] = 1;

@@ -96,7 +96,15 @@ TEST_CASE("a sculpt carries the strokes under it onto the new surface", "[paint]
     REQUIRE(sculptReport->movedStrokes.size() == 1);
     const CarriedStrokeMove& m = sculptReport->movedStrokes[0];
     CHECK(m.action == 0);
-    CHECK(m.moved.maxWorld == Approx(strokeDisplacement(piecesOf(before.painting, 0), moved).maxWorld));
+    CHECK(sculptReport->reembeddedStrokes == 1);  // not the pinned one, nor the one above
+    // The largest move, point by point (the strokes split alike here).
+    const std::vector<PaintingStroke> old = piecesOf(before.painting, 0);
+    REQUIRE(old.size() == moved.size());
+    double largest = 0.0;
+    for (std::size_t k = 0; k < old.size(); ++k)
+      for (std::size_t i = 0; i < std::min(old[k].pointsWorld.size(), moved[k].pointsWorld.size()); ++i)
+        largest = std::max(largest, (old[k].pointsWorld[i] - moved[k].pointsWorld[i]).norm());
+    CHECK(m.moved.maxWorld == Approx(largest));
     CHECK(m.moved.maxWorld > 0.05);
     CHECK(m.moved.maxWorld < 0.2);
     CHECK(m.moved.medianWorld > 0.02);
@@ -163,6 +171,17 @@ TEST_CASE("which strokes a sculpt reaches: its proxy, before it, unpinned, withi
   }
   // Now: 0..4 as before, 5 (x = 2.5), 6 (x = 0.5), the sculpt at 7.
   CHECK(strokesReachedBySculpt(state, 7) == std::vector<std::size_t>{0, 2, 6});
+  // The same through an orthographic view; and a margin (a cache's voxel diagonal) reaches
+  // stroke 1, 0.05 beyond R plus half its width.
+  for (ScriptCamera& c : state.cameras)
+    if (c.name == "above") {
+      c.camera.projection = Projection::Orthographic;
+      c.camera.orthoHeight = 4.0;
+    }
+  for (std::size_t a : {5, 6})
+    for (Vec3& r : state.actions[a].pieces[0].rays) r = Vec3(0, -1, 0);
+  CHECK(strokesReachedBySculpt(state, 7) == std::vector<std::size_t>{0, 2, 6});
+  CHECK(strokesReachedBySculpt(state, 7, 0.06) == std::vector<std::size_t>{0, 1, 2, 6});
   CHECK_THROWS_AS(strokesReachedBySculpt(state, 0), ArgumentError);
 }
 
@@ -218,6 +237,17 @@ TEST_CASE("stroke displacement: corresponding points by index, else the nearest"
   CHECK(d.medianWorld == Approx(0.25));  // of 0.1, 0.2, 0.3, 0.4
   CHECK(d.meanWorld == Approx(0.25));
   CHECK_FALSE(d.resplit);
+  // Odd and skewed: the median is the middle move, not the mean.
+  PaintingStroke h = a;
+  h.pointsWorld = {Vec3(0, 0, 0.1), Vec3(1, 0, 0.1), Vec3(2, 0, 2.0)};
+  PaintingStroke three = a;
+  three.pointsWorld.resize(3);
+  const StrokeDisplacement skewed = strokeDisplacement({three}, {h});
+  CHECK(skewed.medianWorld == Approx(0.1));
+  CHECK(skewed.meanWorld == Approx(2.2 / 3));
+  CHECK(skewed.maxWorld == Approx(2.0));
+  // A stroke with no pieces left counts as split differently.
+  CHECK(strokeDisplacement({a}, {}).resplit);
   // Split in two: each old point against the nearest new one.
   PaintingStroke c = b, e = b;
   c.pointsWorld.resize(2);

@@ -1,0 +1,97 @@
+#include "render/brush_tip_image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "util/error.h"
+
+// Private to this file: the test programs that read PNGs link their own copy.
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wdouble-promotion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+namespace overcoat {
+namespace {
+
+struct Coverage {
+  int width = 0, height = 0;
+  std::vector<float> texels;  // 0..1, row-major
+  float at(int x, int y) const {
+    return texels[static_cast<std::size_t>(std::clamp(y, 0, height - 1)) * width + std::clamp(x, 0, width - 1)];
+  }
+};
+
+Coverage readCoverage(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw IoError(path, "", "the brush tip image cannot be opened (missing, a directory or unreadable)");
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info(path.c_str(), &w, &h, &channels))
+    throw FormatError(path, "", std::string("not a PNG image stb_image can read (") + stbi_failure_reason() + ")");
+  if (w > kMaxBrushTipPixels || h > kMaxBrushTipPixels)
+    throw FormatError(path, "", "the brush tip is " + std::to_string(w) + "x" + std::to_string(h) +
+                                    " pixels; at most " + std::to_string(kMaxBrushTipPixels) + " a side is read");
+  // Two channels are grey + alpha, four RGBA: the alpha is the coverage. Otherwise the grey
+  // (or the luminance of RGB) is.
+  const bool hasAlpha = channels == 2 || channels == 4;
+  const int wanted = hasAlpha ? 2 : 1;
+  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(path.c_str(), &w, &h, &channels, wanted), stbi_image_free);
+  if (!pixels) throw FormatError(path, "", std::string("the brush tip image cannot be decoded (") + stbi_failure_reason() + ")");
+  Coverage c;
+  c.width = w;
+  c.height = h;
+  c.texels.resize(static_cast<std::size_t>(w) * h);
+  for (std::size_t i = 0; i < c.texels.size(); ++i) c.texels[i] = pixels.get()[i * wanted + (hasAlpha ? 1 : 0)] / 255.0f;
+  return c;
+}
+
+// The mean of the source over the target texel's footprint [x0, x1) x [y0, y1) (source
+// pixels), each source pixel weighted by its overlap.
+double boxAverage(const Coverage& c, double x0, double x1, double y0, double y1) {
+  double sum = 0.0, weight = 0.0;
+  for (int y = static_cast<int>(std::floor(y0)); y < static_cast<int>(std::ceil(y1)); ++y) {
+    const double wy = std::min(y1, y + 1.0) - std::max(y0, double(y));
+    for (int x = static_cast<int>(std::floor(x0)); x < static_cast<int>(std::ceil(x1)); ++x) {
+      const double wx = std::min(x1, x + 1.0) - std::max(x0, double(x));
+      sum += wx * wy * c.at(x, y);
+      weight += wx * wy;
+    }
+  }
+  return weight > 0.0 ? sum / weight : 0.0;
+}
+
+double bilinear(const Coverage& c, double x, double y) {
+  const double fx = x - 0.5, fy = y - 0.5;  // texel centres at half-integers
+  const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
+  const double tx = fx - x0, ty = fy - y0;
+  return (1 - ty) * ((1 - tx) * c.at(x0, y0) + tx * c.at(x0 + 1, y0)) + ty * ((1 - tx) * c.at(x0, y0 + 1) + tx * c.at(x0 + 1, y0 + 1));
+}
+
+}  // namespace
+
+BrushTexture loadBrushTip(const std::string& path, int size) {
+  if (size < 8) throw ArgumentError("loadBrushTip", "brush textures need at least 8 texels a side");
+  const Coverage source = readCoverage(path);
+  BrushTexture t;
+  t.sizePixels = size;
+  t.coverage.resize(static_cast<std::size_t>(size) * size);
+  const double sx = double(source.width) / size, sy = double(source.height) / size;  // source pixels a texel
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      const double c = sx >= 1.0 && sy >= 1.0 ? boxAverage(source, i * sx, (i + 1) * sx, j * sy, (j + 1) * sy)
+                                              : bilinear(source, (i + 0.5) * sx, (j + 0.5) * sy);
+      t.coverage[static_cast<std::size_t>(j) * size + i] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c, 0.0, 1.0)));
+    }
+  return t;
+}
+
+}  // namespace overcoat
