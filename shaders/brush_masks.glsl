@@ -1,5 +1,5 @@
 // Brush masks: coverage 0..1 at brush coordinates q (x along the stroke, y across, the
-// unit disc is the brush's diameter). aa is the anti-aliasing ramp width in brush units
+// unit disc is the brush's diameter). Layers 0-4 are the shapes, the rest tip images. aa is the anti-aliasing ramp width in brush units
 // (one pixel = 1 / radius in pixels). The formulas are those of src/render/brush_textures.cpp,
 // which samples them into the texture layers; OVERCOAT_TEXTURED_MASKS reads those layers
 // instead (what GPUs do fastest), otherwise they are evaluated here (llvmpipe: cheaper than
@@ -14,7 +14,17 @@ float brushMask(float layer, vec2 q, float aa) {
   return texture(brushes, vec3(0.5 + 0.5 * q, layer)).r;
 }
 #else
+uniform sampler2DArray brushes;  // its layers past the square: the brush tip images
+
+// A tip image, with an explicit level of detail (the tile compositor samples it in a loop,
+// where derivatives mean nothing): one pixel is aa brush units, aa / 2 of the texture.
+float tipMask(float layer, vec2 q, float aa) {
+  float texelsPerPixel = 0.5 * aa * float(textureSize(brushes, 0).x);
+  return textureLod(brushes, vec3(0.5 + 0.5 * q, layer), log2(max(texelsPerPixel, 1.0))).r;
+}
+
 float brushMask(float layer, vec2 q, float aa) {
+  if (layer > 4.5) return tipMask(layer, q, aa);  // a branch: most paintings never take it
   vec2 a = abs(q);
   float r = length(q);
   float soft = 1.0 - smoothstep(0.3, 1.0, r);

@@ -11,7 +11,7 @@ layout(location = 2) in uint brushLayer;          // BrushShape
 // The viewport is the image grown by a margin on every side (points are culled by their
 // centre), given as (x0, y0, width, height) in image pixels.
 uniform vec4 viewportPixels;
-uniform int squareLayer;   // the one brush whose mask reaches beyond the unit disc
+uniform int squareLayer;   // the square and the tip images after it reach beyond the unit disc
 
 // Two flat vec4s: llvmpipe sets up every varying of every point, so fewer is faster (the
 // same five values in five varyings measured 10-15% slower on 450k small splats).
@@ -24,8 +24,9 @@ void main() {
                      1.0 - 2.0 * (p.y - viewportPixels.y) / viewportPixels.w, 0.0, 1.0);
   float c = cos(centerRadiusAngle.w), s = sin(centerRadiusAngle.w);
   float radius = centerRadiusAngle.z;
-  // A rotated square reaches |cos| + |sin| of its radius; every other mask lies in its disc.
-  float reach = int(brushLayer) == squareLayer ? abs(c) + abs(s) : 1.0;
+  // A rotated square (or tip image) reaches |cos| + |sin| of its radius; the shapes before
+  // it lie in its disc.
+  float reach = int(brushLayer) >= squareLayer ? abs(c) + abs(s) : 1.0;
   float halfSize = radius * reach + 0.5;  // + half a pixel so the rim is anti-aliased (see splat.vert)
   gl_PointSize = 2.0 * halfSize;
   color = colorPremultiplied;

@@ -7,7 +7,7 @@
 #include "brush_masks.glsl"
 
 // Per splat, as SplatRenderer writes it (16 bytes): the centre in image pixels, x with the
-// brush layer in its 3 lowest mantissa bits (under 0.002 px below x = 4096); the brush's
+// brush layer in its 5 lowest mantissa bits (under 0.016 px below x = 4096); the brush's
 // x axis over its radius as two halves (its length is one pixel in brush units); the
 // premultiplied RGBA as unorm8 x 4.
 struct TileSplat {
@@ -34,9 +34,9 @@ void main() {
   for (uint i = entryRange.x; i < end; ++i) {
     TileSplat s = splats[entries[i]];
     vec2 axis = unpackHalf2x16(s.axis);
-    vec2 d = p - vec2(uintBitsToFloat(s.xAndLayer & ~7u), s.y);
+    vec2 d = p - vec2(uintBitsToFloat(s.xAndLayer & ~31u), s.y);
     vec2 q = vec2(dot(d, axis), dot(d, vec2(-axis.y, axis.x)));
-    sum += (1.0 - sum.a) * brushMask(float(s.xAndLayer & 7u), q, length(axis)) * unpackUnorm4x8(s.rgba);
+    sum += (1.0 - sum.a) * brushMask(float(s.xAndLayer & 31u), q, length(axis)) * unpackUnorm4x8(s.rgba);
     if (sum.a >= opaqueAlpha) break;
   }
   fragColor = sum;

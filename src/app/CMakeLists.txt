@@ -36,7 +36,8 @@ add_executable(overcoat-app
   event_script.cpp frame_stats.cpp navigation.cpp stroke_capture.cpp tablet_pressure.cpp
   view_texture.cpp viewport_camera.cpp window_gl_context.cpp)
 # GLFW must not pull in the legacy <GL/gl.h>: the renderer's glcorearb.h declares the GL types.
-target_compile_definitions(overcoat-app PRIVATE GLFW_INCLUDE_NONE)
+target_compile_definitions(overcoat-app PRIVATE GLFW_INCLUDE_NONE
+                                                  OVERCOAT_BRUSH_DIR="${PROJECT_SOURCE_DIR}/data/brushes")
 target_link_libraries(overcoat-app PRIVATE overcoat_app_session overcoat_imgui_backends overcoat_render overcoat_paint overcoat_cache
                                            CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 if(X11_FOUND AND XI_LIBRARY AND XI_INCLUDE_DIR)

@@ -189,7 +189,9 @@ void App::frame() {
     proxyPreviewFailed_ = false;
     const auto updateStart = FrameStats::Clock::now();
     try {
-      RenderScene next = renderSceneFromPainting(session_.document().painting(), session_.document().path());
+      RenderScene next = renderSceneFromPainting(session_.document().painting(), session_.document().path(), true);
+      for (const std::string& error : next.brushTipErrors)
+        if (reportedTipErrors_.insert(error).second) post(MessageLevel::Error, "brush tip not drawn (its strokes use their shape): " + error);
       attachProxyFields(next, session_.canvas(), false);  // a proxy without a canvas: the session said why
       if (!scene_) scene_ = std::make_unique<RenderScene>();
       *scene_ = std::move(next);
@@ -429,6 +431,7 @@ void App::onBrushChange(const BrushChange& c) {
   if (c.color) settings_.brush.color = *c.color;
   if (c.widthPixels) settings_.brush.widthPixels = *c.widthPixels;
   if (c.shape) settings_.brush.shape = *c.shape;
+  if (c.tip) settings_.brush.tip = *c.tip;
 }
 
 bool App::overUi(const Vec2& p) const {

@@ -9,6 +9,7 @@
 // (open, save, recent, autosave, recovery, the exports without GL) are DocumentFiles
 // (document_files.h, GL-free too).
 
+#include <set>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -107,6 +108,7 @@ class App {
   void drawSidePanel();
   void drawToolSection();
   void drawBrushSection();
+  void drawBrushTipChoice(Brush& brush);
   void drawProxySection();
   void drawCameraSection();
   void drawHistorySection();
@@ -142,6 +144,7 @@ class App {
   double lastRenderMs_ = 0.0;
   bool viewDirty_ = true;
   bool proxyPreviewFailed_ = false;            // this renderer could not load a proxy
+  std::set<std::string> reportedTipErrors_;    // brush tip errors already shown
   bool showLevelPreview_ = true;               // the level set of the selected proxy, translucent
   std::optional<LevelPreview> renderedLevelPreview_;  // what the view texture shows
 
@@ -210,6 +213,8 @@ class App {
   // Panel state.
   char cameraName_[64] = "view";
   char presetName_[64] = "preset";
+  char tipFile_[512] = "";                               // the brush panel's tip file field
+  std::optional<std::vector<std::string>> bundledTips_;  // read when the brush panel first shows
   std::array<float, 3> proxyTranslate_ = {0, 0, 0};
   std::array<float, 3> proxyRotateDeg_ = {0, 0, 0};
   float proxyScale_ = 1.0f;

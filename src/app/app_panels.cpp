@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 
@@ -56,6 +57,20 @@ void decomposeTransform(const Mat4& m, std::array<float, 3>& t, std::array<float
   rDeg = {float(e[2] * 180.0 / std::numbers::pi), float(e[1] * 180.0 / std::numbers::pi), float(e[0] * 180.0 / std::numbers::pi)};
   for (float& angle : rDeg)
     if (std::abs(angle) < 1e-4f) angle = 0.0f;  // no "-0.000" in the fields
+}
+
+// The brush tip images shipped in data/brushes (OVERCOAT_BRUSH_DIR overrides the folder),
+// sorted by name.
+std::vector<std::string> bundledBrushTips() {
+  namespace fs = std::filesystem;
+  const char* env = std::getenv("OVERCOAT_BRUSH_DIR");
+  const fs::path folder = env && *env ? fs::path(env) : fs::path(OVERCOAT_BRUSH_DIR);
+  std::vector<std::string> tips;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
+    if (e.path().extension() == ".png") tips.push_back(fs::absolute(e.path()).lexically_normal().string());
+  std::sort(tips.begin(), tips.end());
+  return tips;
 }
 
 }  // namespace
@@ -202,6 +217,30 @@ void App::drawToolSection() {
   }
 }
 
+void App::drawBrushTipChoice(Brush& b) {
+  namespace fs = std::filesystem;
+  if (!bundledTips_) bundledTips_ = bundledBrushTips();
+  // A tip image replaces the shape.
+  const std::string none = "none (the shape)";
+  const std::string label = b.tip.empty() ? none : fs::path(b.tip).stem().string();
+  if (ImGui::BeginCombo("tip", label.c_str())) {
+    if (ImGui::Selectable(none.c_str(), b.tip.empty())) b.tip.clear();
+    for (const std::string& path : *bundledTips_)
+      if (ImGui::Selectable(fs::path(path).stem().string().c_str(), b.tip == path)) b.tip = path;
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("A brush tip image (grey or alpha PNG) stamped instead of the shape");
+  ImGui::InputText("##tipfile", tipFile_, sizeof tipFile_);
+  ImGui::SameLine();
+  if (ImGui::Button("use tip file") && tipFile_[0]) {
+    std::error_code ec;
+    if (fs::is_regular_file(tipFile_, ec))
+      b.tip = fs::absolute(tipFile_).lexically_normal().string();
+    else
+      post(MessageLevel::Error, std::string(tipFile_) + ": no such brush tip image");
+  }
+}
+
 void App::drawBrushSection() {
   Brush& b = settings_.brush;
   float width = float(b.widthPixels);
@@ -214,6 +253,7 @@ void App::drawBrushSection() {
       if (ImGui::Selectable(s, b.shape == s)) b.shape = s;
     ImGui::EndCombo();
   }
+  drawBrushTipChoice(b);
   float toWidth = float(b.pressureToWidth), toOpacity = float(b.pressureToOpacity);
   if (ImGui::SliderFloat("pressure > width", &toWidth, 0.0f, 1.0f, "%.2f")) b.pressureToWidth = std::clamp(double(toWidth), 0.0, 1.0);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: pressure leaves the width alone; 1: width proportional to pressure");

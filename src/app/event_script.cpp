@@ -3,8 +3,10 @@
 #include <GLFW/glfw3.h>
 
 #include <cctype>
+#include <filesystem>
 #include <map>
 
+#include "paint/input_script.h"
 #include "util/json_reader.h"
 #include "util/error.h"
 
@@ -38,7 +40,7 @@ MouseButton parseButton(const JsonReader& b) {
   return MouseButton::Left;
 }
 
-InputEvent parseEvent(const JsonReader& e) {
+InputEvent parseEvent(const JsonReader& e, const std::string& folder) {
   InputEvent ev;
   ev.where = e.path();
   const std::string type = e.member("type").choice({"move", "down", "up", "key", "scroll", "tool", "brush", "wait"});
@@ -81,7 +83,7 @@ InputEvent parseEvent(const JsonReader& e) {
     }
     if (auto j = e.optionalMember("jitter")) ev.tool.jitterAmount = j->numberIn(0.0, 1e6);
   } else if (type == "brush") {
-    e.allowOnly({"type", "color", "width_px", "shape"});
+    e.allowOnly({"type", "color", "width_px", "shape", "tip"});
     ev.type = InputEvent::Type::Brush;
     if (auto c = e.optionalMember("color")) {
       const std::vector<double> v = c->numbers(4);
@@ -100,6 +102,8 @@ InputEvent parseEvent(const JsonReader& e) {
       if (!known) s->fail("unknown brush shape '" + shape + "'");
       ev.brush.shape = shape;
     }
+    // A tip image, relative to the event file's folder; "" goes back to the shape.
+    if (auto t = e.optionalMember("tip")) ev.brush.tip = t->string().empty() ? "" : resolveFileIn(folder, t->string());
   } else {
     e.allowOnly({"type", "frames"});
     ev.type = InputEvent::Type::Wait;
@@ -140,7 +144,8 @@ std::vector<InputEvent> loadEventScript(const std::string& path) {
   const std::size_t n = events.arraySize(0, 1000000);
   std::vector<InputEvent> out;
   out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) out.push_back(parseEvent(events.element(i)));
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  for (std::size_t i = 0; i < n; ++i) out.push_back(parseEvent(events.element(i), folder.empty() ? "." : folder));
   return out;
 }
 

@@ -7,7 +7,7 @@
 //   {"type":"scroll","x":..,"y":..,"steps":..}
 //   {"type":"tool","name":"level_set|hair|feather|sculpt|erase","level":..,"levels":[..],
 //    "height":..,"radius":..,"jitter":..}
-//   {"type":"brush","color":[r,g,b,a],"width_px":..,"shape":".."}
+//   {"type":"brush","color":[r,g,b,a],"width_px":..,"shape":"..","tip":"tip.png"}
 //   {"type":"wait","frames":N}
 // Pointer events also take an optional "mods" list (Shift+middle drag pans).
 

@@ -35,6 +35,7 @@ struct BrushChange {
   std::optional<std::array<double, 4>> color;  // straight RGBA 0..1
   std::optional<double> widthPixels;
   std::optional<std::string> shape;
+  std::optional<std::string> tip;  // absolute path, or "" for the shape
 };
 
 struct InputEvent {

@@ -9,6 +9,9 @@ namespace overcoat {
 
 enum class BrushShape { RoundSoft = 0, RoundHard = 1, Flat = 2, Bristle = 3, Square = 4 };
 inline constexpr int kBrushShapeCount = 5;
+// Brush tip images (brush_tip_image.h) follow the shapes in the texture array: tip k is layer
+// kBrushShapeCount + k. The tile compositor keeps the layer in 5 bits.
+inline constexpr int kMaxBrushTips = 32 - kBrushShapeCount;
 // The seed of the bristle brush's streaks unless a caller picks another.
 inline constexpr std::uint32_t kDefaultBrushSeed = 1;
 

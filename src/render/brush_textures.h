@@ -34,6 +34,9 @@ std::array<BristleWave, 3> bristleWaves(std::uint32_t seed);
 //   square:     the whole square.
 double brushCoverage(BrushShape shape, double u, double v, double aaWidth, const std::array<BristleWave, 3>& waves);
 
+// The brush texture array's side, texels: the procedural masks and the tip images alike.
+inline constexpr int kBrushTipTexturePixels = 128;
+
 struct BrushTexture {
   int sizePixels = 0;                  // square, sizePixels x sizePixels texels
   std::vector<std::uint8_t> coverage;  // row-major, row 0 at v = -1; 0..255

@@ -40,17 +40,18 @@ Coverage readCoverage(const std::string& path) {
   if (w > kMaxBrushTipPixels || h > kMaxBrushTipPixels)
     throw FormatError(path, "", "the brush tip is " + std::to_string(w) + "x" + std::to_string(h) +
                                     " pixels; at most " + std::to_string(kMaxBrushTipPixels) + " a side is read");
-  // Two channels are grey + alpha, four RGBA: the alpha is the coverage. Otherwise the grey
-  // (or the luminance of RGB) is.
-  const bool hasAlpha = channels == 2 || channels == 4;
-  const int wanted = hasAlpha ? 2 : 1;
-  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(path.c_str(), &w, &h, &channels, wanted), stbi_image_free);
+  // Read as grey + alpha (RGB becomes its luminance). An alpha that is not opaque
+  // everywhere is the coverage; otherwise the grey is (a grey image saved with alpha).
+  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(path.c_str(), &w, &h, &channels, 2), stbi_image_free);
   if (!pixels) throw FormatError(path, "", std::string("the brush tip image cannot be decoded (") + stbi_failure_reason() + ")");
+  const std::size_t count = static_cast<std::size_t>(w) * h;
+  bool alphaCovers = false;
+  for (std::size_t i = 0; i < count && !alphaCovers; ++i) alphaCovers = pixels.get()[2 * i + 1] != 255;
   Coverage c;
   c.width = w;
   c.height = h;
-  c.texels.resize(static_cast<std::size_t>(w) * h);
-  for (std::size_t i = 0; i < c.texels.size(); ++i) c.texels[i] = pixels.get()[i * wanted + (hasAlpha ? 1 : 0)] / 255.0f;
+  c.texels.resize(count);
+  for (std::size_t i = 0; i < count; ++i) c.texels[i] = pixels.get()[2 * i + (alphaCovers ? 1 : 0)] / 255.0f;
   return c;
 }
 

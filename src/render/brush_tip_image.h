@@ -1,6 +1,6 @@
 #pragma once
-// Brush tips an artist brings as images (paint/brush.h, Brush::tip): a PNG (or any image
-// stb_image reads) whose alpha, or grey level when it has no alpha, is the tip's coverage,
+// Brush tips an artist brings as images (paint/brush.h, Brush::tip): a PNG whose alpha, or
+// grey level (RGB: luminance) when its alpha is opaque everywhere, is the tip's coverage,
 // u along the stroke left to right, v across it top to bottom. Resampled into a square
 // layer of the renderer's brush texture array, next to the procedural shapes
 // (brush_textures.h).

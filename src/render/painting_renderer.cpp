@@ -50,6 +50,7 @@ PaintingRenderer::PaintingRenderer(GlContext& context, const RenderScene& scene,
       frameSplats_(std::make_unique<SplatList>()) {
   context_.makeCurrent();
   splats_ = std::make_unique<SplatRenderer>(context_.gl(), splatOptions);
+  splats_->setBrushTips(scene_.brushTips);
 }
 
 PaintingRenderer::~PaintingRenderer() = default;
@@ -61,6 +62,8 @@ PaintingRenderer::FieldKey PaintingRenderer::keyOf(const RenderProxy& proxy) {
 void PaintingRenderer::sceneChanged() {
   proxiesPrepared_ = false;  // re-checked against the fields on the next render with proxies
   centerlines_.reset();
+  context_.makeCurrent();
+  splats_->setBrushTips(scene_.brushTips);  // uploads only images that changed
 }
 
 void PaintingRenderer::prepareProxies() {

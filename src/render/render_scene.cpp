@@ -1,9 +1,11 @@
 #include "render/render_scene.h"
 
 #include <climits>
+#include <map>
 
 #include "paint/document_canvas.h"
 #include "render/brush_shape.h"
+#include "render/brush_tip_image.h"
 #include "util/error.h"
 
 namespace overcoat {
@@ -98,7 +100,7 @@ RenderStroke renderStroke(const PaintingStroke& s, const Camera* camera, const s
 
 }  // namespace
 
-RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file) {
+RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file, bool allowMissingTips) {
   RenderScene scene;
   scene.sourcePath = file;
   scene.cameras = painting.input.cameras;
@@ -111,9 +113,27 @@ RenderScene renderSceneFromPainting(const Painting& painting, const std::string&
                               std::to_string(kMaxImageSidePixels) + " pixels a side)");
   }
   scene.strokes.reserve(painting.strokes.size());
+  std::map<std::string, int> tipOfFile;  // -1: could not be read
   for (std::size_t i = 0; i < painting.strokes.size(); ++i) {
-    const ScriptCamera* camera = painting.input.findCamera(painting.strokes[i].camera);
-    scene.strokes.push_back(renderStroke(painting.strokes[i], camera ? &camera->camera : nullptr, file, i));
+    const PaintingStroke& stroke = painting.strokes[i];
+    const ScriptCamera* camera = painting.input.findCamera(stroke.camera);
+    scene.strokes.push_back(renderStroke(stroke, camera ? &camera->camera : nullptr, file, i));
+    if (stroke.brush.tip.empty()) continue;
+    auto [it, added] = tipOfFile.try_emplace(stroke.brush.tip, -1);
+    if (added) {
+      const std::string where = at("strokes", i) + ".brush.tip";
+      if (scene.brushTips.size() == static_cast<std::size_t>(kMaxBrushTips))
+        throw FormatError(file, where, "more than " + std::to_string(kMaxBrushTips) + " brush tip images in one painting");
+      try {
+        scene.brushTips.push_back(loadBrushTip(stroke.brush.tip, kBrushTipTexturePixels));
+        scene.brushTipFiles.push_back(stroke.brush.tip);
+        it->second = static_cast<int>(scene.brushTips.size()) - 1;
+      } catch (const Error& e) {
+        if (!allowMissingTips) throw FormatError(file, where, e.what());
+        scene.brushTipErrors.push_back(e.what());
+      }
+    }
+    scene.strokes.back().brush.tip = it->second;
   }
   scene.proxies = painting.input.proxies;
   scene.sculpts = painting.sculpts;

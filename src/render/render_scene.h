@@ -10,6 +10,7 @@
 
 #include "geometry/aabb.h"
 #include "paint/painting.h"
+#include "render/brush_textures.h"
 #include "render/render_stroke.h"
 
 namespace overcoat {
@@ -34,6 +35,12 @@ struct RenderScene {
   // none is not previewed.
   std::vector<RenderProxy> proxyFields;
   double depthOffsetWorld = kDefaultDepthOffsetWorld;  // the painting's C of eq. 10
+  // The brush tip images the strokes use (RenderStroke::brush.tip indexes them), read at
+  // kBrushTipTexturePixels, with their files; and, when tips may be missing, why a tip
+  // could not be read (its strokes then draw their shape).
+  std::vector<BrushTexture> brushTips;
+  std::vector<std::string> brushTipFiles;
+  std::vector<std::string> brushTipErrors;
 
   // The camera with this name, or nullptr.
   const ScriptCamera* findCamera(const std::string& name) const;
@@ -48,10 +55,13 @@ struct RenderScene {
 // Largest image side a painting or a flag may ask for, pixels.
 inline constexpr int kMaxImageSidePixels = 16384;
 
-// The render view of a validated painting. `file` names it in errors. Throws FormatError
-// (file, JSON path, problem) for what the painting allows but the renderer cannot draw: a
-// camera larger than kMaxImageSidePixels, a sequence number beyond the renderer's range.
-RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file);
+// The render view of a validated painting, with its brush tip images read. `file` names it
+// in errors. Throws FormatError (file, JSON path, problem) for what the painting allows but
+// the renderer cannot draw: a camera larger than kMaxImageSidePixels, a sequence number
+// beyond the renderer's range, more than kMaxBrushTips tip images, and, unless
+// `allowMissingTips` (the app: its strokes then draw their shape, and brushTipErrors says
+// why), a tip image that cannot be read (the loader's message: IoError, FormatError).
+RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file, bool allowMissingTips = false);
 
 // Gives the scene the field of each of its visible proxies from `canvas`, which has synced
 // the same painting (canvasOfPainting, or the app's live canvas). requireAll: throws the

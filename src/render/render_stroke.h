@@ -17,6 +17,7 @@ namespace overcoat {
 // How a stroke is stamped, as a brush setting.
 struct BrushSettings {
   BrushShape shape = BrushShape::RoundSoft;
+  int tip = -1;  // a brush tip image (RenderScene::brushTips) drawn instead of the shape; -1: none
   // How much pressure scales the width (0: not at all, 1: width * pressure). 0 by default,
   // because the embedder already stores width = width_px * pressure * world size of a pixel.
   double pressureToWidth = 0.0;

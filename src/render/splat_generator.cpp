@@ -178,7 +178,8 @@ class StrokeStamper {
     s.angleRadians = static_cast<float>(angle);
     for (int c = 0; c < 3; ++c) s.rgbaPremultiplied[c] = unorm16(std::clamp(n.color[c], 0.0, 1.0) * alpha);
     s.rgbaPremultiplied[3] = unorm16(alpha);
-    s.brushLayer = static_cast<std::uint32_t>(f_.brush.shape);
+    s.brushLayer = f_.brush.tip >= 0 ? static_cast<std::uint32_t>(kBrushShapeCount + f_.brush.tip)
+                                     : static_cast<std::uint32_t>(f_.brush.shape);
     float key = f_.fixedKey;
     if (!f_.screenSpace) {
       const double rayNorm = n.ray.norm();

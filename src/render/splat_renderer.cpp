@@ -60,7 +60,8 @@ void bindSplatAttributes(const GlFunctions& gl, GLuint divisor) {
 // How far the splat's quad reaches from its centre, pixels (with the anti-aliasing margin),
 // for an axis-aligned point holding it.
 float pointHalfSize(const SplatInstance& s) {
-  const float reach = s.brushLayer == static_cast<std::uint32_t>(BrushShape::Square)
+  // The square and the tip images fill their whole box; the other shapes the unit disc.
+  const float reach = s.brushLayer >= static_cast<std::uint32_t>(BrushShape::Square)
                           ? std::abs(std::cos(s.angleRadians)) + std::abs(std::sin(s.angleRadians))
                           : 1.0f;
   return s.radiusPixels * reach + 0.5f;
@@ -193,23 +194,47 @@ SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& 
   gl.GetFloatv(GL_POINT_SIZE_RANGE, pointRange);
   maxPointHalfPixels_ = 0.5f * std::max(pointRange[1], 1.0f);
 
-  // One layer per BrushShape, mipmapped: splats range from 1 pixel to the whole image.
-  const int texels = options.brushTexturePixels;
-  const std::vector<BrushTexture> masks = makeBrushTextures(texels);
-  gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindTexture(GL_TEXTURE_2D_ARRAY, brushes_.id());
-  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl.TexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R8, texels, texels, kBrushShapeCount, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
-  for (int layer = 0; layer < kBrushShapeCount; ++layer)
-    gl.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer, texels, texels, 1, GL_RED, GL_UNSIGNED_BYTE,
-                     masks[static_cast<std::size_t>(layer)].coverage.data());
-  gl.GenerateMipmap(GL_TEXTURE_2D_ARRAY);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  // Outside the mask is zero coverage (the default border colour), for the quad's margin.
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-  gl.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+  texturePixels_ = options.brushTexturePixels;
+  uploadBrushLayers();
   checkGlError(gl, "splat renderer setup");
+}
+
+void SplatRenderer::setBrushTips(std::vector<BrushTexture> tips) {
+  if (tips.size() > static_cast<std::size_t>(kMaxBrushTips))
+    throw ArgumentError("setBrushTips", std::to_string(tips.size()) + " brush tips; at most " +
+                                            std::to_string(kMaxBrushTips) + " are drawn");
+  for (const BrushTexture& t : tips)
+    if (t.sizePixels != texturePixels_ || t.coverage.size() != static_cast<std::size_t>(t.sizePixels) * t.sizePixels)
+      throw ArgumentError("setBrushTips", "a brush tip of " + std::to_string(t.sizePixels) + " texels; the renderer's are " +
+                                              std::to_string(texturePixels_));
+  if (tips.size() == tips_.size() &&
+      std::equal(tips.begin(), tips.end(), tips_.begin(), [](const BrushTexture& a, const BrushTexture& b) { return a.coverage == b.coverage; }))
+    return;  // the same images: nothing to upload
+  tips_ = std::move(tips);
+  uploadBrushLayers();
+  checkGlError(gl_, "brush tip upload");
+}
+
+void SplatRenderer::uploadBrushLayers() {
+  // One layer per BrushShape, then the tips, mipmapped: splats range from 1 pixel to the
+  // whole image.
+  const int texels = texturePixels_;
+  std::vector<BrushTexture> layers = makeBrushTextures(texels);
+  layers.insert(layers.end(), tips_.begin(), tips_.end());
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D_ARRAY, brushes_.id());
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.TexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R8, texels, texels, static_cast<GLsizei>(layers.size()), 0, GL_RED,
+                 GL_UNSIGNED_BYTE, nullptr);
+  for (std::size_t layer = 0; layer < layers.size(); ++layer)
+    gl_.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, static_cast<GLint>(layer), texels, texels, 1, GL_RED,
+                      GL_UNSIGNED_BYTE, layers[layer].coverage.data());
+  gl_.GenerateMipmap(GL_TEXTURE_2D_ARRAY);
+  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  // Outside the mask is zero coverage (the default border colour), for the quad's margin.
+  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  gl_.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
 }
 
 void SplatRenderer::beginBlendedDraw() {
@@ -332,8 +357,7 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
       TileSplatRecord& c = records[i];
       std::uint32_t xBits = 0;
       std::memcpy(&xBits, &s.xPixels, sizeof xBits);
-      // Layers past the last shape draw as it (brush_masks.glsl), and the binner bins them so.
-      c.xBitsAndLayer = (xBits & ~7u) | std::min(s.brushLayer, static_cast<std::uint32_t>(kBrushShapeCount - 1));
+      c.xBitsAndLayer = (xBits & ~kTileLayerMask) | std::min(s.brushLayer, kTileLayerMask);
       c.yPixels = s.yPixels;
       c.axisHalf2 = std::uint32_t(halfBits(std::cos(s.angleRadians) * perPixel)) |
                     std::uint32_t(halfBits(std::sin(s.angleRadians) * perPixel)) << 16;

@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "render/brush_textures.h"
 #include "render/gl_object.h"
 #include "render/shader_program.h"
 #include "render/splat.h"
@@ -54,7 +55,7 @@ const char* brushMaskSourceName(BrushMaskSource source);
 struct SplatRendererOptions {
   SplatPrimitive primitive = SplatPrimitive::Auto;
   BrushMaskSource masks = BrushMaskSource::Auto;
-  int brushTexturePixels = 128;  // brush mask resolution, texels a side
+  int brushTexturePixels = kBrushTipTexturePixels;  // brush mask resolution, texels a side
   // TileCompositor: a pixel stops compositing at this alpha (half an 8-bit step short of
   // opaque: nothing behind can change its 8-bit value by more than one). Above 1: never.
   float compositorOpaqueAlpha = 1.0f - 0.5f / 255.0f;
@@ -67,6 +68,12 @@ class SplatRenderer {
   explicit SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& options = {});
   SplatRenderer(const SplatRenderer&) = delete;
   SplatRenderer& operator=(const SplatRenderer&) = delete;
+
+  // The brush tip images splats of layer kBrushShapeCount + k are stamped with (tip k),
+  // each of the renderer's brush texture size (SplatRendererOptions::brushTexturePixels,
+  // kBrushTipTexturePixels by default). Uploads only when they changed. Throws
+  // ArgumentError for more than kMaxBrushTips or a tip of another size.
+  void setBrushTips(std::vector<BrushTexture> tips);
 
   // Draws splats.splats[order[0]], splats.splats[order[1]], ... in that order (back to
   // front) over whatever the bound framebuffer holds; the image is widthPixels x
@@ -126,6 +133,12 @@ class SplatRenderer {
   GlVertexArray quadVertexArray_, pointVertexArray_, tileVertexArray_;
   GlBuffer instances_, tileSplats_, tileEntries_, tiles_;
   GlTexture brushes_;
+  int texturePixels_ = 0;
+  std::vector<BrushTexture> tips_;  // the layers after the shapes
+  // The tile record keeps the layer in x's lowest mantissa bits (splat_tile.frag).
+  static constexpr std::uint32_t kTileLayerMask = 31u;
+  static_assert(kBrushShapeCount + kMaxBrushTips <= static_cast<int>(kTileLayerMask) + 1);
+  void uploadBrushLayers();
   GlQuery fragmentQuery_;
   std::size_t capacity_ = 0;      // splats the buffer holds
   float maxPointHalfPixels_ = 0;  // the largest point's half size, pixels
@@ -136,7 +149,7 @@ class SplatRenderer {
   // slower). The colour is rounded to 8 bits, as each blend into the RGBA8 target rounds it
   // in the other primitives.
   struct TileSplatRecord {
-    std::uint32_t xBitsAndLayer;  // x (image pixels) with its 3 lowest mantissa bits replaced by the layer
+    std::uint32_t xBitsAndLayer;  // x (image pixels) with its 5 lowest mantissa bits replaced by the layer
     float yPixels;
     std::uint32_t axisHalf2;      // the brush x axis over the radius, two halves
     std::uint32_t rgba8;          // premultiplied RGBA, unorm8 x 4

@@ -60,7 +60,7 @@ SplatReach splatReach(const SplatInstance& s) {
       break;
     }
     case BrushShape::Square:     // the whole square, plus half a pixel
-    default:                     // layers past the last shape draw as the square (brush_masks.glsl)
+    default:                     // the tip images fill the square, their texture's box
       out.xPixels = out.yPixels = (c + sn) * (r + 0.5f);
       break;
     case BrushShape::RoundHard:  // the disc, anti-aliased over half a pixel outside
@@ -68,6 +68,11 @@ SplatReach splatReach(const SplatInstance& s) {
       out.xPixels = out.yPixels = r + 0.5f;
       break;
   }
+  // The compositor reads x with its 5 lowest mantissa bits holding the layer: up to 32 ulps
+  // (2^-18 relative) to the left.
+  const float truncation = std::abs(s.xPixels) * 0x1p-18f;
+  out.xPixels += truncation;
+  if (out.discPixels >= 0.0f) out.discPixels += truncation;
   return out;
 }
 

@@ -182,6 +182,27 @@ TEST_CASE("a scripted stroke over the proxy is embedded, saved and drawn", "[app
   CHECK(c[2] > c[0] + 60);
 }
 
+TEST_CASE("a brush tip image picked by a brush event paints, saves and draws as its image", "[app]") {
+  AppRun app("tip");
+  const std::string tip = std::string(OVERCOAT_DATA_DIR) + "/brushes/dry_brush.png";
+  const CommandResult round = app.run(strokeEvents(), "--screenshot '" + app.path("round.png").string() + "' --quit-after-play");
+  REQUIRE(round.exitCode == 0);
+  json events = json::array({{{"type", "brush"}, {"tip", tip}}});
+  for (const json& e : strokeEvents()) events.push_back(e);
+  const CommandResult tipped = app.run(events, "--screenshot '" + app.path("tip.png").string() + "' --save '" +
+                                                   app.path("tip.json").string() + "'");
+  INFO(tipped.err);
+  REQUIRE(tipped.exitCode == 0);
+  const overcoat::Painting painting = loadSaved(app.path("tip.json"));
+  REQUIRE(painting.strokes.size() >= 1);
+  for (const overcoat::PaintingStroke& s : painting.strokes)
+    CHECK(fs::path(s.brush.tip).lexically_normal() == fs::path(tip).lexically_normal());
+  CHECK(painting.settings.brush.tip == painting.strokes[0].brush.tip);
+  // The dry brush's gaps show along the stroke where the round brush covered everything.
+  const Png a = readPng(app.path("round.png")), b = readPng(app.path("tip.png"));
+  CHECK(differingPixels(a, b, 425, 290, 535, 310) > 200);
+}
+
 TEST_CASE("Ctrl+Z removes the stroke and Ctrl+Shift+Z restores it", "[app]") {
   AppRun app("undo");
   REQUIRE(app.run(json::array({wait(2)}), "--screenshot '" + app.path("base.png").string() + "' --quit-after-play").exitCode == 0);

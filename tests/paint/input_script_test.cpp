@@ -2,6 +2,8 @@
 #include <fstream>
 
 #include "paint/input_script.h"
+#include "paint/painting.h"
+#include "run_command.h"
 #include "script_files.h"
 #include "util/error.h"
 
@@ -49,6 +51,36 @@ TEST_CASE("relative proxy files are resolved against the script's folder", "[pai
   const std::string path = folder.file("script.json");
   test::writeJson(path, script);
   CHECK(loadInputScript(path).proxies[0].path == std::filesystem::path(folder.file("meshes/ball.obj")).lexically_normal().string());
+}
+
+TEST_CASE("a brush tip image is resolved against the script's folder, must exist, and saves relative", "[paint][script]") {
+  const test::TempFolder folder("tip");
+  std::filesystem::create_directories(folder.file("tips"));
+  std::filesystem::copy_file(test::dataPath("brushes/chalk.png"), folder.file("tips/chalk.png"));
+  nlohmann::json script = test::validScript();
+  script["actions"][0]["brush"]["tip"] = "tips/chalk.png";
+  const std::string path = folder.file("script.json");
+  test::writeJson(path, script);
+  const InputScript s = loadInputScript(path);
+  const std::string absolute = std::filesystem::path(folder.file("tips/chalk.png")).lexically_normal().string();
+  CHECK(s.actions[0].brush.tip == absolute);
+  CHECK(s.actions[2].brush.tip.empty());
+  // Saved from another folder: relative to it, and read back to the same file.
+  std::filesystem::create_directories(folder.file("out"));
+  Painting painting;
+  painting.input = s;
+  savePainting(painting, folder.file("out/p.json"));
+  const nlohmann::json saved = nlohmann::json::parse(test::slurp(folder.file("out/p.json")));
+  CHECK(saved["input"]["actions"][0]["brush"]["tip"] == "../tips/chalk.png");
+  CHECK(loadPainting(folder.file("out/p.json")).input.actions[0].brush.tip == absolute);
+
+  script["actions"][0]["brush"]["tip"] = "tips/none.png";
+  const std::string error = loadError(folder, script);
+  CHECK(error.find("script.json") != std::string::npos);
+  CHECK(error.find("actions[0].brush.tip") != std::string::npos);
+  CHECK(error.find("tips/none.png") != std::string::npos);
+  script["actions"][0]["brush"]["tip"] = "";
+  CHECK(loadError(folder, script).find("empty") != std::string::npos);
 }
 
 TEST_CASE("script errors name the file, the JSON path and the problem", "[paint][script]") {

@@ -123,6 +123,17 @@ TEST_CASE("overcoat render rejects bad flags and bad paintings clearly, writing 
   CHECK(r.err.find("strokes[0].points[2][1]") != std::string::npos);
   CHECK(r.err.find("expected a number") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
+  // A brush tip image that is not there: the painting, the stroke and the tip file.
+  nlohmann::json tipless = nlohmann::json::parse(test::slurp(painting));
+  tipless["strokes"][0]["brush"]["tip"] = "tips/gone.png";
+  const std::string noTip = test::writeJson(dir / "no_tip.json", tipless);
+  const auto t = runCommand(cli() + " render " + q(noTip) + " -o " + q(out));
+  INFO(t.err);
+  CHECK(t.exitCode != 0);
+  CHECK(t.err.find("no_tip.json") != std::string::npos);
+  CHECK(t.err.find("strokes[0].brush.tip") != std::string::npos);
+  CHECK(t.err.find("gone.png") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
   const auto missingDir = runCommand(cli() + " render " + q(painting) + " -o /nonexistent/dir/out.png");
   CHECK(missingDir.exitCode != 0);
   CHECK(missingDir.err.find("does not exist") != std::string::npos);

@@ -1,0 +1,208 @@
+// Brush tip images: the loader (alpha or grey as coverage, resampling against a brute-force
+// box mean, clear errors), the render scene (tips indexed per painting, missing ones named
+// or reported), and every primitive stamping a tip as a CPU sampling of the image says.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "paint/painting.h"
+#include "render/brush_tip_image.h"
+#include "render/png_writer.h"
+#include "render/render_scene.h"
+#include "render/render_target.h"
+#include "render/splat_renderer.h"
+#include "render_fixtures.h"
+#include "util/error.h"
+
+using namespace overcoat;
+
+namespace {
+
+class TipFolder {
+ public:
+  TipFolder() : path_(std::filesystem::temp_directory_path() / ("overcoat-tip-test-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~TipFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// An asymmetric tip: coverage rises left to right, with a hole above the middle, so a flip
+// or a transposition shows.
+std::uint8_t tipCoverage(int i, int j, int size) {
+  const double u = (i + 0.5) / size, v = (j + 0.5) / size;
+  if (std::hypot(u - 0.5, v - 0.3) < 0.12) return 0;
+  return static_cast<std::uint8_t>(std::lround(255.0 * u));
+}
+
+// As a grey image (alpha opaque), or as white with the coverage in alpha.
+std::string writeTip(const TipFolder& folder, const std::string& name, int size, bool inAlpha) {
+  RgbaImage image(size, size);
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      const std::uint8_t c = tipCoverage(i, j, size);
+      std::uint8_t* p = &image.pixels[(static_cast<std::size_t>(j) * size + i) * 4];
+      p[0] = p[1] = p[2] = inAlpha ? 255 : c;
+      p[3] = inAlpha ? c : 255;
+    }
+  const std::string path = folder.file(name);
+  writePngAtomic(path, image);
+  return path;
+}
+
+// GL's sampling of level 0: bilinear between texel centres, zero past the border.
+double sampleBilinear(const BrushTexture& t, double s, double r) {
+  const double x = s * t.sizePixels - 0.5, y = r * t.sizePixels - 0.5;
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  const double fx = x - x0, fy = y - y0;
+  const auto at = [&](int i, int j) {
+    return i < 0 || j < 0 || i >= t.sizePixels || j >= t.sizePixels ? 0.0 : t.at(i, j);
+  };
+  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+}
+
+}  // namespace
+
+TEST_CASE("a brush tip's coverage is its alpha, or its grey, resampled by the box mean", "[render][tip]") {
+  const TipFolder folder;
+  const BrushTexture grey = loadBrushTip(writeTip(folder, "grey.png", 128, false), 128);
+  const BrushTexture alpha = loadBrushTip(writeTip(folder, "alpha.png", 128, true), 128);
+  REQUIRE(grey.sizePixels == 128);
+  CHECK(grey.coverage == alpha.coverage);
+  for (int j = 0; j < 128; j += 7)
+    for (int i = 0; i < 128; i += 5) CHECK(int(grey.coverage[static_cast<std::size_t>(j) * 128 + i]) == tipCoverage(i, j, 128));
+  // 256 texels to 128: each texel the mean of its 2x2 block (rounded), by brute force.
+  const std::string big = writeTip(folder, "big.png", 256, false);
+  const BrushTexture down = loadBrushTip(big, 128);
+  int worst = 0;
+  for (int j = 0; j < 128; ++j)
+    for (int i = 0; i < 128; ++i) {
+      const double mean = (tipCoverage(2 * i, 2 * j, 256) + tipCoverage(2 * i + 1, 2 * j, 256) +
+                           tipCoverage(2 * i, 2 * j + 1, 256) + tipCoverage(2 * i + 1, 2 * j + 1, 256)) / 4.0;
+      worst = std::max(worst, std::abs(int(down.coverage[static_cast<std::size_t>(j) * 128 + i]) - int(std::lround(mean))));
+    }
+  CHECK(worst <= 1);
+}
+
+TEST_CASE("a brush tip that cannot be read is a clear error naming its file", "[render][tip]") {
+  const TipFolder folder;
+  CHECK_THROWS_AS(loadBrushTip(folder.file("missing.png"), 128), IoError);
+  CHECK_THROWS_WITH(loadBrushTip(folder.file("missing.png"), 128), Catch::Contains("missing.png"));
+  std::ofstream(folder.file("text.png")) << "not an image\n";
+  CHECK_THROWS_AS(loadBrushTip(folder.file("text.png"), 128), FormatError);
+  CHECK_THROWS_WITH(loadBrushTip(folder.file("text.png"), 128), Catch::Contains("text.png"));
+  RgbaImage wide(kMaxBrushTipPixels + 1, 1);
+  writePngAtomic(folder.file("wide.png"), wide);
+  CHECK_THROWS_WITH(loadBrushTip(folder.file("wide.png"), 128), Catch::Contains("at most"));
+  CHECK_THROWS_AS(loadBrushTip(writeTip(folder, "ok.png", 16, false), 4), ArgumentError);
+}
+
+TEST_CASE("the render scene indexes each painting's tips once and names a missing one", "[render][tip]") {
+  const TipFolder folder;
+  const std::string tip = writeTip(folder, "tip.png", 64, false);
+  Painting painting;
+  ScriptCamera camera;
+  camera.name = "front";
+  painting.input.cameras.push_back(camera);
+  for (int k = 0; k < 3; ++k) {
+    PaintingStroke s;
+    s.seq = static_cast<std::size_t>(k + 1);
+    s.camera = "front";
+    s.pointsWorld = {Vec3(0, 0, 0), Vec3(0.1, 0, 0)};
+    s.rays = {Vec3(0, 0, -1), Vec3(0, 0, -1)};
+    s.widthWorld = {0.05, 0.05};
+    s.pressure = {1, 1};
+    s.brush.tip = k == 1 ? "" : tip;
+    painting.strokes.push_back(s);
+  }
+  const RenderScene scene = renderSceneFromPainting(painting, "p.json");
+  REQUIRE(scene.brushTips.size() == 1);
+  CHECK(scene.brushTipFiles == std::vector<std::string>{tip});
+  CHECK(scene.strokes[0].brush.tip == 0);
+  CHECK(scene.strokes[1].brush.tip == -1);
+  CHECK(scene.strokes[2].brush.tip == 0);
+
+  painting.strokes[2].brush.tip = folder.file("gone.png");
+  try {
+    renderSceneFromPainting(painting, "p.json");
+    FAIL("a missing tip was drawn");
+  } catch (const FormatError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("p.json") != std::string::npos);
+    CHECK(what.find("strokes[2].brush.tip") != std::string::npos);
+    CHECK(what.find("gone.png") != std::string::npos);
+  }
+  const RenderScene lenient = renderSceneFromPainting(painting, "p.json", true);
+  CHECK(lenient.strokes[2].brush.tip == -1);  // drawn with its shape
+  REQUIRE(lenient.brushTipErrors.size() == 1);
+  CHECK(lenient.brushTipErrors[0].find("gone.png") != std::string::npos);
+}
+
+TEST_CASE("every primitive stamps a tip image as sampling it on the CPU says", "[render][gl][tip]") {
+  const TipFolder folder;
+  const BrushTexture tip = loadBrushTip(writeTip(folder, "tip.png", 128, false), kBrushTipTexturePixels);
+  auto context = test::testContext();
+  const GlFunctions& gl = context->gl();
+  const int w = 220, h = 200;
+  RenderTarget target(gl, w, h);
+  // One large splat (texels per pixel under 1: level 0 alone), rotated, half opaque red.
+  SplatInstance s;
+  s.xPixels = 110.3f;
+  s.yPixels = 96.7f;
+  s.radiusPixels = 80.0f;
+  s.angleRadians = 0.5f;
+  s.brushLayer = static_cast<std::uint32_t>(kBrushShapeCount);
+  s.rgbaPremultiplied[0] = s.rgbaPremultiplied[3] = 32768;
+
+  // The expected image over black: coverage at the pixel centre's brush coordinates.
+  const double c = std::cos(s.angleRadians), sn = std::sin(s.angleRadians);
+  const auto expectedRed = [&](int x, int y) {
+    const double dx = x + 0.5 - s.xPixels, dy = y + 0.5 - s.yPixels;
+    const double u = (c * dx + sn * dy) / s.radiusPixels, v = (-sn * dx + c * dy) / s.radiusPixels;
+    return 0.5 * sampleBilinear(tip, 0.5 + 0.5 * u, 0.5 + 0.5 * v) * 255.0;
+  };
+  struct Variant {
+    SplatPrimitive primitive;
+    BrushMaskSource masks;
+  };
+  for (const Variant v : {Variant{SplatPrimitive::InstancedQuads, BrushMaskSource::Textured},
+                          Variant{SplatPrimitive::InstancedQuads, BrushMaskSource::Analytic},
+                          Variant{SplatPrimitive::PointSprites, BrushMaskSource::Analytic},
+                          Variant{SplatPrimitive::TileCompositor, BrushMaskSource::Analytic}}) {
+    INFO(splatPrimitiveName(v.primitive) << " " << brushMaskSourceName(v.masks));
+    SplatRendererOptions options;
+    options.primitive = v.primitive;
+    options.masks = v.masks;
+    SplatRenderer renderer(gl, options);
+    renderer.setBrushTips({tip});
+    target.bind();
+    gl.ClearColor(0, 0, 0, 0);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    renderer.drawInstances(std::span<const SplatInstance>(&s, 1), w, h);
+    const RgbaImage image = target.readPixels();
+    double sum = 0.0, covered = 0.0;
+    int worst = 0, far = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const double want = expectedRed(x, y);
+        const int d = static_cast<int>(std::lround(std::abs(image.at(x, y)[0] - want)));
+        sum += d;
+        covered += want;
+        worst = std::max(worst, d);
+        if (d > 4) ++far;
+      }
+    INFO("mean |difference| " << sum / (w * h) << ", worst " << worst << ", pixels off by more than 4: " << far);
+    CHECK(covered > 0.1 * 127.5 * w * h);  // the tip shows
+    CHECK(sum / (w * h) < 1.0);  // half a level is the reference's own rounding
+    CHECK(far < w * h / 200);  // the hole's and the border's rims, where filtering differs
+  }
+  CHECK_THROWS_AS(SplatRenderer(gl).setBrushTips(std::vector<BrushTexture>(kMaxBrushTips + 1, tip)), ArgumentError);
+}
