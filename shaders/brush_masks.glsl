@@ -24,7 +24,11 @@ float tipMask(float layer, vec2 q, float aa) {
 }
 
 float brushMask(float layer, vec2 q, float aa) {
-  if (layer > 4.5) return tipMask(layer, q, aa);  // a branch: most paintings never take it
+#ifdef OVERCOAT_BRUSH_TIPS
+  // Compiled in only for paintings with tips: the branch alone made llvmpipe's frames 30%
+  // slower (docs/rendering.md).
+  if (layer > 4.5) return tipMask(layer, q, aa);
+#endif
   vec2 a = abs(q);
   float r = length(q);
   float soft = 1.0 - smoothstep(0.3, 1.0, r);

@@ -115,8 +115,9 @@ std::uint16_t halfBits(float f) {
 std::uint32_t unorm8(std::uint16_t v16) { return (static_cast<std::uint32_t>(v16) * 255u + 32767u) / 65535u; }
 
 
-std::vector<std::string> maskDefines(BrushMaskSource source) {
-  if (source == BrushMaskSource::Textured) return {"OVERCOAT_TEXTURED_MASKS"};
+std::vector<std::string> maskDefines(BrushMaskSource source, bool brushTips) {
+  if (source == BrushMaskSource::Textured) return {"OVERCOAT_TEXTURED_MASKS"};  // tips are layers like the rest
+  if (brushTips) return {"OVERCOAT_BRUSH_TIPS"};
   return {};
 }
 
@@ -166,7 +167,7 @@ SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& 
              : options.masks != BrushMaskSource::Auto     ? options.masks
              : isSoftwareRenderer(gl)                     ? BrushMaskSource::Analytic
                                                           : BrushMaskSource::Textured),
-      programs_(gl, maskDefines(masks_)),
+      opaqueAlpha_(options.compositorOpaqueAlpha),
       quadVertexArray_(gl),
       pointVertexArray_(gl),
       tileVertexArray_(gl),
@@ -181,8 +182,8 @@ SplatRenderer::SplatRenderer(const GlFunctions& gl, const SplatRendererOptions& 
   bindSplatAttributes(gl, 1);
   gl.BindVertexArray(pointVertexArray_.id());
   bindSplatAttributes(gl, 0);
+  compilePrograms();
   if (primitive_ == SplatPrimitive::TileCompositor) {
-    tileProgram_ = std::make_unique<TileProgram>(gl, maskDefines(masks_), options.compositorOpaqueAlpha);
     gl.BindVertexArray(tileVertexArray_.id());
     gl.BindBuffer(GL_ARRAY_BUFFER, tiles_.id());
     gl.EnableVertexAttribArray(0);
@@ -210,9 +211,17 @@ void SplatRenderer::setBrushTips(std::vector<BrushTexture> tips) {
   if (tips.size() == tips_.size() &&
       std::equal(tips.begin(), tips.end(), tips_.begin(), [](const BrushTexture& a, const BrushTexture& b) { return a.coverage == b.coverage; }))
     return;  // the same images: nothing to upload
+  const bool recompile = tips.empty() != tips_.empty();
   tips_ = std::move(tips);
   uploadBrushLayers();
+  if (recompile) compilePrograms();
   checkGlError(gl_, "brush tip upload");
+}
+
+void SplatRenderer::compilePrograms() {
+  const std::vector<std::string> defines = maskDefines(masks_, !tips_.empty());
+  programs_ = std::make_unique<Programs>(gl_, defines);
+  if (primitive_ == SplatPrimitive::TileCompositor) tileProgram_ = std::make_unique<TileProgram>(gl_, defines, opaqueAlpha_);
 }
 
 void SplatRenderer::uploadBrushLayers() {
@@ -291,7 +300,7 @@ void SplatRenderer::upload(std::size_t count, At&& at, int widthPixels, int heig
       if (points) isQuad_[i] = pointHalfSize(s) > pointLimit;
     }
   });
-  const Programs& programs = programs_;
+  const Programs& programs = *programs_;
   if (!gl_.UnmapBuffer(GL_ARRAY_BUFFER)) throw GlError("splat renderer", "the instance buffer was lost while mapped");
 
   const float w = static_cast<float>(widthPixels), h = static_cast<float>(heightPixels);

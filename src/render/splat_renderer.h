@@ -128,8 +128,11 @@ class SplatRenderer {
   const GlFunctions& gl_;
   SplatPrimitive primitive_;
   BrushMaskSource masks_;
-  Programs programs_;
+  float opaqueAlpha_;
+  // Compiled again when the painting gains or loses brush tips (compilePrograms).
+  std::unique_ptr<Programs> programs_;
   std::unique_ptr<TileProgram> tileProgram_;
+  void compilePrograms();
   GlVertexArray quadVertexArray_, pointVertexArray_, tileVertexArray_;
   GlBuffer instances_, tileSplats_, tileEntries_, tiles_;
   GlTexture brushes_;
