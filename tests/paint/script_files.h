@@ -6,27 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "temp_folder.h"
 #include "test_meshes.h"
 
 namespace overcoat::test {
-
-// A folder under the system temp dir, removed when the object goes.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / ("overcoat-paint-test-" + name + "-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 // A valid script on the unit sphere: a level-set stroke, a sculpt, a hair.
 inline nlohmann::json validScript() {

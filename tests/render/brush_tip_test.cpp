@@ -14,26 +14,12 @@
 #include "render/render_target.h"
 #include "render/splat_renderer.h"
 #include "render_fixtures.h"
+#include "temp_folder.h"
 #include "util/error.h"
 
 using namespace overcoat;
 
 namespace {
-
-class TipFolder {
- public:
-  TipFolder() : path_(std::filesystem::temp_directory_path() / ("overcoat-tip-test-" + std::to_string(::getpid()))) {
-    std::filesystem::create_directories(path_);
-  }
-  ~TipFolder() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 // An asymmetric tip: coverage rises left to right, with a hole above the middle, so a flip
 // or a transposition shows.
@@ -44,7 +30,7 @@ std::uint8_t tipCoverage(int i, int j, int size) {
 }
 
 // As a grey image (alpha opaque), or as white with the coverage in alpha.
-std::string writeTip(const TipFolder& folder, const std::string& name, int size, bool inAlpha) {
+std::string writeTip(const test::TempFolder& folder, const std::string& name, int size, bool inAlpha) {
   RgbaImage image(size, size);
   for (int j = 0; j < size; ++j)
     for (int i = 0; i < size; ++i) {
@@ -72,7 +58,7 @@ double sampleBilinear(const BrushTexture& t, double s, double r) {
 }  // namespace
 
 TEST_CASE("a brush tip's coverage is its alpha, or its grey, resampled by the box mean", "[render][tip]") {
-  const TipFolder folder;
+  const test::TempFolder folder("tip");
   const BrushTexture grey = loadBrushTip(writeTip(folder, "grey.png", 128, false), 128);
   const BrushTexture alpha = loadBrushTip(writeTip(folder, "alpha.png", 128, true), 128);
   REQUIRE(grey.sizePixels == 128);
@@ -93,7 +79,7 @@ TEST_CASE("a brush tip's coverage is its alpha, or its grey, resampled by the bo
 }
 
 TEST_CASE("a brush tip that cannot be read is a clear error naming its file", "[render][tip]") {
-  const TipFolder folder;
+  const test::TempFolder folder("tip");
   CHECK_THROWS_AS(loadBrushTip(folder.file("missing.png"), 128), IoError);
   CHECK_THROWS_WITH(loadBrushTip(folder.file("missing.png"), 128), Catch::Contains("missing.png"));
   std::ofstream(folder.file("text.png")) << "not an image\n";
@@ -106,7 +92,7 @@ TEST_CASE("a brush tip that cannot be read is a clear error naming its file", "[
 }
 
 TEST_CASE("the render scene indexes each painting's tips once and names a missing one", "[render][tip]") {
-  const TipFolder folder;
+  const test::TempFolder folder("tip");
   const std::string tip = writeTip(folder, "tip.png", 64, false);
   Painting painting;
   ScriptCamera camera;
@@ -147,7 +133,7 @@ TEST_CASE("the render scene indexes each painting's tips once and names a missin
 }
 
 TEST_CASE("every primitive stamps a tip image as sampling it on the CPU says", "[render][gl][tip]") {
-  const TipFolder folder;
+  const test::TempFolder folder("tip");
   const BrushTexture tip = loadBrushTip(writeTip(folder, "tip.png", 128, false), kBrushTipTexturePixels);
   auto context = test::testContext();
   const GlFunctions& gl = context->gl();
