@@ -189,7 +189,8 @@ void App::frame() {
     proxyPreviewFailed_ = false;
     const auto updateStart = FrameStats::Clock::now();
     try {
-      RenderScene next = renderSceneFromPainting(session_.document().painting(), session_.document().path(), true);
+      RenderScene next =
+          renderSceneFromPainting(session_.document().painting(), session_.document().path(), true, scene_.get());
       for (const std::string& error : next.brushTipErrors)
         if (reportedTipErrors_.insert(error).second) post(MessageLevel::Error, "brush tip not drawn (its strokes use their shape): " + error);
       attachProxyFields(next, session_.canvas(), false);  // a proxy without a canvas: the session said why

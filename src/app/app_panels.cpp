@@ -17,6 +17,7 @@
 #include "app/tablet_pressure.h"
 #include "field/sculpt_kernel.h"
 #include "paint/document_commands.h"
+#include "render/brush_tip_image.h"
 #include "util/error.h"
 
 namespace overcoat::app {
@@ -233,11 +234,12 @@ void App::drawBrushTipChoice(Brush& b) {
   ImGui::InputText("##tipfile", tipFile_, sizeof tipFile_);
   ImGui::SameLine();
   if (ImGui::Button("use tip file") && tipFile_[0]) {
-    std::error_code ec;
-    if (fs::is_regular_file(tipFile_, ec))
+    try {
+      loadBrushTip(tipFile_, kBrushTipTexturePixels);  // refused now rather than when drawn
       b.tip = fs::absolute(tipFile_).lexically_normal().string();
-    else
-      post(MessageLevel::Error, std::string(tipFile_) + ": no such brush tip image");
+    } catch (const Error& e) {
+      post(MessageLevel::Error, std::string("brush tip not used: ") + e.what());
+    }
   }
 }
 

@@ -31,7 +31,8 @@ CommandRegistration registerStatsCommand(CLI::App& parent) {
             text.camera = opt->camera;
             const RenderFlags flags = parseRenderFlags(text);
             const Painting painting = loadPainting(opt->painting);
-            const RenderScene scene = renderSceneFromPainting(painting, opt->painting);
+            // Counts only: a tip image that cannot be read is not this command's business.
+            const RenderScene scene = renderSceneFromPainting(painting, opt->painting, true);
             // A new painting may have no view yet: then there is nothing to count splats from.
             const bool hasView = !painting.input.cameras.empty() || !opt->camera.empty();
             const Camera camera = hasView ? chooseCamera(scene, flags) : Camera{};

@@ -32,14 +32,16 @@ nlohmann::json strokesToCurvesJson(const Painting& painting, const std::string& 
   for (const PaintingStroke& s : painting.strokes) {
     nlohmann::json points = nlohmann::json::array();
     for (const Vec3& p : s.pointsWorld) points.push_back({p.x(), p.y(), p.z()});
-    curves.push_back({{"seq", s.seq},
-                      {"proxy", s.proxy},
-                      {"tool", toolName(s.tool.tool)},
-                      {"brush", s.brush.shape},
-                      {"color", s.brush.color},
-                      {"points", points},
-                      {"widths", s.widthWorld},
-                      {"pressure", s.pressure}});
+    nlohmann::json curve = {{"seq", s.seq},
+                            {"proxy", s.proxy},
+                            {"tool", toolName(s.tool.tool)},
+                            {"brush", s.brush.shape},
+                            {"color", s.brush.color},
+                            {"points", points},
+                            {"widths", s.widthWorld},
+                            {"pressure", s.pressure}};
+    if (!s.brush.tip.empty()) curve["tip"] = s.brush.tip;  // the image drawn instead of the shape
+    curves.push_back(std::move(curve));
   }
   return {{"format", "overcoat-curves"}, {"version", 1}, {"source", source}, {"curves", curves}};
 }

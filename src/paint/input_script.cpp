@@ -152,7 +152,9 @@ ScriptAction parseAction(const JsonReader& r, const InputScript& script, const s
 
 std::string resolveFileIn(const std::string& folder, const std::string& name) {
   const std::filesystem::path p(name);
-  return (p.is_absolute() ? p : std::filesystem::path(folder) / p).lexically_normal().string();
+  std::error_code ec;
+  const std::filesystem::path full = std::filesystem::absolute(p.is_absolute() ? p : std::filesystem::path(folder) / p, ec);
+  return (ec ? p : full).lexically_normal().string();
 }
 
 const ScriptProxy* InputScript::findProxy(const std::string& name) const {

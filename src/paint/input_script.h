@@ -88,7 +88,8 @@ nlohmann::json inputScriptToJson(
     const InputScript& script, const std::function<std::string(const ScriptProxy&)>& proxyFile,
     const std::function<std::string(const std::string&)>& tipFile = [](const std::string& path) { return path; });
 
-// `name` as a file of `folder`: itself when absolute, else folder/name; normalised.
+// `name` as a file of `folder`: itself when absolute, else folder/name; made absolute and
+// normalised.
 std::string resolveFileIn(const std::string& folder, const std::string& name);
 
 // Why `worldFromMesh` cannot be a proxy transform ("" when it can): its bottom row must be

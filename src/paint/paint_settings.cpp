@@ -42,9 +42,8 @@ ToolSettings PaintSettings::toolSettings() const {
 bool PaintSettings::operator==(const PaintSettings& o) const {
   return tool == o.tool && level == o.level && endLevel == o.endLevel && jitter.amount == o.jitter.amount &&
          jitter.per == o.jitter.per && jitter.seed == o.jitter.seed && sculptHeightWorld == o.sculptHeightWorld &&
-         sculptRadiusWorld == o.sculptRadiusWorld && brush.color == o.brush.color &&
-         brush.widthPixels == o.brush.widthPixels && brush.shape == o.brush.shape &&
-         pressureFromSpeed == o.pressureFromSpeed && depthOffsetWorld == o.depthOffsetWorld;
+         sculptRadiusWorld == o.sculptRadiusWorld && brush == o.brush && pressureFromSpeed == o.pressureFromSpeed &&
+         depthOffsetWorld == o.depthOffsetWorld;
 }
 
 }  // namespace overcoat

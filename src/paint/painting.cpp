@@ -1,7 +1,9 @@
 #include "paint/painting.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string_view>
 
 #include "util/durable_file.h"
 #include "util/json_reader.h"
@@ -56,6 +58,8 @@ nlohmann::json brushToJson(const Brush& b, const std::string& folder) {
 // pressure_to_width / pressure_to_opacity, which version 2 added).
 // A tip file need not exist: the painting opens, and drawing it says what is missing.
 Brush readBrush(const JsonReader& r, std::initializer_list<const char*> keys, const std::string& folder) {
+  if (r.has("tip") && std::find(keys.begin(), keys.end(), std::string_view("tip")) == keys.end())
+    r.member("tip").fail("brush tip images came with version 3");
   r.allowOnly(keys);
   Brush b;
   const std::vector<double> color = readNumberArray(r.member("color"), 4, 0.0, 1.0);

@@ -48,6 +48,7 @@ py::dict strokeDict(const PaintingStroke& s) {
   d["end_level"] = s.tool.crossesLevels() ? py::object(py::float_(s.tool.endLevel)) : py::object(py::none());
   d["color"] = color;
   d["brush_shape"] = s.brush.shape;
+  d["brush_tip"] = s.brush.tip;  // "" when the shape is drawn
   d["points"] = pointsArray(s.pointsWorld);
   d["rays"] = pointsArray(s.rays);
   d["widths"] = valuesArray(s.widthWorld);
@@ -140,7 +141,7 @@ embedded paint strokes in paint order, editable as `overcoat reembed` edits it.)
           [](const PaintingObject& p) { return paintingList(p, &Painting::strokes, strokeDict); },
           R"doc(The paint strokes in paint order, one dict per piece: action, piece, pieces, seq,
 proxy, camera, tool ("level_set", "hair", "feather"), level, end_level (None for level sets),
-color (4,) RGBA, brush_shape, points (N, 3) world units, rays (N, 3), widths (N,) world units,
+color (4,) RGBA, brush_shape, brush_tip (the tip image's path, "" for none), points (N, 3) world units, rays (N, 3), widths (N,) world units,
 pressure (N,), screen_pixels (N, 2).)doc")
       .def_property_readonly(
           "sculpts",

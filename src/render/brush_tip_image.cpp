@@ -55,8 +55,8 @@ Coverage readCoverage(const std::string& path) {
   return c;
 }
 
-// The mean of the source over the target texel's footprint [x0, x1) x [y0, y1) (source
-// pixels), each source pixel weighted by its overlap.
+// The mean of the source over the footprint [x0, x1) x [y0, y1) (source pixels), each
+// source pixel weighted by its overlap. A footprint one pixel wide is linear interpolation.
 double boxAverage(const Coverage& c, double x0, double x1, double y0, double y1) {
   double sum = 0.0, weight = 0.0;
   for (int y = static_cast<int>(std::floor(y0)); y < static_cast<int>(std::ceil(y1)); ++y) {
@@ -70,13 +70,6 @@ double boxAverage(const Coverage& c, double x0, double x1, double y0, double y1)
   return weight > 0.0 ? sum / weight : 0.0;
 }
 
-double bilinear(const Coverage& c, double x, double y) {
-  const double fx = x - 0.5, fy = y - 0.5;  // texel centres at half-integers
-  const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
-  const double tx = fx - x0, ty = fy - y0;
-  return (1 - ty) * ((1 - tx) * c.at(x0, y0) + tx * c.at(x0 + 1, y0)) + ty * ((1 - tx) * c.at(x0, y0 + 1) + tx * c.at(x0 + 1, y0 + 1));
-}
-
 }  // namespace
 
 BrushTexture loadBrushTip(const std::string& path, int size) {
@@ -86,10 +79,12 @@ BrushTexture loadBrushTip(const std::string& path, int size) {
   t.sizePixels = size;
   t.coverage.resize(static_cast<std::size_t>(size) * size);
   const double sx = double(source.width) / size, sy = double(source.height) / size;  // source pixels a texel
+  // Per axis: the texel's own footprint where the image shrinks, one pixel where it grows.
+  const double wx = std::max(sx, 1.0), wy = std::max(sy, 1.0);
   for (int j = 0; j < size; ++j)
     for (int i = 0; i < size; ++i) {
-      const double c = sx >= 1.0 && sy >= 1.0 ? boxAverage(source, i * sx, (i + 1) * sx, j * sy, (j + 1) * sy)
-                                              : bilinear(source, (i + 0.5) * sx, (j + 0.5) * sy);
+      const double cx = (i + 0.5) * sx, cy = (j + 0.5) * sy;
+      const double c = boxAverage(source, cx - 0.5 * wx, cx + 0.5 * wx, cy - 0.5 * wy, cy + 0.5 * wy);
       t.coverage[static_cast<std::size_t>(j) * size + i] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c, 0.0, 1.0)));
     }
   return t;

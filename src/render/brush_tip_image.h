@@ -14,8 +14,9 @@ namespace overcoat {
 // The largest tip image side read, pixels: a bigger one is refused rather than resampled.
 inline constexpr int kMaxBrushTipPixels = 4096;
 
-// Reads the image at `path` and resamples its coverage (box filter over the texels each
-// target texel covers; bilinear when the image is smaller) to sizePixels square. Throws
+// Reads the image at `path` and resamples its coverage to sizePixels square: per axis, the
+// mean over the source pixels each texel covers, or linear interpolation where the image
+// is smaller. Throws
 // IoError when the file cannot be read, FormatError (naming the file) when it is not an
 // image stb_image reads or is larger than kMaxBrushTipPixels a side, ArgumentError for a
 // sizePixels below 8.

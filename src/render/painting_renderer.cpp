@@ -63,7 +63,7 @@ void PaintingRenderer::sceneChanged() {
   proxiesPrepared_ = false;  // re-checked against the fields on the next render with proxies
   centerlines_.reset();
   context_.makeCurrent();
-  splats_->setBrushTips(scene_.brushTips);  // uploads only images that changed
+  splats_->setBrushTips(scene_.brushTips);  // uploads only when the images changed
 }
 
 void PaintingRenderer::prepareProxies() {

@@ -1,6 +1,7 @@
 #include "render/render_scene.h"
 
 #include <climits>
+#include <filesystem>
 #include <map>
 
 #include "paint/document_canvas.h"
@@ -98,9 +99,26 @@ RenderStroke renderStroke(const PaintingStroke& s, const Camera* camera, const s
   return r;
 }
 
+std::filesystem::file_time_type modificationTime(const std::string& path) {
+  std::error_code ec;
+  const auto t = std::filesystem::last_write_time(path, ec);
+  return ec ? std::filesystem::file_time_type::min() : t;
+}
+
+// A tip the previous scene read from the same, unchanged file is taken from it.
+BrushTexture readTip(const std::string& path, const RenderScene* previous) {
+  if (previous)
+    for (std::size_t k = 0; k < previous->brushTipFiles.size(); ++k)
+      if (previous->brushTipFiles[k] == path && previous->brushTipTimes[k] == modificationTime(path) &&
+          previous->brushTipTimes[k] != std::filesystem::file_time_type::min())
+        return previous->brushTips[k];
+  return loadBrushTip(path, kBrushTipTexturePixels);
+}
+
 }  // namespace
 
-RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file, bool allowMissingTips) {
+RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file, bool allowMissingTips,
+                                    const RenderScene* previous) {
   RenderScene scene;
   scene.sourcePath = file;
   scene.cameras = painting.input.cameras;
@@ -122,12 +140,17 @@ RenderScene renderSceneFromPainting(const Painting& painting, const std::string&
     auto [it, added] = tipOfFile.try_emplace(stroke.brush.tip, -1);
     if (added) {
       const std::string where = at("strokes", i) + ".brush.tip";
-      if (scene.brushTips.size() == static_cast<std::size_t>(kMaxBrushTips))
-        throw FormatError(file, where, "more than " + std::to_string(kMaxBrushTips) + " brush tip images in one painting");
       try {
-        scene.brushTips.push_back(loadBrushTip(stroke.brush.tip, kBrushTipTexturePixels));
+        if (scene.brushTips.size() == static_cast<std::size_t>(kMaxBrushTips))
+          throw FormatError(file, where, stroke.brush.tip + ": more than " + std::to_string(kMaxBrushTips) +
+                                             " brush tip images in one painting");
+        scene.brushTips.push_back(readTip(stroke.brush.tip, previous));
         scene.brushTipFiles.push_back(stroke.brush.tip);
+        scene.brushTipTimes.push_back(modificationTime(stroke.brush.tip));
         it->second = static_cast<int>(scene.brushTips.size()) - 1;
+      } catch (const FormatError& e) {
+        if (!allowMissingTips) throw FormatError(file, where, e.what());
+        scene.brushTipErrors.push_back(e.what());
       } catch (const Error& e) {
         if (!allowMissingTips) throw FormatError(file, where, e.what());
         scene.brushTipErrors.push_back(e.what());

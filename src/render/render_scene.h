@@ -4,6 +4,7 @@
 // sculpted preview). Built from the paint module's Painting (src/paint/painting.h), the one
 // loader and validator of painting files, or by the app from its live document.
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +41,7 @@ struct RenderScene {
   // could not be read (its strokes then draw their shape).
   std::vector<BrushTexture> brushTips;
   std::vector<std::string> brushTipFiles;
+  std::vector<std::filesystem::file_time_type> brushTipTimes;  // when each was read
   std::vector<std::string> brushTipErrors;
 
   // The camera with this name, or nullptr.
@@ -58,10 +60,12 @@ inline constexpr int kMaxImageSidePixels = 16384;
 // The render view of a validated painting, with its brush tip images read. `file` names it
 // in errors. Throws FormatError (file, JSON path, problem) for what the painting allows but
 // the renderer cannot draw: a camera larger than kMaxImageSidePixels, a sequence number
-// beyond the renderer's range, more than kMaxBrushTips tip images, and, unless
-// `allowMissingTips` (the app: its strokes then draw their shape, and brushTipErrors says
-// why), a tip image that cannot be read (the loader's message: IoError, FormatError).
-RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file, bool allowMissingTips = false);
+// beyond the renderer's range, and, unless `allowMissingTips` (the app: such strokes then
+// draw their shape, and brushTipErrors says why), a tip image that cannot be read (the
+// loader's message) or more than kMaxBrushTips of them. Tips `previous` read from the same
+// unchanged files are reused (the app rebuilds its scene on every change).
+RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file, bool allowMissingTips = false,
+                                    const RenderScene* previous = nullptr);
 
 // Gives the scene the field of each of its visible proxies from `canvas`, which has synced
 // the same painting (canvasOfPainting, or the app's live canvas). requireAll: throws the

@@ -201,6 +201,11 @@ TEST_CASE("a brush tip image picked by a brush event paints, saves and draws as 
   // The dry brush's gaps show along the stroke where the round brush covered everything.
   const Png a = readPng(app.path("round.png")), b = readPng(app.path("tip.png"));
   CHECK(differingPixels(a, b, 425, 290, 535, 310) > 200);
+
+  // Picking a tip and nothing else is a change of the tool settings, saved.
+  const json pickOnly = json::array({{{"type", "brush"}, {"tip", tip}}, wait(2)});
+  REQUIRE(app.run(pickOnly, "--save '" + app.path("picked.json").string() + "'").exitCode == 0);
+  CHECK(fs::path(loadSaved(app.path("picked.json")).settings.brush.tip) == fs::path(tip).lexically_normal());
 }
 
 TEST_CASE("Ctrl+Z removes the stroke and Ctrl+Shift+Z restores it", "[app]") {

@@ -205,7 +205,7 @@ TEST_CASE("a version 1 painting loads with default settings; newer and older ver
   nlohmann::json v2Tip = v2;
   v2Tip["strokes"][0]["brush"]["tip"] = "tip.png";
   test::writeJson(path, v2Tip);
-  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("tip"));  // version 3 brought tips
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("strokes[0].brush.tip") && Catch::Contains("version 3"));
 
   nlohmann::json v1 = j;
   v1["version"] = 1;

@@ -93,7 +93,7 @@ TEST_CASE("a brush tip that cannot be read is a clear error naming its file", "[
 
 TEST_CASE("the render scene indexes each painting's tips once and names a missing one", "[render][tip]") {
   const test::TempFolder folder("tip");
-  const std::string tip = writeTip(folder, "tip.png", 64, false);
+  const std::string tip = writeTip(folder, "tip.png", 64, false), other = writeTip(folder, "other.png", 32, true);
   Painting painting;
   ScriptCamera camera;
   camera.name = "front";
@@ -106,17 +106,25 @@ TEST_CASE("the render scene indexes each painting's tips once and names a missin
     s.rays = {Vec3(0, 0, -1), Vec3(0, 0, -1)};
     s.widthWorld = {0.05, 0.05};
     s.pressure = {1, 1};
-    s.brush.tip = k == 1 ? "" : tip;
+    s.brush.tip = k == 1 ? "" : k == 2 ? other : tip;
     painting.strokes.push_back(s);
   }
+  painting.strokes.push_back(painting.strokes[0]);  // the first tip again
   const RenderScene scene = renderSceneFromPainting(painting, "p.json");
-  REQUIRE(scene.brushTips.size() == 1);
-  CHECK(scene.brushTipFiles == std::vector<std::string>{tip});
+  REQUIRE(scene.brushTips.size() == 2);
+  CHECK(scene.brushTipFiles == std::vector<std::string>{tip, other});
   CHECK(scene.strokes[0].brush.tip == 0);
   CHECK(scene.strokes[1].brush.tip == -1);
-  CHECK(scene.strokes[2].brush.tip == 0);
+  CHECK(scene.strokes[2].brush.tip == 1);
+  CHECK(scene.strokes[3].brush.tip == 0);
+  CHECK(scene.brushTips[1].coverage == loadBrushTip(other, kBrushTipTexturePixels).coverage);
+  // Rebuilt with the scene before: the same images (taken from it, the files unchanged).
+  const RenderScene again = renderSceneFromPainting(painting, "p.json", false, &scene);
+  CHECK(again.brushTips[0].coverage == scene.brushTips[0].coverage);
+  CHECK(again.brushTips[1].coverage == scene.brushTips[1].coverage);
 
   painting.strokes[2].brush.tip = folder.file("gone.png");
+  painting.strokes.pop_back();
   try {
     renderSceneFromPainting(painting, "p.json");
     FAIL("a missing tip was drawn");
@@ -145,7 +153,7 @@ TEST_CASE("every primitive stamps a tip image as sampling it on the CPU says", "
   s.yPixels = 96.7f;
   s.radiusPixels = 80.0f;
   s.angleRadians = 0.5f;
-  s.brushLayer = static_cast<std::uint32_t>(kBrushShapeCount);
+  s.brushLayer = static_cast<std::uint32_t>(kBrushShapeCount + kMaxBrushTips - 1);
   s.rgbaPremultiplied[0] = s.rgbaPremultiplied[3] = 32768;
 
   // The expected image over black: coverage at the pixel centre's brush coordinates.
@@ -168,7 +176,10 @@ TEST_CASE("every primitive stamps a tip image as sampling it on the CPU says", "
     options.primitive = v.primitive;
     options.masks = v.masks;
     SplatRenderer renderer(gl, options);
-    renderer.setBrushTips({tip});
+    // The tip in the last layer the compositor's five bits hold, blank tips before it.
+    std::vector<BrushTexture> tips(kMaxBrushTips, tip);
+    for (std::size_t k = 0; k + 1 < tips.size(); ++k) std::fill(tips[k].coverage.begin(), tips[k].coverage.end(), 0);
+    renderer.setBrushTips(tips);
     target.bind();
     gl.ClearColor(0, 0, 0, 0);
     gl.Clear(GL_COLOR_BUFFER_BIT);
@@ -181,14 +192,90 @@ TEST_CASE("every primitive stamps a tip image as sampling it on the CPU says", "
         const double want = expectedRed(x, y);
         const int d = static_cast<int>(std::lround(std::abs(image.at(x, y)[0] - want)));
         sum += d;
-        covered += want;
+        covered += image.at(x, y)[0];
         worst = std::max(worst, d);
         if (d > 4) ++far;
       }
     INFO("mean |difference| " << sum / (w * h) << ", worst " << worst << ", pixels off by more than 4: " << far);
-    CHECK(covered > 0.1 * 127.5 * w * h);  // the tip shows
+    CHECK(covered > 0.1 * 127.5 * w * h);  // the tip shows in the image
     CHECK(sum / (w * h) < 1.0);  // half a level is the reference's own rounding
     CHECK(far < w * h / 200);  // the hole's and the border's rims, where filtering differs
+
+    // A tip-less painting again: the programs without tips draw the shapes as a fresh renderer.
+    renderer.setBrushTips({});
+    SplatInstance round = s;
+    round.brushLayer = static_cast<std::uint32_t>(BrushShape::RoundSoft);
+    const auto drawn = [&](SplatRenderer& r) {
+      target.bind();
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+      r.drawInstances(std::span<const SplatInstance>(&round, 1), w, h);
+      return target.readPixels().pixels;
+    };
+    SplatRenderer fresh(gl, options);
+    CHECK(drawn(renderer) == drawn(fresh));
   }
   CHECK_THROWS_AS(SplatRenderer(gl).setBrushTips(std::vector<BrushTexture>(kMaxBrushTips + 1, tip)), ArgumentError);
+}
+
+TEST_CASE("a small tip splat samples the mip level GL itself would pick", "[render][gl][tip]") {
+  const test::TempFolder folder("tip-lod");
+  // Stripes 3 texels wide: each mip level blurs them more, and at level 0 a splat this
+  // small would alias them (8 texels a pixel against a period of 6).
+  RgbaImage stripes(128, 128);
+  for (int j = 0; j < 128; ++j)
+    for (int i = 0; i < 128; ++i) {
+      std::uint8_t* p = &stripes.pixels[(static_cast<std::size_t>(j) * 128 + i) * 4];
+      p[0] = p[1] = p[2] = (i / 3) % 2 ? 255 : 0;
+      p[3] = 255;
+    }
+  writePngAtomic(folder.file("stripes.png"), stripes);
+  const BrushTexture tip = loadBrushTip(folder.file("stripes.png"), kBrushTipTexturePixels);
+  auto context = test::testContext();
+  const GlFunctions& gl = context->gl();
+  const int w = 64, h = 64;
+  RenderTarget target(gl, w, h);
+  const auto render = [&](SplatPrimitive primitive, BrushMaskSource masks, float radius) {
+    SplatRendererOptions options;
+    options.primitive = primitive;
+    options.masks = masks;
+    SplatRenderer renderer(gl, options);
+    renderer.setBrushTips({tip});
+    SplatInstance s;
+    s.xPixels = 32.37f;
+    s.yPixels = 31.81f;
+    s.radiusPixels = radius;
+    s.brushLayer = static_cast<std::uint32_t>(kBrushShapeCount);
+    s.rgbaPremultiplied[0] = s.rgbaPremultiplied[3] = 65535;
+    target.bind();
+    gl.ClearColor(0, 0, 0, 0);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    renderer.drawInstances(std::span<const SplatInstance>(&s, 1), w, h);
+    return target.readPixels();
+  };
+  const auto meanDifference = [&](const RgbaImage& a, const RgbaImage& b) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4) sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+    return sum / (w * h);
+  };
+  // Several sizes, centred off the pixel grid: the compositor's explicit level must match
+  // GL's own choice from the derivatives at each (a level off by one shows at some).
+  for (const float radius : {5.3f, 8.0f, 11.7f, 19.0f}) {
+    const RgbaImage textured = render(SplatPrimitive::InstancedQuads, BrushMaskSource::Textured, radius);
+    const RgbaImage compositor = render(SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, radius);
+    const double diff = meanDifference(textured, compositor);
+    INFO("radius " << radius << " px: mean difference, compositor against GL's own mip choice: " << diff);
+    CHECK(diff < 0.5);
+  }
+  // At 16 px across (8 texels a pixel, level 3) the stripes are nearly grey: level 0 would
+  // jump between 0 and 255 from pixel to pixel.
+  const RgbaImage small = render(SplatPrimitive::TileCompositor, BrushMaskSource::Analytic, 8.0f);
+  int lo = 255, hi = 0;
+  for (int y = 28; y < 36; ++y)
+    for (int x = 28; x < 36; ++x) {
+      lo = std::min(lo, int(small.at(x, y)[0]));
+      hi = std::max(hi, int(small.at(x, y)[0]));
+    }
+  INFO("red in the middle of the small splat: " << lo << ".." << hi);
+  CHECK(hi - lo < 100);
+  CHECK(lo > 60);
 }
