@@ -45,13 +45,10 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
       canvas.sync(state);  // the kernel goes into the exact field and the cache
       const auto start = std::chrono::steady_clock::now();
       std::vector<CarriedStroke> carried;
-      for (std::size_t stroke : strokesReachedBySculpt(state, ai, carryMarginWorld(canvas, actions[ai].proxy))) {
-        try {
-          std::vector<CarriedStroke> one = carryStrokes(canvas, state, {stroke});
-          carried.push_back(std::move(one.front()));
-        } catch (const ArgumentError& e) {
-          throw FormatError(file, actionPath(stroke), "moving it with the sculpt " + actionPath(ai) + ": " + e.problem());
-        }
+      try {
+        carried = carryStrokes(canvas, state, strokesReachedBySculpt(state, ai, carryMarginWorld(canvas, actions[ai].proxy)));
+      } catch (const ArgumentError& e) {
+        throw FormatError(file, actionPath(ai), "moving the strokes under the sculpt: " + std::string(e.what()));
       }
       StrokeReport& sculptReport = actionReports.back().front();
       sculptReport.reembeddedStrokes = carried.size();

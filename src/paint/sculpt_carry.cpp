@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <tbb/parallel_for.h>
 #include <limits>
 
 #include "geometry/segment_distance.h"
@@ -79,18 +81,33 @@ std::vector<std::size_t> strokesReachedBySculpt(const DocumentState& state, std:
 
 std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const DocumentState& state,
                                         const std::vector<std::size_t>& strokeActions) {
-  std::vector<CarriedStroke> carried;
-  for (std::size_t a : strokeActions) {
-    if (a >= state.actions.size()) throw ArgumentError("sculpt", "no stroke action " + std::to_string(a));
-    const DocumentAction& before = state.actions[a];
-    if (before.input.type != ActionType::Stroke) throw ArgumentError("sculpt", "action " + std::to_string(a) + " is not a stroke");
-    ActionEmbedding again = embedAction(canvas, state, before.input);
-    CarriedStroke c;
-    c.action = a;
-    c.moved = strokeDisplacement(before.pieces, again.action.pieces);
-    c.embedded = std::move(again.action);
-    c.reports = std::move(again.reports);
-    carried.push_back(std::move(c));
+  for (std::size_t a : strokeActions)
+    if (a >= state.actions.size() || state.actions[a].input.type != ActionType::Stroke)
+      throw ArgumentError("stroke action " + std::to_string(a), "not a stroke of the painting");
+  // Each stroke is embedded on its own from the same canvas, so they run side by side and
+  // give what one after another would (the cache answers alike whatever it has filled).
+  std::vector<CarriedStroke> carried(strokeActions.size());
+  std::vector<std::exception_ptr> failures(strokeActions.size());
+  tbb::parallel_for(std::size_t{0}, strokeActions.size(), [&](std::size_t k) {
+    try {
+      const DocumentAction& before = state.actions[strokeActions[k]];
+      ActionEmbedding again = embedAction(canvas, state, before.input);
+      CarriedStroke& c = carried[k];
+      c.action = strokeActions[k];
+      c.moved = strokeDisplacement(before.pieces, again.action.pieces);
+      c.embedded = std::move(again.action);
+      c.reports = std::move(again.reports);
+    } catch (...) {
+      failures[k] = std::current_exception();
+    }
+  });
+  for (std::size_t k = 0; k < failures.size(); ++k) {
+    if (!failures[k]) continue;
+    try {
+      std::rethrow_exception(failures[k]);
+    } catch (const ArgumentError& e) {
+      throw ArgumentError("stroke action " + std::to_string(strokeActions[k]), e.what());  // the first, in order
+    }
   }
   return carried;
 }

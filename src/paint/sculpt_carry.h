@@ -32,9 +32,9 @@ struct CarriedStroke {
   StrokeDisplacement moved;           // how far its points went
 };
 
-// Embeds those strokes again on `canvas`, which must already hold the sculpt. Only reads
-// the canvas and the state (it may run on a worker, as embedAction). Throws as
-// embedAction.
+// Embeds those strokes again on `canvas`, which must already hold the sculpt, in parallel.
+// Only reads the canvas and the state (it may run on a worker, as embedAction). Throws
+// ArgumentError naming the first stroke action that is not a stroke or cannot be embedded.
 std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const DocumentState& state,
                                         const std::vector<std::size_t>& strokeActions);
 
