@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <tbb/parallel_for.h>
 #include <limits>
+#include <tbb/parallel_for.h>
 
 #include "geometry/segment_distance.h"
 #include "util/error.h"

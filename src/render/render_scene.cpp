@@ -105,13 +105,11 @@ std::filesystem::file_time_type modificationTime(const std::string& path) {
   return ec ? std::filesystem::file_time_type::min() : t;
 }
 
-// A tip the previous scene read from the same, unchanged file is taken from it.
-BrushTexture readTip(const std::string& path, const RenderScene* previous) {
-  if (previous)
+// A tip the previous scene read from the same file, unchanged since (`time`), is taken from it.
+BrushTexture readTip(const std::string& path, std::filesystem::file_time_type time, const RenderScene* previous) {
+  if (previous && time != std::filesystem::file_time_type::min())
     for (std::size_t k = 0; k < previous->brushTipFiles.size(); ++k)
-      if (previous->brushTipFiles[k] == path && previous->brushTipTimes[k] == modificationTime(path) &&
-          previous->brushTipTimes[k] != std::filesystem::file_time_type::min())
-        return previous->brushTips[k];
+      if (previous->brushTipFiles[k] == path && previous->brushTipTimes[k] == time) return previous->brushTips[k];
   return loadBrushTip(path, kBrushTipTexturePixels);
 }
 
@@ -142,15 +140,13 @@ RenderScene renderSceneFromPainting(const Painting& painting, const std::string&
       const std::string where = at("strokes", i) + ".brush.tip";
       try {
         if (scene.brushTips.size() == static_cast<std::size_t>(kMaxBrushTips))
-          throw FormatError(file, where, stroke.brush.tip + ": more than " + std::to_string(kMaxBrushTips) +
-                                             " brush tip images in one painting");
-        scene.brushTips.push_back(readTip(stroke.brush.tip, previous));
+          throw FormatError(stroke.brush.tip, "", "more than " + std::to_string(kMaxBrushTips) +
+                                                     " brush tip images in one painting");  // wrapped as the loader's
+        const std::filesystem::file_time_type time = modificationTime(stroke.brush.tip);  // before reading it
+        scene.brushTips.push_back(readTip(stroke.brush.tip, time, previous));
         scene.brushTipFiles.push_back(stroke.brush.tip);
-        scene.brushTipTimes.push_back(modificationTime(stroke.brush.tip));
+        scene.brushTipTimes.push_back(time);
         it->second = static_cast<int>(scene.brushTips.size()) - 1;
-      } catch (const FormatError& e) {
-        if (!allowMissingTips) throw FormatError(file, where, e.what());
-        scene.brushTipErrors.push_back(e.what());
       } catch (const Error& e) {
         if (!allowMissingTips) throw FormatError(file, where, e.what());
         scene.brushTipErrors.push_back(e.what());

@@ -114,7 +114,6 @@ std::uint16_t halfBits(float f) {
 
 std::uint32_t unorm8(std::uint16_t v16) { return (static_cast<std::uint32_t>(v16) * 255u + 32767u) / 65535u; }
 
-
 std::vector<std::string> maskDefines(BrushMaskSource source, bool brushTips) {
   if (source == BrushMaskSource::Textured) return {"OVERCOAT_TEXTURED_MASKS"};  // tips are layers like the rest
   if (brushTips) return {"OVERCOAT_BRUSH_TIPS"};
