@@ -12,7 +12,7 @@ add_executable(overcoat-bench
   field_cases.cpp
   cache_cases.cpp
   embed_cases.cpp
-  render_cases.cpp
+  render_cases.cpp render_popping_case.cpp
   quality_cases.cpp
   heavy_sculpt_session.cpp
   session_cases.cpp

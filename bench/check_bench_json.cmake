@@ -68,7 +68,7 @@ foreach(i RANGE ${last})
 endforeach()
 
 foreach(case field.exact_query field.sculpt_scaling cache.sample cache.lazy_vs_eager embed.level_set
-             embed.hair embed.feather render.table1 render.fill_baseline quality.silhouette session.heavy_sculpt
+             embed.hair embed.feather render.table1 render.fill_baseline render.popping quality.silhouette session.heavy_sculpt
              app.dense_painting)
   list(FIND names "${case}" at)
   if(at EQUAL -1)

@@ -27,6 +27,7 @@
 #include "machine_info.h"
 #include "quality_cases.h"
 #include "render_cases.h"
+#include "render_popping_case.h"
 #include "session_cases.h"
 
 using namespace overcoat::bench;
@@ -50,6 +51,7 @@ std::vector<CaseEntry> allCases() {
       {{"embed.hair"}, embedHairCase},
       {{"embed.feather"}, embedFeatherCase},
       {{"render.table1", "render.fill_baseline"}, renderCases},
+      {{"render.popping"}, renderPoppingCase},
       {{"quality.silhouette"}, qualitySilhouetteCase},
       {{"session.heavy_sculpt"}, sessionHeavySculptCase},
       {{"app.dense_painting"}, appDensePaintingCase},

@@ -421,6 +421,15 @@ void App::drawCacheSection() {
   changed |= ImGui::Checkbox("proxies", &renderOptions_.showProxies);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("centerlines", &renderOptions_.showCenterlines);
+  // A view choice (the painting's settings.splat_order is what renders elsewhere).
+  bool viewAxis = renderOptions_.splatOrder.value_or(session_.document().state().settings.splatOrder) == SplatOrder::ViewAxis;
+  if (ImGui::Checkbox("view-axis splat order", &viewAxis)) {
+    renderOptions_.splatOrder = viewAxis ? SplatOrder::ViewAxis : SplatOrder::PaintingRay;
+    changed = true;
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Shift later strokes forward along the view axis, not along their painting rays (eq. 10): "
+                      "fewer pops while orbiting (docs/rendering.md)");
   changed |= ImGui::Checkbox("level preview", &showLevelPreview_);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("The tool's level set on the selected proxy, translucent, while the level is not 0");
   if (changed) viewDirty_ = true;

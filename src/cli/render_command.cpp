@@ -42,6 +42,9 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
   app->add_flag("--hide-strokes", opt->flags.hideStrokes, "Leave the strokes out (with --show-proxies/--show-centerlines)");
   app->add_option("--depth-offset", opt->flags.depthOffset,
                   "C of eq. 10, world units per sequence number (default: the painting's settings.depth_offset)");
+  app->add_option("--splat-order", opt->flags.splatOrder,
+                  "painting_ray (eq. 10: C shifts along the painting ray) or view_axis (along the view's axis: "
+                  "pops less in motion; default: the painting's settings.splat_order)");
   app->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   return {app, [opt]() {
             // Flags first: nothing is loaded or rendered for a bad command line.

@@ -117,12 +117,20 @@ double parseDepthOffset(const std::string& text, const std::string& where) {
   return c;
 }
 
+SplatOrder parseSplatOrderFlag(const std::string& text, const std::string& where) {
+  SplatOrder order = kDefaultSplatOrder;
+  if (!parseSplatOrder(text, order))
+    throw ArgumentError(where, "'" + text + "' is not a splat order: painting_ray (eq. 10) or view_axis");
+  return order;
+}
+
 RenderFlags parseRenderFlags(const RenderFlagText& text) {
   RenderFlags flags;
   if (!text.size.empty()) flags.sizePixels = parseImageSize(text.size, "--size");
   flags.camera = text.camera;
   if (!text.background.empty()) flags.options.background = parseBackground(text.background, "--background");
   if (!text.depthOffset.empty()) flags.options.depthOffset = parseDepthOffset(text.depthOffset, "--depth-offset");
+  if (!text.splatOrder.empty()) flags.options.splatOrder = parseSplatOrderFlag(text.splatOrder, "--splat-order");
   flags.options.showProxies = text.showProxies;
   flags.options.showCenterlines = text.showCenterlines;
   flags.options.showStrokes = !text.hideStrokes;

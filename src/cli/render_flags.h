@@ -36,12 +36,16 @@ std::vector<double> parseNumberList(const std::string& text, std::size_t count, 
 // "C" of eq. 10, a finite number >= 0 (world units per sequence number).
 double parseDepthOffset(const std::string& text, const std::string& where);
 
+// A splat order name (painting_settings.h); ArgumentError naming `where` and the names.
+SplatOrder parseSplatOrderFlag(const std::string& text, const std::string& where);
+
 // The flags `render` and `turntable` share, as typed ("" or false: not given).
 struct RenderFlagText {
   std::string size;          // --size WxH
   std::string camera;        // --camera NAME
   std::string background;    // --background R,G,B[,A]
   std::string depthOffset;   // --depth-offset C
+  std::string splatOrder;    // --splat-order painting_ray|view_axis
   bool showProxies = false, showCenterlines = false, hideStrokes = false;
 };
 

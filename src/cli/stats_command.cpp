@@ -38,6 +38,7 @@ CommandRegistration registerStatsCommand(CLI::App& parent) {
             const Camera camera = hasView ? chooseCamera(scene, flags) : Camera{};
             SplatGeneratorOptions splatOptions;
             splatOptions.depthOffset = scene.depthOffsetWorld;
+            splatOptions.order = scene.splatOrder;
             const std::size_t splats = hasView ? generateSplats(scene.strokes, camera, splatOptions).size() : 0;
 
             std::size_t points = 0, sculptPoints = 0, missing = 0;

@@ -100,6 +100,9 @@ CommandRegistration registerTurntableCommand(CLI::App& parent) {
   app->add_flag("--show-centerlines", opt->flags.showCenterlines, "Draw stroke centerlines over the painting");
   app->add_flag("--hide-strokes", opt->flags.hideStrokes, "Leave the strokes out (with --show-proxies/--show-centerlines)");
   app->add_option("--depth-offset", opt->flags.depthOffset, "C of eq. 10, world units per sequence number");
+  app->add_option("--splat-order", opt->flags.splatOrder,
+                  "painting_ray (eq. 10: C shifts along the painting ray) or view_axis (along the view's axis: "
+                  "pops less in motion; default: the painting's settings.splat_order)");
   app->add_option("--video", opt->video, "Also encode the frames into this video with ffmpeg (needs every frame)");
   app->add_option("--fps", opt->fps, "Video frame rate (default 30)");
   app->add_flag("-q,--quiet", opt->quiet, "No progress bar, nothing printed on success");

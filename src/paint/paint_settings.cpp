@@ -28,6 +28,14 @@ bool parsePaintTool(const std::string& name, PaintTool& tool) {
   return false;
 }
 
+const char* splatOrderName(SplatOrder order) { return order == SplatOrder::ViewAxis ? "view_axis" : "painting_ray"; }
+
+bool parseSplatOrder(const std::string& name, SplatOrder& order) {
+  if (name != "painting_ray" && name != "view_axis") return false;
+  order = name == "view_axis" ? SplatOrder::ViewAxis : SplatOrder::PaintingRay;
+  return true;
+}
+
 ToolSettings PaintSettings::toolSettings() const {
   ToolSettings s;
   s.level = level;
@@ -43,7 +51,7 @@ bool PaintSettings::operator==(const PaintSettings& o) const {
   return tool == o.tool && level == o.level && endLevel == o.endLevel && jitter.amount == o.jitter.amount &&
          jitter.per == o.jitter.per && jitter.seed == o.jitter.seed && sculptHeightWorld == o.sculptHeightWorld &&
          sculptRadiusWorld == o.sculptRadiusWorld && brush == o.brush && pressureFromSpeed == o.pressureFromSpeed &&
-         depthOffsetWorld == o.depthOffsetWorld;
+         depthOffsetWorld == o.depthOffsetWorld && splatOrder == o.splatOrder;
 }
 
 }  // namespace overcoat

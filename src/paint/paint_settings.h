@@ -36,6 +36,18 @@ struct NamedBrush {
 // forward by 0.15 world units; a painting at another scale sets its own ("depth_offset").
 inline constexpr double kDefaultDepthOffsetWorld = 5e-5;
 
+// Which way eq. 10 shifts a splat's centre, by C per sequence number, before the splats are
+// sorted by view depth (docs/rendering.md; bench render.popping measures both).
+enum class SplatOrder {
+  PaintingRay,  // q = p - C seq d along the ray the point was painted along: the paper's eq. 10
+  ViewAxis,     // q = p - C seq f along the view's axis: the same depth shift from every view
+};
+// "painting_ray", "view_axis".
+const char* splatOrderName(SplatOrder order);
+// The order of that name; false when there is none.
+bool parseSplatOrder(const std::string& name, SplatOrder& order);
+inline constexpr SplatOrder kDefaultSplatOrder = SplatOrder::PaintingRay;
+
 struct PaintSettings {
   PaintTool tool = PaintTool::LevelSet;
   double level = 0.0;               // level set tool; hair/feather start level (field units)
@@ -46,6 +58,7 @@ struct PaintSettings {
   Brush brush;
   bool pressureFromSpeed = false;   // without a tablet: pressure from drawing speed, else 1
   double depthOffsetWorld = kDefaultDepthOffsetWorld;  // C of eq. 10 for this painting (>= 0)
+  SplatOrder splatOrder = kDefaultSplatOrder;          // how C shifts the splats
 
   // The embedding settings of the tool (Sculpt and Erase embed on `level`).
   ToolSettings toolSettings() const;

@@ -86,6 +86,7 @@ nlohmann::json settingsToJson(const PaintSettings& s, const std::string& folder)
           {"pressure_from_speed", s.pressureFromSpeed}};
   // Written only where it is not the default, so older files save unchanged.
   if (s.depthOffsetWorld != kDefaultDepthOffsetWorld) j["depth_offset"] = s.depthOffsetWorld;
+  if (s.splatOrder != kDefaultSplatOrder) j["splat_order"] = splatOrderName(s.splatOrder);
   return j;
 }
 
@@ -100,7 +101,7 @@ LevelJitter readJitter(const JsonReader& r) {
 
 PaintSettings readSettings(const JsonReader& r, const std::string& folder, long long version) {
   r.allowOnly({"tool", "level", "end_level", "jitter", "sculpt_height", "sculpt_radius", "brush",
-               "pressure_from_speed", "depth_offset"});
+               "pressure_from_speed", "depth_offset", "splat_order"});
   PaintSettings s;
   const JsonReader tool = r.member("tool");
   parsePaintTool(tool.choice({"level_set", "hair", "feather", "sculpt", "erase", "pin"}), s.tool);
@@ -117,6 +118,7 @@ PaintSettings readSettings(const JsonReader& r, const std::string& folder, long 
                          : readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"}, folder);
   s.pressureFromSpeed = r.member("pressure_from_speed").boolean();
   if (auto c = r.optionalMember("depth_offset")) s.depthOffsetWorld = c->numberIn(0.0, 1e12);
+  if (auto o = r.optionalMember("splat_order")) parseSplatOrder(o->choice({"painting_ray", "view_axis"}), s.splatOrder);
   return s;
 }
 

@@ -35,7 +35,8 @@ std::string joined(const std::vector<double>& values, char separator) {
 py::array_t<std::uint8_t> render(const PaintingObject& painting, std::optional<std::string> camera,
                                  std::optional<std::pair<int, int>> size, std::optional<std::vector<double>> orbit,
                                  std::optional<std::vector<double>> background, bool showProxies, bool showCenterlines,
-                                 bool hideStrokes, std::optional<double> depthOffset) {
+                                 bool hideStrokes, std::optional<double> depthOffset,
+                                 std::optional<std::string> splatOrder) {
   // The flag parsers check each value, named as the argument is here.
   RenderFlags flags;
   if (size) flags.sizePixels = parseImageSize(std::to_string(size->first) + "x" + std::to_string(size->second), "size");
@@ -43,6 +44,7 @@ py::array_t<std::uint8_t> render(const PaintingObject& painting, std::optional<s
   flags.camera = camera.value_or("");
   if (background) flags.options.background = parseBackground(joined(*background, ','), "background");
   if (depthOffset) flags.options.depthOffset = parseDepthOffset(joined({*depthOffset}, ','), "depth_offset");
+  if (splatOrder) flags.options.splatOrder = parseSplatOrderFlag(*splatOrder, "splat_order");
   flags.options.showProxies = showProxies;
   flags.options.showCenterlines = showCenterlines;
   flags.options.showStrokes = !hideStrokes;
@@ -77,12 +79,14 @@ void bindRender(py::module_& m) {
   m.def("render", &render, py::arg("painting"), py::arg("camera") = py::none(), py::arg("size") = py::none(),
         py::arg("orbit") = py::none(), py::arg("background") = py::none(), py::arg("show_proxies") = false,
         py::arg("show_centerlines") = false, py::arg("hide_strokes") = false, py::arg("depth_offset") = py::none(),
+        py::arg("splat_order") = py::none(),
         R"doc(Renders a still of `painting` headless, as `overcoat render` does, and returns it as an
 (h, w, 4) uint8 array, rows top to bottom, straight alpha: the pixels the CLI's PNG holds.
 
 camera: a camera name (default: the painting's first); orbit: (azimuth_deg, elevation_deg[,
 distance]) about the painting's centre instead; size: (width, height) pixels (default: the
-camera's); background: (r, g, b[, a]) in 0..1; depth_offset: C of eq. 10, world units.
+camera's); background: (r, g, b[, a]) in 0..1; depth_offset: C of eq. 10, world units;
+splat_order: "painting_ray" (eq. 10) or "view_axis" (default: the painting's).
 Raises ArgumentError naming the argument for a bad value.)doc");
 }
 

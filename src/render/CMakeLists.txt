@@ -24,7 +24,7 @@ add_custom_command(
 
 add_library(overcoat_render STATIC
   gl_functions.cpp gl_context.cpp osmesa_context.cpp egl_context.cpp shader_program.cpp render_target.cpp
-  png_writer.cpp camera_projector.cpp brush_shape.cpp brush_textures.cpp brush_tip_image.cpp render_scene.cpp
+  png_writer.cpp camera_projector.cpp brush_shape.cpp brush_textures.cpp brush_tip_image.cpp render_scene.cpp front_stroke_map.cpp
   splat_generator.cpp splat_sorter.cpp splat_tile_binner.cpp splat_renderer.cpp sculpted_proxy_mesh.cpp proxy_mesh_renderer.cpp
   centerline_renderer.cpp orbit_camera.cpp turntable.cpp painting_renderer.cpp
   ${shader_header})

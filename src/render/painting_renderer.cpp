@@ -170,7 +170,9 @@ void PaintingRenderer::renderToTarget(const Camera& camera, const RenderOptions&
   if (options.showStrokes) {
     SplatGeneratorOptions generatorOptions;
     generatorOptions.depthOffset = options.depthOffset ? *options.depthOffset : scene_.depthOffsetWorld;
+    generatorOptions.order = options.splatOrder ? *options.splatOrder : scene_.splatOrder;
     t.depthOffset = generatorOptions.depthOffset;
+    t.splatOrder = generatorOptions.order;
     auto t0 = std::chrono::steady_clock::now();
     generator_->generate(scene_.strokes, camera, generatorOptions, *frameSplats_);
     t.generateSeconds = secondsSince(t0);

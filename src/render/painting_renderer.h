@@ -37,6 +37,7 @@ struct LevelPreview {
 struct RenderOptions {
   Vec4 background = Vec4(1.0, 1.0, 1.0, 1.0);  // straight RGBA 0..1
   std::optional<double> depthOffset;           // C of eq. 10, world units; empty: the painting's
+  std::optional<SplatOrder> splatOrder;        // which way C shifts the splats; empty: the painting's
   bool showStrokes = true;
   bool showProxies = false;                    // translucent, sculpted proxy preview over the painting
   bool showCenterlines = false;                // stroke centerlines over everything
@@ -57,6 +58,7 @@ struct FrameTimings {
   double readbackSeconds = 0.0;   // glReadPixels into the image
   std::size_t splats = 0;
   double depthOffset = 0.0;       // the C used
+  SplatOrder splatOrder = kDefaultSplatOrder;  // and the order
 };
 
 // What the proxy preview built for one proxy.

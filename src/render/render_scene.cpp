@@ -157,6 +157,7 @@ RenderScene renderSceneFromPainting(const Painting& painting, const std::string&
   scene.proxies = painting.input.proxies;
   scene.sculpts = painting.sculpts;
   scene.depthOffsetWorld = painting.settings.depthOffsetWorld;
+  scene.splatOrder = painting.settings.splatOrder;
   return scene;
 }
 

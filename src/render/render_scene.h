@@ -36,6 +36,7 @@ struct RenderScene {
   // none is not previewed.
   std::vector<RenderProxy> proxyFields;
   double depthOffsetWorld = kDefaultDepthOffsetWorld;  // the painting's C of eq. 10
+  SplatOrder splatOrder = kDefaultSplatOrder;          // and which way it shifts the splats
   // The brush tip images the strokes use (RenderStroke::brush.tip indexes them), read at
   // kBrushTipTexturePixels, with their files; and, when tips may be missing, why a tip
   // could not be read (its strokes then draw their shape).

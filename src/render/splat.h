@@ -15,7 +15,7 @@ struct SplatInstance {
   float angleRadians = 0.0f;             // brush x axis from image +x, towards +y (the stroke tangent)
   std::uint16_t rgbaPremultiplied[4] = {0, 0, 0, 0};  // 0..65535 for 0..1
   std::uint32_t brushLayer = 0;          // layer of the brush texture array: a BrushShape, or a tip image after them
-  std::uint32_t reserved = 0;
+  std::uint32_t strokeIndex = 0;         // its stroke's index in the generator's input (the GPU ignores it)
 };
 static_assert(sizeof(SplatInstance) == 32, "SplatInstance is read by the GPU with a 32-byte stride");
 

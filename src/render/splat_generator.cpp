@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "geometry/aabb.h"
 #include "render/camera_projector.h"
@@ -15,7 +16,8 @@ namespace {
 // A stroke point ready for stamping: on the image, with everything that is interpolated.
 struct Node {
   Eigen::Vector2d sPixels;
-  double depthView = 1.0;   // view depth, world units (> 0 in a perspective view); eq. 10's key
+  double depthView = 1.0;   // view depth, world units (> 0 in a perspective view)
+  double keyDepth = 1.0;    // depth in the view that orders the splats (eq. 10's key); usually depthView
   double width = 0.0;       // world units (projected strokes) or pixels (screen strokes)
   double pressure = 1.0;
   Vec4 color = Vec4::Zero();
@@ -29,7 +31,9 @@ struct StrokeFrame {
   const CameraProjector* projector = nullptr;
   Vec3 forward = Vec3::UnitZ();
   double orderShift = 0.0;        // C * seq, world units
+  bool shiftAlongView = false;    // SplatOrder::ViewAxis
   float fixedKey = 0.0f;
+  std::uint32_t strokeIndex = 0;  // in the generator's input
   double opacity = 1.0;
   BrushSettings brush;
   double minDiameter = 1.0;
@@ -146,6 +150,7 @@ class StrokeStamper {
     Node n;
     n.sPixels = a.sPixels + u * (b.sPixels - a.sPixels);
     n.depthView = a.depthView + t * (b.depthView - a.depthView);
+    n.keyDepth = a.keyDepth + t * (b.keyDepth - a.keyDepth);
     n.width = a.width + t * (b.width - a.width);
     n.pressure = a.pressure + t * (b.pressure - a.pressure);
     n.color = a.color + t * (b.color - a.color);
@@ -180,11 +185,14 @@ class StrokeStamper {
     s.rgbaPremultiplied[3] = unorm16(alpha);
     s.brushLayer = f_.brush.tip >= 0 ? static_cast<std::uint32_t>(kBrushShapeCount + f_.brush.tip)
                                      : static_cast<std::uint32_t>(f_.brush.shape);
+    s.strokeIndex = f_.strokeIndex;
     float key = f_.fixedKey;
     if (!f_.screenSpace) {
       const double rayNorm = n.ray.norm();
-      const double along = rayNorm > 0.0 ? n.ray.dot(f_.forward) / rayNorm : 0.0;
-      key = static_cast<float>(n.depthView - f_.orderShift * along);
+      // The shift's depth component: along the view axis all of it; along the painting ray
+      // its cosine with the view axis, which turns with the camera (render.popping).
+      const double along = f_.shiftAlongView ? 1.0 : rayNorm > 0.0 ? n.ray.dot(f_.forward) / rayNorm : 0.0;
+      key = static_cast<float>(n.keyDepth - f_.orderShift * along);
     }
     out_.splats.push_back(s);
     out_.depthKeys.push_back(key);
@@ -199,8 +207,8 @@ class StrokeStamper {
 
 // The stroke's points in front of the camera as runs of nodes: a perspective camera clips
 // each segment at a near depth, so a stroke passing behind the eye becomes several runs.
-void projectStroke(const RenderStroke& stroke, const CameraProjector& camera, bool perspective, double nearDepth,
-                   std::vector<std::vector<Node>>& runs) {
+void projectStroke(const RenderStroke& stroke, const CameraProjector& camera, const CameraProjector* keyCamera,
+                   bool perspective, double nearDepth, std::vector<std::vector<Node>>& runs) {
   runs.clear();
   const std::size_t n = stroke.size();
   const auto nodeAt = [&](std::size_t i, std::size_t j, double t) {
@@ -209,6 +217,7 @@ void projectStroke(const RenderStroke& stroke, const CameraProjector& camera, bo
     const Eigen::Vector3d s = camera.project(p);
     node.sPixels = s.head<2>();
     node.depthView = s.z();  // orthographic views too: eq. 10 orders by depth in both
+    node.keyDepth = keyCamera ? keyCamera->viewDepth(p) : node.depthView;
     node.width = stroke.widthWorld[i] + t * (stroke.widthWorld[j] - stroke.widthWorld[i]);
     node.pressure = stroke.pressure[i] + t * (stroke.pressure[j] - stroke.pressure[i]);
     node.color = stroke.colorAt(i) + t * (stroke.colorAt(j) - stroke.colorAt(i));
@@ -285,7 +294,9 @@ void SplatGenerator::generate(const std::vector<RenderStroke>& strokes, const Ca
     for (const Vec3& p : s.pointsWorld) bounds.extend(p);
   const double nearDepth = std::max(1e-6, 1e-5 * (bounds.empty() ? 1.0 : bounds.diagonal()));
   const CameraProjector projector(camera);
-  const Vec3 forward = projector.forward();
+  const std::optional<CameraProjector> keyProjector =
+      options.keyCamera ? std::optional<CameraProjector>(*options.keyCamera) : std::nullopt;
+  const Vec3 forward = keyProjector ? keyProjector->forward() : projector.forward();
   generateInBlocks(strokes.size(), blocks_, result, [&](std::size_t first, std::size_t last, SplatList& out) {
     std::vector<std::vector<Node>> runs;
     for (std::size_t i = first; i < last; ++i) {
@@ -295,13 +306,15 @@ void SplatGenerator::generate(const std::vector<RenderStroke>& strokes, const Ca
       frame.projector = &projector;
       frame.forward = forward;
       frame.orderShift = options.depthOffset * stroke.seq;
+      frame.shiftAlongView = options.order == SplatOrder::ViewAxis;
+      frame.strokeIndex = static_cast<std::uint32_t>(i);
       frame.opacity = stroke.opacity;
       frame.brush = stroke.brush;
       frame.minDiameter = options.minDiameterPixels;
       frame.cull = options.cullOffscreen;
       frame.widthPixels = camera.widthPixels;
       frame.heightPixels = camera.heightPixels;
-      projectStroke(stroke, projector, perspective, nearDepth, runs);
+      projectStroke(stroke, projector, keyProjector ? &*keyProjector : nullptr, perspective, nearDepth, runs);
       StrokeStamper stamper(frame, out);
       for (const std::vector<Node>& run : runs) stamper.stamp(run);
     }
@@ -319,6 +332,7 @@ SplatList generateScreenSplats(const std::vector<ScreenSplatStroke>& strokes, in
       StrokeFrame frame;
       frame.screenSpace = true;
       frame.fixedKey = stroke.depthKey;
+      frame.strokeIndex = static_cast<std::uint32_t>(i);
       frame.opacity = stroke.opacity;
       frame.brush = stroke.brush;
       frame.minDiameter = options.minDiameterPixels;

@@ -17,11 +17,15 @@
 // point) and C = depthOffset. The minus makes a later stroke nearer along its own painting
 // ray: seen from the painting view a later stroke covers an earlier one on the same
 // surface, while across surfaces further apart than C * (seq difference) depth wins. (With d
-// taken pointing back to the eye this is the paper's q = p + C n d.)
+// taken pointing back to the eye this is the paper's q = p + C n d.) SplatOrder::ViewAxis
+// shifts q along the view's axis f instead: from the painting view nearly the same, but the
+// shift's depth no longer turns with the camera, so overlapping strokes far apart in paint
+// order keep their order as the view moves (bench render.popping).
 
 #include <vector>
 
 #include "geometry/camera.h"
+#include "paint/paint_settings.h"
 #include "render/render_stroke.h"
 #include "render/splat.h"
 
@@ -29,8 +33,12 @@ namespace overcoat {
 
 struct SplatGeneratorOptions {
   double depthOffset = 0.0;        // C, world units per sequence number (>= 0)
+  SplatOrder order = kDefaultSplatOrder;  // which way C shifts the splats
   double minDiameterPixels = 1.0;  // thinner strokes are drawn this wide, fainter
   bool cullOffscreen = true;       // drop splats that cannot touch the image
+  // The view whose depths and forward axis make the sort keys; null: the drawing camera.
+  // Another view's keys on this view's splats are that view's order (the popping measure).
+  const Camera* keyCamera = nullptr;
 };
 
 // Splats of every stroke as seen by `camera`, in stroke order (parallel over strokes,

@@ -98,6 +98,12 @@ TEST_CASE("The flags render and turntable share are checked before anything is l
   text.depthOffset = "-1";
   CHECK_THROWS_WITH(parseRenderFlags(text), Catch::Contains("--depth-offset") && Catch::Contains(">= 0"));
   text.depthOffset.clear();
+  CHECK_FALSE(parseRenderFlags(text).options.splatOrder);  // the painting's unless given
+  text.splatOrder = "view_axis";
+  CHECK(*parseRenderFlags(text).options.splatOrder == SplatOrder::ViewAxis);
+  text.splatOrder = "depth";
+  CHECK_THROWS_WITH(parseRenderFlags(text), Catch::Contains("--splat-order") && Catch::Contains("painting_ray"));
+  text.splatOrder.clear();
   text.size = "0x4";
   CHECK_THROWS_WITH(parseRenderFlags(text), Catch::Contains("--size"));
   text.size.clear();

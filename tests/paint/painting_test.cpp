@@ -208,3 +208,22 @@ TEST_CASE("the painting's depth offset C round-trips; absent, it is the default"
   test::writeJson(path, j);
   CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("settings.depth_offset"));
 }
+
+TEST_CASE("the painting's splat order round-trips; absent, it is eq. 10's", "[paint][painting]") {
+  const test::TempFolder folder("splat-order");
+  ReplayResult r = replayInputScript(scriptIn(folder, test::validScript()));
+  CHECK(r.painting.settings.splatOrder == SplatOrder::PaintingRay);
+  const std::string path = folder.file("painting.json");
+  savePainting(r.painting, path);
+  CHECK_FALSE(nlohmann::json::parse(readBytes(path))["settings"].contains("splat_order"));
+
+  r.painting.settings.splatOrder = SplatOrder::ViewAxis;
+  savePainting(r.painting, path);
+  nlohmann::json j = nlohmann::json::parse(readBytes(path));
+  CHECK(j["settings"]["splat_order"] == "view_axis");
+  CHECK(loadPainting(path).settings.splatOrder == SplatOrder::ViewAxis);
+
+  j["settings"]["splat_order"] = "depth";
+  test::writeJson(path, j);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("settings.splat_order") && Catch::Contains("view_axis"));
+}

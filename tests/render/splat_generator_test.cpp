@@ -98,6 +98,46 @@ TEST_CASE("Eq. 10: a later stroke sorts nearer from its painting view, farther f
   for (std::size_t i = 0; i < c.size(); ++i) CHECK(d.depthKeys[i] > c.depthKeys[i]);
 }
 
+TEST_CASE("The view-axis order shifts by C * seq in view depth from every view", "[render][splats]") {
+  const Camera front = testCamera(Vec3(0, 0, 5));
+  const RenderStroke stroke = paintStroke(front, imageLine({60, 60}, {100, 60}, 3), 8.0, Vec4(1, 0, 0, 1), 7,
+                                          atViewDepth(front, 5.0));
+  SplatGeneratorOptions plain, shifted;
+  shifted.depthOffset = 0.01;
+  shifted.order = SplatOrder::ViewAxis;
+  // From the front, the side and behind: the painting ray's cosine with the view axis runs
+  // from 1 to -1, the view-axis shift stays 7 * 0.01.
+  for (const Vec3& eye : {Vec3(0, 0, 5), Vec3(5, 0, 0.5), Vec3(0.3, 0, -5)}) {
+    const Camera view = testCamera(eye);
+    const SplatList a = generateSplats({stroke}, view, plain), b = generateSplats({stroke}, view, shifted);
+    REQUIRE(a.size() == b.size());
+    REQUIRE(a.size() > 0);
+    INFO("eye " << eye.transpose());
+    for (std::size_t i = 0; i < a.size(); ++i) CHECK(a.depthKeys[i] - b.depthKeys[i] == Approx(0.07).epsilon(1e-4));
+  }
+}
+
+TEST_CASE("Keys from another view: that view's depths on this view's splats", "[render][splats]") {
+  const Camera painted = testCamera(Vec3(0, 0, 5));
+  const RenderStroke stroke = paintStroke(painted, imageLine({40, 50}, {120, 80}, 6), 8.0, Vec4(0, 1, 0, 1), 3,
+                                          atViewDepth(painted, 5.0));
+  const Camera view = testCamera(Vec3(1.0, 0.5, 4.8)), other = testCamera(Vec3(-2.0, 1.0, 4.0));
+  SplatGeneratorOptions options;
+  const SplatList own = generateSplats({stroke}, view, options);
+  options.keyCamera = &other;
+  const SplatList keyed = generateSplats({stroke}, view, options);
+  REQUIRE(own.size() == keyed.size());
+  REQUIRE(own.size() > 20);
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    // The same splat; its key is the other camera's depth of the 3D point behind it.
+    CHECK(std::memcmp(&own.splats[i], &keyed.splats[i], sizeof(SplatInstance)) == 0);
+    const Ray ray = view.rayThrough(Eigen::Vector2d(own.splats[i].xPixels, own.splats[i].yPixels));
+    const Vec3 p = ray.origin + ray.direction * (own.depthKeys[i] / ray.direction.dot(view.forward()));
+    CHECK(keyed.depthKeys[i] == Approx(other.viewDepth(p)).epsilon(1e-5));
+    CHECK(own.splats[i].strokeIndex == 0);
+  }
+}
+
 TEST_CASE("In an orthographic view a later stroke behind an earlier one still sorts behind it", "[render][splats]") {
   // Eq. 10 orders by view depth in both projections: a stroke 1 unit further back, painted
   // later, stays behind (a larger key draws first) unless C * seq outweighs the depth.

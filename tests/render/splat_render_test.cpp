@@ -170,10 +170,14 @@ TEST_CASE("On one surface the later stroke is on top in the painting view", "[re
 }
 
 TEST_CASE("Adding a stroke changes no pixel outside its own footprint", "[render][gl]") {
-  // C is the painting's constant, so a new stroke's sequence number moves no other key.
+  // C is the painting's constant, so a new stroke's sequence number moves no other key,
+  // whichever way it shifts the splats.
   auto context = test::testContext();
   const Camera camera = testCamera(Vec3(0, 0, 5), 160, 120);
+  const SplatOrder order = GENERATE(SplatOrder::PaintingRay, SplatOrder::ViewAxis);
+  INFO("splat order " << splatOrderName(order));
   RenderScene scene;
+  scene.splatOrder = order;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> x(30, 130), y(20, 100);
   for (int i = 1; i <= 40; ++i)  // crossing strokes on the front and the back of a sphere
