@@ -51,6 +51,8 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenVDB REQUIRED)
+# glTF export (src/render/gltf_export.cpp); Debian builds tinygltf as a shared library.
+find_package(TinyGLTF REQUIRED)
 if(OVERCOAT_BUILD_PYTHON AND NOT OVERCOAT_FUZZ)
   # Debian's interpreter, whose python3-numpy and python3-pytest the tests use, even when
   # another python3 (pyenv, a venv) comes first on PATH.

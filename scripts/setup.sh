@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake pkg-config ninja-build
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libblosc-dev
   libembree-dev libassimp-dev libeigen3-dev liblbfgspp-dev
-  nlohmann-json3-dev libcli11-dev libstb-dev
+  nlohmann-json3-dev libcli11-dev libstb-dev libtinygltf-dev
   catch2
   libglfw3-dev libxi-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev libegl-dev
   xvfb xauth
@@ -24,12 +24,26 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#PACKAGES[@]} packages already installed"
-  exit 0
+else
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# Khronos' glTF-Validator, from the npm registry, pinned, into tools/npm (git-ignored), with
+# the machine's Node.js: the glTF export's test runs it (scripts/validate_gltf.mjs). Without
+# npm the test says it is skipped; nothing else needs Node.js.
+cd "$(dirname "$0")/.."
+validator_version=2.0.0-dev.3.10
+if [ -f tools/npm/node_modules/gltf-validator/package.json ] &&
+   grep -q "\"version\": \"$validator_version\"" tools/npm/node_modules/gltf-validator/package.json; then
+  echo "setup: gltf-validator $validator_version already installed"
+elif command -v npm > /dev/null; then
+  npm install --no-audit --no-fund --silent --prefix tools/npm "gltf-validator@$validator_version"
+  echo "setup: installed gltf-validator $validator_version into tools/npm"
+else
+  echo "setup: no npm here: the glTF export is not checked with gltf-validator"
+fi

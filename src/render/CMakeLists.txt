@@ -26,12 +26,12 @@ add_library(overcoat_render STATIC
   gl_functions.cpp gl_context.cpp osmesa_context.cpp egl_context.cpp shader_program.cpp render_target.cpp
   png_writer.cpp camera_projector.cpp brush_shape.cpp brush_textures.cpp brush_tip_image.cpp render_scene.cpp front_stroke_map.cpp
   splat_generator.cpp splat_sorter.cpp splat_tile_binner.cpp splat_renderer.cpp sculpted_proxy_mesh.cpp proxy_mesh_renderer.cpp
-  centerline_renderer.cpp orbit_camera.cpp turntable.cpp painting_renderer.cpp
+  centerline_renderer.cpp orbit_camera.cpp turntable.cpp painting_renderer.cpp stroke_ribbons.cpp gltf_export.cpp
   ${shader_header})
 target_include_directories(overcoat_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${OSMESA_INCLUDE_DIR}
                                                    ${STB_INCLUDE_DIR})
 # render -> paint (the painting model, the one camera), field (sculpted preview) -> mesh -> geometry (DESIGN.md §7).
-target_link_libraries(overcoat_render PUBLIC overcoat_paint overcoat_field TBB::tbb PRIVATE overcoat_util ${OSMESA_LIBRARY}
+target_link_libraries(overcoat_render PUBLIC overcoat_paint overcoat_field TBB::tbb PRIVATE overcoat_util ${OSMESA_LIBRARY} TinyGLTF::TinyGLTF
                                              nlohmann_json::nlohmann_json)
 if(EGL_LIBRARY AND EGL_INCLUDE_DIR)
   target_compile_definitions(overcoat_render PRIVATE OVERCOAT_HAVE_EGL=1)
