@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs the main job on the bundled demo paintings, writing into out/
 # (the README's first command): each demo input script is replayed into a painting with
-# its embedding report, stats and OBJ curves, then rendered as a still and a turntable.
+# its embedding report, stats, OBJ curves and glTF ribbons, then rendered as a still and a
+# turntable.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -21,9 +22,10 @@ for demo in tree creature head; do
   "$CLI" paint "$input" -o "$painting" --report "$OUT/$demo.report.json"
   "$CLI" stats "$painting" --json > "$OUT/$demo.stats.json"
   "$CLI" export "$painting" --format obj -o "$OUT/$demo.curves.obj"
+  "$CLI" export "$painting" --format gltf -o "$OUT/$demo.glb" --with-proxies
   # Stills and turntables need the renderer; report clearly if it fails rather than
   # hiding the paintings already written.
-  if "$CLI" render "$painting" -o "$OUT/$demo.png"; then
+  if "$CLI" render "$painting" -o "$OUT/$demo.png" --fit 0.9; then
     "$CLI" turntable "$painting" -o "$OUT/${demo}_turntable" --frames 36 --size 640x360
   else
     echo "demo: rendering $painting failed; the painting and report are in $OUT" >&2

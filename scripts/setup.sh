@@ -13,7 +13,7 @@ PACKAGES=(
   xvfb xauth
   libcgal-dev libgmp-dev libmpfr-dev gnuplot-nox jq
   clang libclang-rt-14-dev
-  python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pil
   assimp-testmodels
 )
 

@@ -1,4 +1,4 @@
-// `overcoat render PAINTING.json -o OUT.png [--size WxH] [--camera NAME | --orbit AZ,EL[,DIST]]
+// `overcoat render PAINTING.json -o OUT.png [--size WxH] [--camera NAME | --orbit AZ,EL[,DIST]] [--fit FILL]
 //  [--background R,G,B[,A]] [--show-proxies] [--show-centerlines] [--hide-strokes] [--depth-offset C]
 //  [-q|--quiet]`:
 // one still of a painting, headless (paper 3.5). Flags are checked before any rendering,
@@ -22,7 +22,7 @@ namespace overcoat::cli {
 
 CommandRegistration registerRenderCommand(CLI::App& parent) {
   struct Options {
-    std::string painting, output, orbit;
+    std::string painting, output, orbit, fit;
     RenderFlagText flags;
     bool quiet = false;
   };
@@ -36,6 +36,9 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
       "--orbit", opt->orbit,
       "AZ_DEG,EL_DEG[,DIST]: a camera orbiting the painting's centre (Y up; azimuth 0 on +Z; default distance frames it)");
   camera->excludes(orbit);
+  app->add_option("--fit", opt->fit,
+                  "FILL in (0, 1]: move the camera, looking the same way, so the strokes fill that much of the image "
+                  "(its tighter side), centred");
   app->add_option("--background", opt->flags.background, "Background R,G,B[,A] in 0..1 (default 1,1,1,1)");
   app->add_flag("--show-proxies", opt->flags.showProxies, "Draw the (sculpted) visible proxies translucent over the painting");
   app->add_flag("--show-centerlines", opt->flags.showCenterlines, "Draw stroke centerlines over the painting");
@@ -51,6 +54,11 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
             const RenderFlags flags = parseRenderFlags(opt->flags);
             std::optional<OrbitSpec> orbitSpec;
             if (!opt->orbit.empty()) orbitSpec = parseOrbit(opt->orbit, "--orbit");
+            std::optional<double> fit;
+            if (!opt->fit.empty()) {
+              fit = parseNumber(opt->fit, "--fit");
+              if (!(*fit > 0.0 && *fit <= 1.0)) throw ArgumentError("--fit", "the fill must be in (0, 1], got '" + opt->fit + "'");
+            }
             const std::filesystem::path out(opt->output);
             const std::filesystem::path folder = out.has_parent_path() ? out.parent_path() : ".";
             if (!std::filesystem::is_directory(folder))
@@ -62,6 +70,7 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
             // Size first (chooseCamera), so an orbit frames the painting for the image's own aspect.
             Camera view = chooseCamera(scene, flags);
             if (orbitSpec) view = orbitCamera(scene, view, *orbitSpec);
+            if (fit) view = framedCamera(scene, view, *fit);
 
             std::unique_ptr<GlContext> context = createHeadlessContext();
             PaintingRenderer renderer(*context, scene);

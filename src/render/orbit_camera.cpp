@@ -1,5 +1,6 @@
 #include "render/orbit_camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -19,6 +20,54 @@ Eigen::Vector2d orbitAnglesOf(const Camera& base, const Vec3& center) {
   const Vec3 d = base.eye - center;
   const double horizontal = std::hypot(d.x(), d.z());
   return {std::atan2(d.x(), d.z()) / kDeg, std::atan2(d.y(), horizontal) / kDeg};
+}
+
+Camera framedCamera(const RenderScene& scene, const Camera& base, double fill) {
+  if (!(fill > 0.0 && fill <= 1.0)) throw ArgumentError("fit", "the fill must be in (0, 1]");
+  Aabb bounds;
+  for (const RenderStroke& s : scene.strokes)
+    for (const Vec3& p : s.pointsWorld) bounds.extend(p);
+  if (bounds.empty()) return base;
+  const Vec3 f = base.forward(), r = base.right(), u = base.imageUp();
+  const bool perspective = base.projection == Projection::Perspective;
+  const double ty = std::tan(0.5 * base.fovYDeg * kDeg), tx = ty * base.aspect();
+  Camera c = base;
+  Vec3 center = bounds.center();
+  double distance = (base.target - base.eye).norm();
+  // Centre on the content's projected extent; with perspective the extent depends on the
+  // distance, so fit and centre again (each round halves the off-centre error at least).
+  for (int round = 0; round < 6; ++round) {
+    double fitDistance = 0.0, maxX = 0.0, maxY = 0.0, nearest = 0.0;
+    for (const RenderStroke& s : scene.strokes)
+      for (const Vec3& p : s.pointsWorld) {
+        const Vec3 q = p - center;
+        const double x = std::abs(q.dot(r)), y = std::abs(q.dot(u)), z = q.dot(f);
+        fitDistance = std::max({fitDistance, x / (fill * tx) - z, y / (fill * ty) - z});
+        maxX = std::max(maxX, x);
+        maxY = std::max(maxY, y);
+        nearest = std::max(nearest, -z);
+      }
+    // Orthographic: the eye sits in front of everything (its rays start on the eye plane).
+    distance = perspective ? std::max(fitDistance, nearest + 1e-6 * bounds.diagonal())
+                           : nearest + 0.1 * bounds.diagonal() + 1e-9;
+    if (!perspective) c.orthoHeight = 2.0 * std::max(maxY, maxX / base.aspect()) / fill;
+    c.eye = center - distance * f;
+    c.target = center;
+    // The projected extent's middle, on the image plane at the centre's depth.
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for (const RenderStroke& s : scene.strokes)
+      for (const Vec3& p : s.pointsWorld) {
+        const Vec3 q = p - c.eye;
+        const double depth = perspective ? q.dot(f) / distance : 1.0;
+        const double a[2] = {q.dot(r) / depth, q.dot(u) / depth};
+        for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], a[k]), hi[k] = std::max(hi[k], a[k]);
+      }
+    const Vec3 shift = 0.5 * (lo[0] + hi[0]) * r + 0.5 * (lo[1] + hi[1]) * u;
+    if (shift.norm() < 1e-9 * bounds.diagonal()) break;
+    center += shift;
+  }
+  c.up = u;
+  return c;
 }
 
 Camera orbitCamera(const RenderScene& scene, const Camera& base, const OrbitSpec& spec) {

@@ -1,5 +1,5 @@
 #pragma once
-// Cameras around a painting for --orbit and turntables. World up is +Y. Azimuth 0 puts the
+// Cameras around a painting for --orbit, --fit and turntables. World up is +Y. Azimuth 0 puts the
 // eye on the +Z side of the centre looking towards -Z; positive azimuth moves it towards
 // +X (counter-clockwise seen from above). Elevation is the angle above the XZ plane:
 //   eye = centre + distance * (cos(el) sin(az), sin(el), cos(el) cos(az)).
@@ -29,5 +29,12 @@ Eigen::Vector2d orbitAnglesOf(const Camera& base, const Vec3& center);
 // orthographic camera also fits its ortho_height to it). Throws ArgumentError for a
 // non-finite angle, an elevation outside [-90, 90] or a distance <= 0.
 Camera orbitCamera(const RenderScene& scene, const Camera& base, const OrbitSpec& spec);
+
+// `base` looking the same way, moved (perspective: along and across its view; orthographic:
+// across, with ortho_height refitted) so the stroke points fill `fill` of the image in its
+// binding dimension, centred: `render --fit`. The bounding sphere of orbitCamera fits any
+// view; this fits the one view, for stills. base unchanged without strokes. Throws
+// ArgumentError for a fill outside (0, 1].
+Camera framedCamera(const RenderScene& scene, const Camera& base, double fill);
 
 }  // namespace overcoat

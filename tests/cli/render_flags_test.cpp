@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "cli/render_flags.h"
 #include "render/turntable.h"
@@ -79,6 +80,42 @@ TEST_CASE("Orbit and turntable cameras circle the painting's centre", "[render][
   CHECK(turntableFrameName(0) == "frame_0000.png");
   CHECK(turntableFrameName(123) == "frame_0123.png");
   CHECK(turntableFrameName(12345) == "frame_12345.png");
+}
+
+TEST_CASE("A framed camera fills the image with the strokes, looking the same way", "[render][flags]") {
+  RenderScene scene;
+  RenderStroke s;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 200; ++i) s.pointsWorld.push_back(Vec3(2.0 + 0.8 * u(rng), 0.3 * u(rng), -1.0 + 1.5 * u(rng)));
+  scene.strokes = {s};
+  for (const bool ortho : {false, true})
+    for (const auto& [w, h] : {std::pair{160, 120}, std::pair{90, 200}}) {
+      Camera base = test::testCamera(Vec3(-3, 4, 9), w, h);
+      if (ortho) {
+        base.projection = Projection::Orthographic;
+        base.orthoHeight = 30.0;
+      }
+      const Camera c = framedCamera(scene, base, 0.8);
+      INFO((ortho ? "orthographic " : "perspective ") << w << "x" << h);
+      CHECK(c.forward().dot(base.forward()) == Approx(1.0));
+      // Brute force: every point projected; the extent, as a share of each side.
+      double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+      for (const Vec3& p : s.pointsWorld) {
+        const Vec2 px = c.project(p);
+        CHECK(c.viewDepth(p) > 0.0);
+        lo[0] = std::min(lo[0], px.x()), hi[0] = std::max(hi[0], px.x());
+        lo[1] = std::min(lo[1], px.y()), hi[1] = std::max(hi[1], px.y());
+      }
+      const double shareX = (hi[0] - lo[0]) / w, shareY = (hi[1] - lo[1]) / h;
+      CHECK(std::max(shareX, shareY) == Approx(0.8).margin(0.01));  // the tighter side is filled
+      CHECK(std::max(shareX, shareY) <= 0.8 + 1e-9);
+      // Centred on the binding side, within a pixel.
+      if (shareX > shareY) CHECK(0.5 * (lo[0] + hi[0]) == Approx(0.5 * w).margin(1.0));
+      else CHECK(0.5 * (lo[1] + hi[1]) == Approx(0.5 * h).margin(1.0));
+    }
+  CHECK_THROWS_AS(framedCamera(scene, test::testCamera(Vec3(0, 0, 5)), 1.5), ArgumentError);
+  CHECK(framedCamera(RenderScene{}, test::testCamera(Vec3(0, 0, 5)), 0.9).eye == Vec3(0, 0, 5));
 }
 
 TEST_CASE("The flags render and turntable share are checked before anything is loaded", "[render][flags]") {

@@ -104,6 +104,9 @@ TEST_CASE("overcoat render rejects bad flags and bad paintings clearly, writing 
       {"--background 1,0", "R,G,B"},
       {"--depth-offset -1", "--depth-offset"},
       {"--depth-offset abc", "--depth-offset"},
+      {"--splat-order depth", "--splat-order"},
+      {"--fit 0", "--fit"},
+      {"--fit 1.5", "(0, 1]"},
       {"--camera small --orbit 0,0", "excludes"},
   };
   for (const Case& c : cases) {
