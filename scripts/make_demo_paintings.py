@@ -271,58 +271,215 @@ def creature(rng):
 
 
 def head(rng):
-    """Sculpted head (paper Fig. 8): sculpt brows, nose and beard first, then paint."""
-    skull = ("head", blob(4, (0, 0, 0), (0.8, 1.0, 0.85), rng, noise=0.02))
-    cams = orbit_cameras((0, 0, 0), 4.2, [(5, 0), (10, 40), (10, -40), (15, 90), (15, -90), (35, 0)])
-    front = cams[0]
+    """Sculpted head (paper Fig. 8): a face made mostly by sculpting (about 570 sculpt strokes:
+    brows, eye sockets, nose, cheekbones, lips, chin, ears, a mass of hair, wrinkles and skin),
+    then painted: skin strokes that wrap around the head, colour varied over the face, lips,
+    brows and eyes, hair growing from the scalp and a short beard."""
+    radii = (0.8, 1.0, 0.85)
+    skull = ("head", blob(4, (0, 0, 0), radii, rng, noise=0.02))
+    cams = orbit_cameras((0, 0, 0), 4.2, [(5, 0), (10, 40), (10, -40), (5, 90), (5, -90), (35, 0), (20, 180),
+                                          (50, 135), (50, -135)])
+    by_name = {c.name: c for c in cams}
+    front, right, left = by_name["view0"], by_name["view3"], by_name["view4"]
     actions = []
 
-    def surface_point(x, y):
-        """Front surface point of the (noise-free) ellipsoid at x, y."""
-        z2 = 1 - (x / 0.8) ** 2 - (y / 1.0) ** 2
-        return (x, y, 0.85 * math.sqrt(max(z2, 0.0)))
+    def on_head(d):
+        """Where the ray from the centre along d meets the (noise-free) ellipsoid."""
+        k = 1.0 / math.sqrt(sum((d[i] / radii[i]) ** 2 for i in range(3)))
+        return mul(d, k)
 
-    def sculpt(points3, height, radius):
-        pts2 = screen_polyline(front, points3)
+    def face(x, y):
+        """Front surface point at x, y (the ellipsoid seen from +z)."""
+        z2 = 1 - (x / radii[0]) ** 2 - (y / radii[1]) ** 2
+        return (x, y, radii[2] * math.sqrt(max(z2, 0.0)))
+
+    def sculpt(cam, points3, height, radius):
+        # Keep each bump well posed: the surface rises by the height up to about 0.39 R.
+        radius = max(radius, abs(height) / 0.35)
+        pts2 = screen_polyline(cam, points3)
         if pts2:
-            actions.append({"type": "sculpt", "camera": front.name, "proxy": "head", "level": 0.0, "height": height,
-                            "radius": radius, "points": stroke_points(pts2, (1.0, 1.0))})
+            actions.append({"type": "sculpt", "camera": cam.name, "proxy": "head", "level": 0.0,
+                            "height": round(height, 4), "radius": round(radius, 4), "points": stroke_points(pts2, (1.0, 1.0))})
 
-    for side in (-1, 1):  # brows
-        sculpt([surface_point(side * (0.12 + 0.05 * k), 0.28 + 0.02 * math.sin(k)) for k in range(6)], 0.06, 0.12)
-    sculpt([surface_point(0.0, 0.15 - 0.08 * k) for k in range(5)], 0.09, 0.14)  # nose
-    for k in range(8):  # beard mass
-        x = -0.45 + 0.9 * k / 7
-        sculpt([surface_point(x, -0.45 - 0.06 * j) for j in range(4)], 0.08, 0.18)
-    sculpt([surface_point(0.0, -0.1)], -0.03, 0.1)  # mouth, inward
+    def arc(cx, cy, rx, ry, a0, a1, n):
+        return [face(cx + rx * math.cos(a0 + (a1 - a0) * k / (n - 1)), cy + ry * math.sin(a0 + (a1 - a0) * k / (n - 1)))
+                for k in range(n)]
 
+    # Brow ridges: short overlapping strokes along each brow.
+    for side in (-1, 1):
+        for k in range(12):
+            x = side * (0.08 + 0.03 * k)
+            sculpt(front, [face(x, 0.3 + 0.02 * math.sin(k / 3)), face(x + side * 0.05, 0.3 + 0.02 * math.sin((k + 1) / 3))],
+                   0.03, 0.09)
+    # Eye sockets, inward, and the eyeballs' rounding inside them.
+    for side in (-1, 1):
+        for k in range(10):
+            a = 2 * math.pi * k / 10
+            sculpt(front, [face(side * 0.25 + 0.06 * math.cos(a), 0.14 + 0.035 * math.sin(a))], -0.02, 0.07)
+        sculpt(front, [face(side * 0.25, 0.14)], 0.012, 0.04)
+    # Nose: a bridge that rises towards the tip, the tip, and the wings of the nostrils.
+    for k in range(15):
+        y = 0.22 - 0.02 * k
+        sculpt(front, [face(0.0, y), face(0.0, y - 0.04)], 0.02 + 0.003 * k, 0.1)
+    for k in range(10):
+        a = 2 * math.pi * k / 10
+        sculpt(front, [face(0.02 * math.cos(a), -0.1 + 0.02 * math.sin(a))], 0.04, 0.1)
+    for side in (-1, 1):
+        for k in range(8):
+            a = math.pi * k / 7
+            sculpt(front, [face(side * (0.07 + 0.02 * math.cos(a)), -0.12 + 0.02 * math.sin(a))], 0.02, 0.05)
+    # Cheekbones.
+    for side in (-1, 1):
+        for k in range(15):
+            sculpt(front, [face(side * (0.22 + 0.015 * k), 0.0 - 0.004 * k), face(side * (0.26 + 0.015 * k), -0.02 - 0.004 * k)],
+                   0.025, 0.12)
+    # Lips: the upper and the lower one, and the line between them, inward.
+    for k in range(20):
+        x = -0.15 + 0.3 * k / 19
+        sculpt(front, [face(x, -0.27 + 0.02 * math.cos(math.pi * x / 0.3))], 0.018, 0.055)
+        sculpt(front, [face(x, -0.35 - 0.015 * math.cos(math.pi * x / 0.3))], 0.02, 0.06)
+    for k in range(10):
+        x = -0.14 + 0.28 * k / 9
+        sculpt(front, [face(x, -0.31), face(x + 0.03, -0.31)], -0.01, 0.03)
+    # Chin.
+    for k in range(20):
+        a = 2 * math.pi * k / 20
+        sculpt(front, [face(0.08 * math.cos(a), -0.58 + 0.05 * math.sin(a))], 0.035, 0.12)
+    # Ears, from the side cameras: a rim of bumps and a hollow inside.
+    for side, cam in ((1, right), (-1, left)):
+        centre = on_head((side, 0.05, -0.05))
+        for k in range(30):
+            a = 2 * math.pi * k / 30
+            d = (0.0, 0.16 * math.sin(a), 0.1 * math.cos(a))
+            sculpt(cam, [on_head(add((side * 0.8, 0.05, -0.05), d))], 0.05, 0.09)
+        for k in range(10):
+            a = 2 * math.pi * k / 10
+            sculpt(cam, [on_head(add((side * 0.8, 0.05, -0.05), (0.0, 0.06 * math.sin(a), 0.04 * math.cos(a))))], -0.02, 0.05)
+        sculpt(cam, [centre], -0.02, 0.06)
+    # A mass of hair over the scalp, from the cameras that see it, in lines running back.
+    for k in range(150):
+        az = rng.uniform(0, 2 * math.pi)
+        el = rng.uniform(0.55, 1.45)
+        d = (math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az))
+        if d[2] > 0.45 and d[1] < 0.75:
+            continue  # the forehead stays bare
+        p0 = on_head(d)
+        p1 = on_head(add(d, (0, -0.05, -0.12)))
+        n = unit(d)
+        cam = best_camera(cams, p0, n)
+        if cam:
+            sculpt(cam, [p0, p1], 0.04, 0.16)
+    # Forehead lines, crow's feet, the folds from the nose to the mouth, inward.
+    for row in range(3):
+        for k in range(10):
+            x = -0.3 + 0.6 * k / 9
+            sculpt(front, [face(x, 0.45 + 0.08 * row + 0.01 * math.cos(3 * x)), face(x + 0.06, 0.45 + 0.08 * row)], -0.006, 0.03)
+    for side in (-1, 1):
+        for line in range(3):
+            for k in range(5):
+                sculpt(front, [face(side * (0.4 + 0.015 * k), 0.16 + 0.04 * (line - 1) - 0.01 * k)], -0.006, 0.025)
+        for k in range(8):
+            sculpt(front, [face(side * (0.09 + 0.015 * k), -0.14 - 0.02 * k)], -0.008, 0.035)
+    # Skin: small bumps over the cheeks and jaw.
+    for k in range(60):
+        x, y = rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.05)
+        if abs(x) < 0.18:
+            continue
+        sculpt(front, [face(x, y)], 0.005, 0.035)
+    sculpts = len(actions)
+
+    def skin_colour(p, n):
+        base = (0.92, 0.72, 0.6)
+        cheek = math.exp(-((abs(p[0]) - 0.33) ** 2 + (p[1] + 0.05) ** 2) / 0.01) if p[2] > 0 else 0.0
+        tip = math.exp(-(p[0] ** 2 + (p[1] + 0.1) ** 2) / 0.004) if p[2] > 0 else 0.0
+        warm = min(1.0, 0.5 * cheek + 0.6 * tip)
+        c = add(mul(base, 1 - warm), mul((0.9, 0.5, 0.45), warm))
+        return colour(mul(c, 0.78 + 0.22 * max(0.0, n[1] + 0.3)), rng, 0.04)
+
+    def paint(cam, pts3, tool, col, width, shape, pressure=(0.6, 1.0)):
+        pts2 = screen_polyline(cam, pts3)
+        if pts2:
+            actions.append(dict({"type": "stroke", "camera": cam.name, "proxy": "head"}, **tool,
+                                brush={"color": col, "width_px": width, "shape": shape}, points=stroke_points(pts2, pressure)))
+
+    # Skin, in strokes that wrap around the head (along the circles about its vertical axis),
+    # tilted a little at random, over all of it but the scalp.
     v, f = skull[1]
-    for p, n in surface_samples(v, f, 3200, rng):
+    # The scalp first, in the hair's colour, so no bare proxy shows between the hairs.
+    for p, n in surface_samples(v, f, 1800, rng):
+        scalp = (p[1] > 0.55 or (p[2] < 0.2 and p[1] > 0.1)) and not (abs(p[0]) > 0.7 and p[1] < 0.3)
+        if not scalp:
+            continue
         cam = best_camera(cams, p, n)
         if not cam:
             continue
-        beard = p[1] < -0.35 and p[2] > 0.1
         t, b = tangent_frame(n)
-        if beard:
-            length = rng.uniform(0.12, 0.25)
-            d = unit(add(n, (0, -1.2, 0)))
-            pts3 = [add(p, mul(d, length * k / 4)) for k in range(5)]
-            tool = {"tool": "hair", "levels": [0.0, round(0.5 * length, 3)]}
-            col, width, shape = colour((0.85, 0.85, 0.82), rng, 0.05), 4, "bristle"
-        else:
-            ang = rng.uniform(0, math.pi)
-            d = add(mul(t, math.cos(ang)), mul(b, math.sin(ang)))
-            pts3 = [add(p, mul(d, 0.1 * (k / 4 - 0.5))) for k in range(5)]
-            tool = {"tool": "level_set", "level": 0.0}
-            shade = 0.8 + 0.2 * max(0.0, n[1])
-            col, width, shape = colour(mul((0.92, 0.7, 0.58), shade), rng, 0.05), 7, "round"
-        pts2 = screen_polyline(cam, pts3)
-        if not pts2:
+        pts3 = [add(p, mul(t, 0.12 * (k / 4 - 0.5))) for k in range(5)]
+        paint(cam, pts3, {"tool": "level_set", "level": 0.0}, colour((0.26, 0.16, 0.09), rng, 0.03), 12, "round")
+    for p, n in surface_samples(v, f, 7000, rng):
+        scalp = (p[1] > 0.55 or (p[2] < 0.2 and p[1] > 0.1)) and not (abs(p[0]) > 0.7 and p[1] < 0.3)
+        if scalp:
             continue
-        actions.append(dict({"type": "stroke", "camera": cam.name, "proxy": "head"}, **tool,
-                            brush={"color": col, "width_px": width, "shape": shape}, points=stroke_points(pts2)))
+        cam = best_camera(cams, p, n)
+        if not cam:
+            continue
+        around = unit((p[2], rng.uniform(-0.25, 0.25), -p[0])) if abs(p[0]) + abs(p[2]) > 1e-3 else (1, 0, 0)
+        d = unit(sub(around, mul(n, dot(around, n))))
+        length = rng.uniform(0.08, 0.14)
+        pts3 = [add(p, mul(d, length * (k / 4 - 0.5))) for k in range(5)]
+        paint(cam, pts3, {"tool": "level_set", "level": 0.0}, skin_colour(p, n), rng.choice([9, 10, 12]), "round")
+    # Lips, along their arcs.
+    for k in range(60):
+        y0, ry = (-0.27, 0.02) if k % 2 else (-0.355, -0.015)
+        x = rng.uniform(-0.15, 0.1)
+        pts3 = [face(x + 0.012 * j, y0 + ry * math.cos(math.pi * (x + 0.012 * j) / 0.3)) for j in range(5)]
+        paint(front, pts3, {"tool": "level_set", "level": 0.004}, colour((0.72, 0.3, 0.3), rng, 0.05), 6, "round")
+    # Brows, along the ridges, a little above the skin.
+    for side in (-1, 1):
+        for k in range(40):
+            x = side * rng.uniform(0.08, 0.42)
+            pts3 = [face(x + side * 0.015 * j, 0.31 + 0.01 * j + 0.02 * math.sin(abs(x) * 4)) for j in range(4)]
+            paint(front, pts3, {"tool": "level_set", "level": 0.01}, colour((0.25, 0.16, 0.1), rng, 0.04), 4, "bristle")
+    # Eyes: the white, then the iris and a highlight, painted into the sockets from the front.
+    for side in (-1, 1):
+        for k in range(14):
+            y = 0.14 + 0.028 * (k / 13 - 0.5)
+            paint(front, [face(side * 0.25 - 0.055, y), face(side * 0.25, y + 0.004), face(side * 0.25 + 0.055, y)],
+                  {"tool": "level_set", "level": 0.0}, colour((0.95, 0.94, 0.9), rng, 0.02), 5, "round")
+        for k in range(8):
+            a = 2 * math.pi * k / 8
+            paint(front, [face(side * 0.25 + 0.012 * math.cos(a), 0.14 + 0.012 * math.sin(a))],
+                  {"tool": "level_set", "level": 0.003}, colour((0.25, 0.35, 0.45), rng, 0.03), 7, "round")
+        paint(front, [face(side * 0.25, 0.14)], {"tool": "level_set", "level": 0.005}, [0.05, 0.05, 0.06, 1.0], 5, "round")
+    # Hair growing from the scalp, combed back and down.
+    for p, n in surface_samples(v, f, 4000, rng):
+        scalp = (p[1] > 0.55 or (p[2] < 0.2 and p[1] > 0.1)) and not (abs(p[0]) > 0.7 and p[1] < 0.3)
+        if not scalp:
+            continue
+        cam = best_camera(cams, p, n)
+        if not cam:
+            continue
+        length = rng.uniform(0.1, 0.2)
+        d = unit(add(mul(n, 0.6), (0.3 * p[0], -0.5, -1.2)))
+        pts3 = [add(p, mul(d, length * k / 4)) for k in range(5)]
+        paint(cam, pts3, {"tool": "hair", "levels": [0.0, round(0.35 * length, 3)]},
+              colour((0.3, 0.18, 0.1), rng, 0.05), rng.choice([4, 5]), "bristle", (1.0, 0.4))
+    # A short beard on the jaw.
+    for p, n in surface_samples(v, f, 3000, rng):
+        if not (p[1] < -0.42 and p[2] > 0.15 and abs(p[0]) > 0.1 or p[1] < -0.62 and p[2] > 0.1):
+            continue
+        cam = best_camera(cams, p, n)
+        if not cam:
+            continue
+        length = rng.uniform(0.06, 0.12)
+        d = unit(add(n, (0, -1.0, 0.1)))
+        pts3 = [add(p, mul(d, length * k / 4)) for k in range(5)]
+        paint(cam, pts3, {"tool": "hair", "levels": [0.0, round(0.5 * length, 3)]},
+              colour((0.42, 0.28, 0.18), rng, 0.05), 3, "bristle", (1.0, 0.5))
     write_painting("head", [skull], cams, actions,
-                   "Sculpted head: brows, nose, mouth and beard sculpted first, then skin and beard painted.")
+                   f"Sculpted head: a face made by {sculpts} sculpt strokes (brows, eye sockets, nose, cheekbones, lips, "
+                   "chin, ears, a mass of hair, wrinkles and skin), then painted: skin wrapping around the head with "
+                   "warmer cheeks and nose, lips, brows, eyes, hair combed back and a short beard.")
 
 
 def main():

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README gallery: each bundled demo painted from its input script, then a still from its
 # painting camera, moved so the painting fills 90% of the image (render --fit), and one
-# turntable as an animated PNG (Pillow). Writes docs/img/gallery/ (committed); the README
-# quotes these commands under the images. Needs a build of the `overcoat` target.
+# turntable as an animated PNG (Pillow). Writes docs/img/gallery/ (committed), and each
+# demo's counts (strokes, sculpts, splats: `overcoat stats`) at the end of its README. The
+# README quotes these commands under the images. Needs a build of the `overcoat` target.
 #   scripts/make_gallery.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,6 +15,10 @@ mkdir -p "$OUT"
 for demo in head creature tree; do
   "$CLI" paint "data/demos/$demo/input.json" -o "$work/$demo.json" --quiet
   "$CLI" render "$work/$demo.json" -o "$OUT/$demo.png" --fit 0.9 --size 640x400 --quiet
+  readme="data/demos/$demo/README.md"
+  sed -i -e '/^## Counts$/,$d' "$readme"
+  sed -i -e '${/^$/d}' "$readme"
+  "$CLI" stats "$work/$demo.json" --json | jq -r '"\n## Counts\n\nReplayed by `overcoat paint` (`scripts/make_gallery.sh` writes this): \(.actions) actions, \(.strokes) strokes, \(.sculpts) sculpts, \(.points) stroke points; \(.splats) splats from camera \(.splat_camera) at \(.splat_size[0])x\(.splat_size[1])."' >> "$readme"
 done
 # A turn of the creature: 36 frames, 10 degrees apart, 0.1 s each, looping.
 "$CLI" turntable "$work/creature.json" -o "$work/turn" --frames 36 --size 320x200 --quiet
