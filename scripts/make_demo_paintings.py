@@ -188,15 +188,20 @@ def tree(rng):
     actions = []
     palette = [(0.85, 0.35, 0.1), (0.95, 0.6, 0.15), (0.7, 0.2, 0.08), (0.9, 0.75, 0.25), (0.55, 0.3, 0.1)]
     seed = 1
+    centres = {"canopy_a": (0.0, 2.3, 0.0), "canopy_b": (-1.1, 1.7, 0.3), "canopy_c": (1.0, 1.8, -0.2)}
     for pname, (v, f) in canopies:
+        c0 = centres[pname]
         for p, n in surface_samples(v, f, 1100, rng):
             cam = best_camera(cams, p, n)
             if not cam:
                 continue
             level = rng.uniform(0.0, 0.12)
-            t, b = tangent_frame(n)
-            ang = rng.uniform(0, 2 * math.pi)
-            d = add(mul(t, math.cos(ang)), mul(b, math.sin(ang)))
+            # Leaves follow the canopy's form: around its vertical axis and drooping, a
+            # little loose, in the surface's tangent plane.
+            q = sub(p, c0)
+            flow = add(unit((q[2], 0.0, -q[0])) if abs(q[0]) + abs(q[2]) > 1e-6 else (1, 0, 0),
+                       (rng.uniform(-0.3, 0.3), -0.6 + rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)))
+            d = unit(sub(flow, mul(n, dot(flow, n))))
             length = rng.uniform(0.12, 0.22)
             base = add(p, mul(n, level))
             pts3 = [add(add(base, mul(d, length * (k / 5 - 0.5))), mul(n, 0.02 * math.sin(math.pi * k / 5))) for k in range(6)]
