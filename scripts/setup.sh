@@ -33,17 +33,22 @@ else
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-# Khronos' glTF-Validator, from the npm registry, pinned, into tools/npm (git-ignored), with
-# the machine's Node.js: the glTF export's test runs it (scripts/validate_gltf.mjs). Without
-# npm the test says it is skipped; nothing else needs Node.js.
+# Two glTF readers from the npm registry, pinned, into tools/npm (git-ignored), with the
+# machine's Node.js: Khronos' glTF-Validator and three.js (its GLTFLoader). The glTF
+# export's test reads the exported files with both (scripts/check_gltf.mjs). Without npm
+# that test says it is skipped; nothing else needs Node.js.
 cd "$(dirname "$0")/.."
-validator_version=2.0.0-dev.3.10
-if [ -f tools/npm/node_modules/gltf-validator/package.json ] &&
-   grep -q "\"version\": \"$validator_version\"" tools/npm/node_modules/gltf-validator/package.json; then
-  echo "setup: gltf-validator $validator_version already installed"
+npm_packages=(gltf-validator@2.0.0-dev.3.10 three@0.171.0)
+npm_missing=()
+for spec in "${npm_packages[@]}"; do
+  name=${spec%@*} version=${spec##*@}
+  grep -qs "\"version\": \"$version\"" "tools/npm/node_modules/$name/package.json" || npm_missing+=("$spec")
+done
+if [ ${#npm_missing[@]} -eq 0 ]; then
+  echo "setup: ${npm_packages[*]} already installed in tools/npm"
 elif command -v npm > /dev/null; then
-  npm install --no-audit --no-fund --silent --prefix tools/npm "gltf-validator@$validator_version"
-  echo "setup: installed gltf-validator $validator_version into tools/npm"
+  npm install --no-audit --no-fund --silent --prefix tools/npm "${npm_packages[@]}"
+  echo "setup: installed ${npm_missing[*]} into tools/npm"
 else
-  echo "setup: no npm here: the glTF export is not checked with gltf-validator"
+  echo "setup: no npm here: the glTF export is not read back by gltf-validator and three.js"
 fi

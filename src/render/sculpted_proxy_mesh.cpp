@@ -75,39 +75,62 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
     return mesh;
   }
 
-  double minRadius = std::numeric_limits<double>::infinity(), meanRadius = 0.0, maxHeight = 0.0;
-  for (const SculptStroke& s : sculpts) {
-    minRadius = std::min(minRadius, s.radius);
-    meanRadius += s.radius / sculpts.size();
-    maxHeight += std::abs(s.amplitude);  // a bound on how far the surface can move
-  }
+  double meanRadius = 0.0;
+  for (const SculptStroke& s : sculpts) meanRadius += s.radius / sculpts.size();
   // Which points the sculpts reach, through the same kind of index the field uses.
   SculptIndex index(std::max(2.0 * meanRadius, 1e-9));
   for (std::size_t j = 0; j < sculpts.size(); ++j) index.add(static_cast<std::uint32_t>(j), sculpts[j]);
   const auto sculpted = [&](const Vec3& p) { return !sculpts.empty() && index.evaluate(p, sculpts).contributing > 0; };
+  // The smallest radius of the sculpts whose support holds p (infinite outside them): a
+  // bump is resolved by edges of about its own radius, so small sculpts refine only their
+  // own neighbourhood, not every sculpted region.
+  struct Reach {
+    double minRadius = std::numeric_limits<double>::infinity();
+    double amplitudeSum = 0.0;  // a bound on how far these sculpts move the surface here
+  };
+  const auto reachAt = [&](const Vec3& p) {
+    Reach r;
+    const SculptIndex::ContributionSink sink = [&](std::uint32_t id, double, const Vec3&) {
+      r.minRadius = std::min(r.minRadius, sculpts[id].radius);
+      r.amplitudeSum += std::abs(sculpts[id].amplitude);
+    };
+    if (!sculpts.empty()) index.evaluate(p, sculpts, &sink);
+    return r;
+  };
+  const auto localMinRadius = [&](const Vec3& p) { return reachAt(p).minRadius; };
   // Unsculpted, the level-l set is about l along the normal (the start of the Newton steps),
-  // so steps of |l| / 2 suffice there; a sculpt moves the surface by up to its amplitude.
-  const double maxStep = sculpts.empty() ? std::max(0.5 * std::abs(level), 1e-9) : std::max(0.5 * minRadius, 1e-9);
-  // Capped: a painting's amplitudes are any finite numbers and its radii go down to 1e-12,
-  // so the ratio can pass int's range; vertices that need more keep their residual.
-  const int steps = options.newtonSteps + static_cast<int>(std::min(std::ceil(maxHeight / maxStep), 4096.0));
+  // so steps of |l| / 2 suffice there; the sculpts holding a vertex move the surface there by
+  // up to the sum of their amplitudes, in steps of half their smallest radius.
+  const double levelStep = std::max(0.5 * std::abs(level), 1e-9);
+  const auto stepsFor = [&](const Reach& r, double& maxStep) {
+    maxStep = std::isfinite(r.minRadius) ? std::max(0.5 * r.minRadius, 1e-9) : levelStep;
+    // Capped: a painting's amplitudes are any finite numbers and its radii go down to
+    // 1e-12, so the ratio can pass int's range; vertices that need more keep their residual.
+    return options.newtonSteps + static_cast<int>(std::min(std::ceil(r.amplitudeSum / maxStep), 4096.0));
+  };
 
   std::vector<Vec3> moved, offset;  // onto the level set; and offset by `level` along the normal
   std::vector<char> inRegion;       // inside a sculpt's support: refined where stretched
+  std::vector<double> radiusAt;     // localMinRadius at each vertex
   const auto project = [&]() {
     const std::size_t n = mesh.positionsWorld.size();
     const std::vector<Vec3> normals = vertexNormals(mesh.positionsWorld, mesh.triangles);
     moved = mesh.positionsWorld;
     offset.resize(n);
     inRegion.assign(n, 0);
+    radiusAt.assign(n, std::numeric_limits<double>::infinity());
     std::vector<double> residual(n, 0.0);
     std::vector<char> isMoved(n, 0);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
         offset[i] = mesh.positionsWorld[i] + level * normals[i];
-        inRegion[i] = sculpted(mesh.positionsWorld[i]) ? 1 : 0;
+        const Reach reach = reachAt(mesh.positionsWorld[i]);
+        radiusAt[i] = reach.minRadius;
+        inRegion[i] = std::isfinite(radiusAt[i]) ? 1 : 0;
         if (!inRegion[i] && level == 0.0) continue;  // on the zero level already
         isMoved[i] = 1;
+        double maxStep = 0.0;
+        const int steps = stepsFor(reach, maxStep);
         moved[i] = newtonAlongNormal(field, mesh.positionsWorld[i], normals[i], level, steps, maxStep, residual[i]);
       }
     });
@@ -115,7 +138,6 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
     local.maxResidual = residual.empty() ? 0.0 : *std::max_element(residual.begin(), residual.end());
   };
 
-  const double maxEdge = options.maxEdgeOverRadius * minRadius;
   for (int round = 0;; ++round) {
     project();
     // Mark edges to split: stretched by the move, or too long for the bump they lie in.
@@ -126,6 +148,8 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
         const std::uint32_t a = t[k], b = t[(k + 1) % 3];
         const Vec3 mid = 0.5 * (mesh.positionsWorld[a] + mesh.positionsWorld[b]);
         if (!inRegion[a] && !inRegion[b] && !sculpted(mid)) continue;
+        const double maxEdge =
+            options.maxEdgeOverRadius * std::min({radiusAt[a], radiusAt[b], localMinRadius(mid)});
         // Stretch against the edge offset to the level unsculpted, so a uniform offset is none.
         const double rest = (offset[b] - offset[a]).norm();
         const double now = (moved[b] - moved[a]).norm();

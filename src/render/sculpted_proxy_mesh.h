@@ -27,7 +27,7 @@ struct SculptedPreviewOptions {
   double level = 0.0;
   int newtonSteps = 12;               // per vertex, along its normal to f = level
   double stretchLimit = 1.5;          // split an edge whose moved length exceeds this times its unmoved length
-  double maxEdgeOverRadius = 0.5;     // and, inside a support, any edge longer than this times the smallest radius
+  double maxEdgeOverRadius = 0.5;     // and, inside supports, any edge longer than this times the smallest radius holding it
   int maxRounds = 8;                  // refinement rounds
   std::size_t maxTriangles = 2'000'000;  // stop refining beyond this
 };

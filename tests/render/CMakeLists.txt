@@ -7,7 +7,7 @@ overcoat_add_test(test_render
   LIBS overcoat_render overcoat_embed nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF LABEL render)
 add_dependencies(test_render overcoat)
 
-# The glTF export through Khronos' glTF-Validator (npm; scripts/setup.sh installs it).
-add_test(NAME gltf_validator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf_export.sh $<TARGET_FILE:overcoat>
+# The glTF export read back by Khronos' glTF-Validator and three.js (npm; scripts/setup.sh installs them).
+add_test(NAME gltf_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_gltf_export.sh $<TARGET_FILE:overcoat>
                                      ${PROJECT_SOURCE_DIR})
-set_tests_properties(gltf_validator PROPERTIES LABELS render SKIP_RETURN_CODE 2)
+set_tests_properties(gltf_readers PROPERTIES LABELS render SKIP_RETURN_CODE 2)
