@@ -166,8 +166,15 @@ def write_painting(name, proxies, cams, actions, description):
         write_obj(os.path.join(folder, pname + ".obj"), v, f, f"{name} proxy '{pname}'")
         entries.append({"name": pname, "file": pname + ".obj"})
     # The description goes to a README beside the script: input scripts take no unknown keys.
-    with open(os.path.join(folder, "README.md"), "w") as out:
-        out.write(f"# {name}\n\n{description}\n\nWritten by scripts/make_demo_paintings.py.\n")
+    # Its counts section (scripts/make_gallery.sh replays the demo for it) is kept.
+    readme = os.path.join(folder, "README.md")
+    counts = ""
+    if os.path.exists(readme):
+        text = open(readme).read()
+        if "\n## Counts\n" in text:
+            counts = "\n## Counts\n" + text.split("\n## Counts\n", 1)[1]
+    with open(readme, "w") as out:
+        out.write(f"# {name}\n\n{description}\n\nWritten by scripts/make_demo_paintings.py.\n{counts}")
     doc = {"format": "overcoat-input", "version": 1,
            "proxies": entries, "cameras": [c.json() for c in cams], "actions": actions}
     with open(os.path.join(folder, "input.json"), "w") as out:
@@ -407,13 +414,16 @@ def head(rng):
             actions.append(dict({"type": "stroke", "camera": cam.name, "proxy": "head"}, **tool,
                                 brush={"color": col, "width_px": width, "shape": shape}, points=stroke_points(pts2, pressure)))
 
+    def on_scalp(p):
+        """Where hair grows: the crown, and the back of the head above the nape, not the ears."""
+        return (p[1] > 0.55 or (p[2] < 0.2 and p[1] > 0.1)) and not (abs(p[0]) > 0.7 and p[1] < 0.3)
+
     # Skin, in strokes that wrap around the head (along the circles about its vertical axis),
     # tilted a little at random, over all of it but the scalp.
     v, f = skull[1]
     # The scalp first, in the hair's colour, so no bare proxy shows between the hairs.
     for p, n in surface_samples(v, f, 1800, rng):
-        scalp = (p[1] > 0.55 or (p[2] < 0.2 and p[1] > 0.1)) and not (abs(p[0]) > 0.7 and p[1] < 0.3)
-        if not scalp:
+        if not on_scalp(p):
             continue
         cam = best_camera(cams, p, n)
         if not cam:
@@ -422,8 +432,7 @@ def head(rng):
         pts3 = [add(p, mul(t, 0.12 * (k / 4 - 0.5))) for k in range(5)]
         paint(cam, pts3, {"tool": "level_set", "level": 0.0}, colour((0.26, 0.16, 0.09), rng, 0.03), 12, "round")
     for p, n in surface_samples(v, f, 7000, rng):
-        scalp = (p[1] > 0.55 or (p[2] < 0.2 and p[1] > 0.1)) and not (abs(p[0]) > 0.7 and p[1] < 0.3)
-        if scalp:
+        if on_scalp(p):
             continue
         cam = best_camera(cams, p, n)
         if not cam:
@@ -458,8 +467,7 @@ def head(rng):
         paint(front, [face(side * 0.25, 0.14)], {"tool": "level_set", "level": 0.005}, [0.05, 0.05, 0.06, 1.0], 5, "round")
     # Hair growing from the scalp, combed back and down.
     for p, n in surface_samples(v, f, 4000, rng):
-        scalp = (p[1] > 0.55 or (p[2] < 0.2 and p[1] > 0.1)) and not (abs(p[0]) > 0.7 and p[1] < 0.3)
-        if not scalp:
+        if not on_scalp(p):
             continue
         cam = best_camera(cams, p, n)
         if not cam:
