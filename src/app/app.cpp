@@ -200,6 +200,7 @@ void App::frame() {
         renderer_->sceneChanged();
       else
         renderer_ = std::make_unique<PaintingRenderer>(*context_, *scene_);
+      renderer_->setBackgroundProxyPreviews(true);  // a sculpt's re-meshing never stalls a frame
     } catch (const Error& e) {
       renderer_.reset();
       scene_.reset();
@@ -212,6 +213,9 @@ void App::frame() {
   }
   // The level preview follows the tool's level (slider, keys, scripted tool events).
   if (wantedLevelPreview() != renderedLevelPreview_) viewDirty_ = true;
+  // A background proxy preview is done: draw it (only polled while proxies are drawn).
+  const bool drawsProxies = renderOptions_.showProxies && !proxyPreviewFailed_ && renderer_;
+  if (drawsProxies && renderer_->proxyPreviewReady()) viewDirty_ = true;
   const bool rendering = viewDirty_ && fbW > 0 && fbH > 0;
   if (rendering) renderView();
 
@@ -233,7 +237,8 @@ void App::frame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
   // Scripted outputs: after the last event, once every task has finished and the view shows it.
-  if (scriptStarted_ && !scriptOutputsDone_ && script_.finished() && !session_.busy() && !turntable_ && !viewDirty_) {
+  if (scriptStarted_ && !scriptOutputsDone_ && script_.finished() && !session_.busy() && !turntable_ && !viewDirty_ &&
+      !(drawsProxies && renderer_ && renderer_->proxyPreviewsPending())) {
     if (++settleFrames_ >= kSettleFrames) {
       scriptOutputsDone_ = true;
       if (!options_.screenshotPath.empty()) {

@@ -1,8 +1,8 @@
 #include "render/painting_renderer.h"
 
-#include <chrono>
-
 #include <algorithm>
+#include <chrono>
+#include <future>
 
 #include "field/proxy_field.h"
 #include "render/centerline_renderer.h"
@@ -66,11 +66,42 @@ void PaintingRenderer::sceneChanged() {
   splats_->setBrushTips(scene_.brushTips);  // uploads only when the images changed
 }
 
+PaintingRenderer::CachedPreview PaintingRenderer::buildPreview(const std::string& name, FieldKey key,
+                                                              std::shared_ptr<const ProxyField> keyField,
+                                                              const ProxyField& field) {
+  CachedPreview c;
+  c.name = name;
+  c.key = key;
+  c.field = std::move(keyField);
+  const TriangleMesh& mesh = field.meshDistance().mesh();
+  c.info.name = name;
+  c.info.baseTriangles = mesh.triangles.size();
+  c.info.sculpts = field.sculpts().size();
+  c.mesh = sculptedPreviewMesh(mesh, field, {}, &c.info.sculpted);
+  c.info.previewTriangles = c.mesh.triangles.size();
+  return c;
+}
+
+void PaintingRenderer::setBackgroundProxyPreviews(bool on) { backgroundPreviews_ = on; }
+
+bool PaintingRenderer::proxyPreviewsPending() const { return !pendingPreviews_.empty(); }
+
+bool PaintingRenderer::proxyPreviewReady() const {
+  return std::any_of(pendingPreviews_.begin(), pendingPreviews_.end(), [](const PendingPreview& p) {
+    return p.result.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  });
+}
+
+void PaintingRenderer::waitForProxyPreviews() {
+  for (PendingPreview& p : pendingPreviews_) p.result.wait();
+  proxiesPrepared_ = false;
+}
+
 void PaintingRenderer::prepareProxies() {
   if (proxiesPrepared_) return;
   context_.makeCurrent();
   std::vector<CachedPreview> next;
-  bool rebuilt = false;
+  bool rebuilt = false, waiting = false;
   for (const RenderProxy& proxy : scene_.proxyFields) {
     if (!proxy.field) continue;
     const FieldKey key = keyOf(proxy);
@@ -81,20 +112,56 @@ void PaintingRenderer::prepareProxies() {
       cachedPreviews_.erase(kept);
       continue;
     }
-    CachedPreview c;
-    c.name = proxy.name;
-    c.key = key;
-    c.field = proxy.field;
-    const TriangleMesh& mesh = proxy.field->meshDistance().mesh();
-    c.info.name = proxy.name;
-    c.info.baseTriangles = mesh.triangles.size();
-    c.info.sculpts = proxy.field->sculpts().size();
-    c.mesh = sculptedPreviewMesh(mesh, *proxy.field, {}, &c.info.sculpted);
-    c.info.previewTriangles = c.mesh.triangles.size();
-    ++proxyPreviewBuilds_;
-    next.push_back(std::move(c));
-    rebuilt = true;
+    if (!backgroundPreviews_) {
+      next.push_back(buildPreview(proxy.name, key, proxy.field, *proxy.field));
+      ++proxyPreviewBuilds_;
+      rebuilt = true;
+      continue;
+    }
+    // In the background: on a copy of the field (the live one gains sculpts while the copy
+    // is meshed), drawing the proxy's previous preview, if any, until the new one is ready.
+    auto pending = std::find_if(pendingPreviews_.begin(), pendingPreviews_.end(),
+                                [&](const PendingPreview& p) { return p.name == proxy.name && p.key == key; });
+    if (pending == pendingPreviews_.end()) {
+      auto snapshot = std::make_shared<ProxyField>(proxy.field->meshDistance().mesh());
+      for (const SculptStroke& s : proxy.field->sculpts()) snapshot->addSculpt(s);
+      PendingPreview p{proxy.name, key, {}};
+      p.result = std::async(std::launch::async, [name = proxy.name, key, keyField = proxy.field, snapshot] {
+        return buildPreview(name, key, keyField, *snapshot);
+      });
+      pendingPreviews_.push_back(std::move(p));
+      pending = std::prev(pendingPreviews_.end());
+    }
+    if (pending->result.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      next.push_back(pending->result.get());
+      pendingPreviews_.erase(pending);
+      ++proxyPreviewBuilds_;
+      rebuilt = true;
+      continue;
+    }
+    waiting = true;
+    auto stale = std::find_if(cachedPreviews_.begin(), cachedPreviews_.end(),
+                              [&](const CachedPreview& c) { return c.name == proxy.name; });
+    if (stale != cachedPreviews_.end()) {
+      next.push_back(std::move(*stale));
+      cachedPreviews_.erase(stale);
+    }
   }
+  // Builds for fields the scene no longer has are retired: a future of std::async waits in
+  // its destructor, so each is kept until it has finished rather than dropped here.
+  for (auto it = pendingPreviews_.begin(); it != pendingPreviews_.end();) {
+    const bool current = std::any_of(scene_.proxyFields.begin(), scene_.proxyFields.end(),
+                                     [&](const RenderProxy& r) { return r.name == it->name && keyOf(r) == it->key; });
+    if (current) {
+      ++it;
+      continue;
+    }
+    retiredPreviews_.push_back(std::move(it->result));
+    it = pendingPreviews_.erase(it);
+  }
+  std::erase_if(retiredPreviews_, [](const std::future<CachedPreview>& f) {
+    return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  });
   // Upload again when anything was built or dropped; a kept mesh costs one copy to the GPU.
   if (rebuilt || !cachedPreviews_.empty() || !proxies_ || proxies_->size() != next.size()) {
     if (!proxies_) proxies_ = std::make_unique<ProxyMeshRenderer>(context_.gl());
@@ -108,7 +175,7 @@ void PaintingRenderer::prepareProxies() {
     }
   }
   cachedPreviews_ = std::move(next);
-  proxiesPrepared_ = true;
+  proxiesPrepared_ = !waiting;  // while a build runs, every render looks again
 }
 
 const PreviewMesh* PaintingRenderer::levelPreviewMesh(const LevelPreview& preview) {

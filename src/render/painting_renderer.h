@@ -7,6 +7,7 @@
 // caller attached to the scene (attachProxyFields); the renderer reads no file.
 
 #include <memory>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,6 +100,16 @@ class PaintingRenderer {
   // when proxies are shown.
   void prepareProxies();
   const std::vector<ProxyPreviewInfo>& proxyPreviews() const { return previews_; }
+  // The app: build sculpted proxy previews on another thread, from a copy of the field, and
+  // draw each proxy's previous preview (or none) until its new one is ready, so a sculpt on
+  // a heavily sculpted proxy does not stall the frame. Off by default (one render, complete).
+  void setBackgroundProxyPreviews(bool on);
+  // A background build is running: renders show the old preview; render again to pick it up.
+  bool proxyPreviewsPending() const;
+  // A background build has finished: the next render shows it (the app redraws then).
+  bool proxyPreviewReady() const;
+  // Waits for the background builds; the next render shows them.
+  void waitForProxyPreviews();
   // The level preview mesh of `preview.proxy` at `preview.level`, built on first use and
   // kept until another proxy or level is asked for or the proxy's field changes. nullptr
   // for a proxy without an attached field.
@@ -135,7 +146,18 @@ class PaintingRenderer {
     PreviewMesh mesh;
     ProxyPreviewInfo info;
   };
+  // The preview of `field`, recorded as built for `keyField` at `key`. Reads only `field`.
+  static CachedPreview buildPreview(const std::string& name, FieldKey key, std::shared_ptr<const ProxyField> keyField,
+                                    const ProxyField& field);
+  struct PendingPreview {
+    std::string name;
+    FieldKey key;
+    std::future<CachedPreview> result;
+  };
   std::vector<CachedPreview> cachedPreviews_;  // in the scene's proxy order
+  std::vector<PendingPreview> pendingPreviews_;
+  std::vector<std::future<CachedPreview>> retiredPreviews_;  // builds for fields since changed, until done
+  bool backgroundPreviews_ = false;
   std::vector<ProxyPreviewInfo> previews_;
   Aabb proxyBounds_;
   bool proxiesPrepared_ = false;

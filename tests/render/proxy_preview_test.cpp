@@ -108,3 +108,50 @@ TEST_CASE("A sculpt rebuilds its own proxy's preview only, and new strokes draw 
   CHECK(pixel(leftOnly, 131, 72) == Eigen::Vector4d(0, 0, 0, 255));
   CHECK(pixel(leftOnly, 69, 72)[2] > 30);
 }
+
+TEST_CASE("Background proxy previews draw the old preview until the new one is built, then the same image",
+          "[render][gl][preview]") {
+  auto context = test::testContext();
+  DocumentState state;
+  state.proxies = {sphereProxy("left", -1.5)};
+  DocumentCanvas canvas;
+  canvas.sync(state);
+  RenderScene scene;
+  scene.proxies = state.proxies;
+  attachProxyFields(scene, canvas, true);
+  const Camera camera = testCamera(Vec3(0, 0, 8), 200, 120);
+  RenderOptions options;
+  options.showProxies = true;
+  options.background = Vec4(0, 0, 0, 1);
+
+  PaintingRenderer background(*context, scene);
+  background.setBackgroundProxyPreviews(true);
+  background.render(camera, options);  // starts the build
+  background.waitForProxyPreviews();
+  CHECK(background.proxyPreviewReady());
+  const RgbaImage unsculpted = background.render(camera, options);
+  CHECK_FALSE(background.proxyPreviewsPending());
+  CHECK(background.proxyPreviewBuilds() == 1);
+
+  // A sculpt: the live field changes in place while the copy is meshed.
+  state.actions.push_back(frontBump("left", -1.5));
+  canvas.sync(state);
+  attachProxyFields(scene, canvas, true);
+  background.sceneChanged();
+  // The frame that starts the build cannot have it (it is looked for once, as it starts):
+  // the unsculpted preview is drawn, and the build stays pending until a render takes it.
+  const RgbaImage meanwhile = background.render(camera, options);
+  CHECK(background.proxyPreviewsPending());
+  CHECK(meanwhile.pixels == unsculpted.pixels);
+  background.waitForProxyPreviews();
+  const RgbaImage after = background.render(camera, options);
+  CHECK_FALSE(background.proxyPreviewsPending());
+  CHECK(background.proxyPreviewBuilds() == 2);
+  CHECK(previewOf(background, "left").sculpts == 1);
+
+  // The same image as a renderer that builds in the frame, from the live field.
+  PaintingRenderer inFrame(*context, scene);
+  const RgbaImage reference = inFrame.render(camera, options);
+  CHECK(after.pixels == reference.pixels);
+  CHECK(after.pixels != unsculpted.pixels);
+}
