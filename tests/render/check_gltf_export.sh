@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Exports the sphere-tools painting and the head demo (525 sculpts, 6,358 strokes) to glTF
 # binary and reads them back with Khronos' glTF-Validator and three.js's GLTFLoader
-# (scripts/check_gltf.mjs). Exit 2 (CTest: skipped) when Node.js or they are not installed.
+# (scripts/check_gltf.mjs), and with Blender's importer where Blender is installed. Exit 2 (CTest: skipped) when Node.js or they are not installed.
 #   check_gltf_export.sh OVERCOAT_CLI SOURCE_DIR
 set -euo pipefail
 cli="$1" src="$2"
@@ -15,3 +15,12 @@ trap 'rm -rf "$dir"' EXIT
 "$cli" export "$dir/tools.json" --format gltf -o "$dir/tools.glb" --with-proxies
 "$cli" export "$dir/head.json" --format gltf -o "$dir/head.glb" --with-proxies
 node "$src/scripts/check_gltf.mjs" "$dir/tools.glb" "$dir/head.glb"
+# Blender's importer too, where Blender is installed (not by scripts/setup.sh: it is large).
+if command -v blender > /dev/null; then
+  for glb in "$dir/tools.glb" "$dir/head.glb"; do
+    blender -b --factory-startup --python "$src/scripts/check_gltf_blender.py" -- "$glb" 2>&1 | grep "$glb"
+    [ "${PIPESTATUS[0]}" -eq 0 ] || { echo "Blender's glTF import failed for $glb"; exit 1; }
+  done
+else
+  echo "no blender on PATH: Blender's glTF import not checked"
+fi
