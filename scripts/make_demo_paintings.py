@@ -132,6 +132,16 @@ def best_camera(cams, p, n):
     return best
 
 
+def seen_samples(v, f, count, rng, cams, keep=lambda p: True):
+    """The samples of surface_samples that `keep` accepts and some camera sees, each with the
+    camera that sees it most frontally, in their order."""
+    for p, n in surface_samples(v, f, count, rng):
+        if keep(p):
+            cam = best_camera(cams, p, n)
+            if cam:
+                yield p, n, cam
+
+
 def screen_polyline(cam, points3d):
     pts = [cam.project(p) for p in points3d]
     if any(q is None or not (2 <= q[0] <= WIDTH - 2 and 2 <= q[1] <= HEIGHT - 2) for q in pts):
@@ -198,10 +208,7 @@ def tree(rng):
     centres = {"canopy_a": (0.0, 2.3, 0.0), "canopy_b": (-1.1, 1.7, 0.3), "canopy_c": (1.0, 1.8, -0.2)}
     for pname, (v, f) in canopies:
         c0 = centres[pname]
-        for p, n in surface_samples(v, f, 1100, rng):
-            cam = best_camera(cams, p, n)
-            if not cam:
-                continue
+        for p, n, cam in seen_samples(v, f, 1100, rng, cams):
             level = rng.uniform(0.0, 0.12)
             # Leaves follow the canopy's form: around its vertical axis and drooping, a
             # little loose, in the surface's tangent plane.
@@ -223,10 +230,7 @@ def tree(rng):
                             "brush": {"color": colour(mul(c, shade), rng), "width_px": rng.choice([6, 8, 10]), "shape": "round"},
                             "points": stroke_points(pts2)})
     v, f = trunk[1]
-    for p, n in surface_samples(v, f, 500, rng):
-        cam = best_camera(cams, p, n)
-        if not cam:
-            continue
+    for p, n, cam in seen_samples(v, f, 500, rng, cams):
         pts3 = [add(p, (0, 0.08 * (k - 2), 0)) for k in range(5)]
         pts2 = screen_polyline(cam, pts3)
         if not pts2:
@@ -245,10 +249,7 @@ def creature(rng):
     cams = orbit_cameras((0, 0, 0.3), 5.5, [(15, 30), (20, 120), (10, 210), (25, 300), (60, 0)])
     actions = []
     for pname, (v, f), count in [("body", body[1], 2600), ("head", head[1], 900)]:
-        for p, n in surface_samples(v, f, count, rng):
-            cam = best_camera(cams, p, n)
-            if not cam:
-                continue
+        for p, n, cam in seen_samples(v, f, count, rng, cams):
             length = rng.uniform(0.12, 0.2)
             # Fur leans backwards (-z) a little, as brushed.
             lean = unit(add(n, (0, -0.2, -0.35)))
@@ -263,12 +264,7 @@ def creature(rng):
                             "brush": {"color": colour(base, rng, 0.06), "width_px": rng.choice([3, 4]), "shape": "bristle"},
                             "points": stroke_points(pts2, (1.0, 0.4))})
     v, f = body[1]
-    for p, n in surface_samples(v, f, 900, rng):
-        if p[1] < 0.3:
-            continue  # wings and tufts on the back
-        cam = best_camera(cams, p, n)
-        if not cam:
-            continue
+    for p, n, cam in seen_samples(v, f, 900, rng, cams, lambda p: p[1] >= 0.3):  # wings and tufts on the back
         side = 1 if p[0] > 0 else -1
         d = unit((side, 0.6, -0.3))
         pts3 = [add(p, mul(d, 0.5 * k / 5)) for k in range(6)]
@@ -418,25 +414,19 @@ def head(rng):
         """Where hair grows: the crown, and the back of the head above the nape, not the ears."""
         return (p[1] > 0.55 or (p[2] < 0.2 and p[1] > 0.1)) and not (abs(p[0]) > 0.7 and p[1] < 0.3)
 
+    def on_jaw(p):
+        """Where the beard grows."""
+        return p[1] < -0.42 and p[2] > 0.15 and abs(p[0]) > 0.1 or p[1] < -0.62 and p[2] > 0.1
+
     # Skin, in strokes that wrap around the head (along the circles about its vertical axis),
     # tilted a little at random, over all of it but the scalp.
     v, f = skull[1]
     # The scalp first, in the hair's colour, so no bare proxy shows between the hairs.
-    for p, n in surface_samples(v, f, 1800, rng):
-        if not on_scalp(p):
-            continue
-        cam = best_camera(cams, p, n)
-        if not cam:
-            continue
+    for p, n, cam in seen_samples(v, f, 1800, rng, cams, on_scalp):
         t, b = tangent_frame(n)
         pts3 = [add(p, mul(t, 0.12 * (k / 4 - 0.5))) for k in range(5)]
         paint(cam, pts3, {"tool": "level_set", "level": 0.0}, colour((0.26, 0.16, 0.09), rng, 0.03), 12, "round")
-    for p, n in surface_samples(v, f, 7000, rng):
-        if on_scalp(p):
-            continue
-        cam = best_camera(cams, p, n)
-        if not cam:
-            continue
+    for p, n, cam in seen_samples(v, f, 7000, rng, cams, lambda p: not on_scalp(p)):
         around = unit((p[2], rng.uniform(-0.25, 0.25), -p[0])) if abs(p[0]) + abs(p[2]) > 1e-3 else (1, 0, 0)
         d = unit(sub(around, mul(n, dot(around, n))))
         length = rng.uniform(0.08, 0.14)
@@ -466,24 +456,14 @@ def head(rng):
                   {"tool": "level_set", "level": 0.003}, colour((0.25, 0.35, 0.45), rng, 0.03), 7, "round")
         paint(front, [face(side * 0.25, 0.14)], {"tool": "level_set", "level": 0.005}, [0.05, 0.05, 0.06, 1.0], 5, "round")
     # Hair growing from the scalp, combed back and down.
-    for p, n in surface_samples(v, f, 4000, rng):
-        if not on_scalp(p):
-            continue
-        cam = best_camera(cams, p, n)
-        if not cam:
-            continue
+    for p, n, cam in seen_samples(v, f, 4000, rng, cams, on_scalp):
         length = rng.uniform(0.1, 0.2)
         d = unit(add(mul(n, 0.6), (0.3 * p[0], -0.5, -1.2)))
         pts3 = [add(p, mul(d, length * k / 4)) for k in range(5)]
         paint(cam, pts3, {"tool": "hair", "levels": [0.0, round(0.35 * length, 3)]},
               colour((0.3, 0.18, 0.1), rng, 0.05), rng.choice([4, 5]), "bristle", (1.0, 0.4))
     # A short beard on the jaw.
-    for p, n in surface_samples(v, f, 3000, rng):
-        if not (p[1] < -0.42 and p[2] > 0.15 and abs(p[0]) > 0.1 or p[1] < -0.62 and p[2] > 0.1):
-            continue
-        cam = best_camera(cams, p, n)
-        if not cam:
-            continue
+    for p, n, cam in seen_samples(v, f, 3000, rng, cams, on_jaw):
         length = rng.uniform(0.06, 0.12)
         d = unit(add(n, (0, -1.0, 0.1)))
         pts3 = [add(p, mul(d, length * k / 4)) for k in range(5)]

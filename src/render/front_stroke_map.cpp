@@ -11,16 +11,29 @@
 
 namespace overcoat {
 
-bool splatCoversHalf(const SplatInstance& splat, double xPixels, double yPixels) {
-  const double r = splat.radiusPixels;
-  if (!(r > 0.0)) return false;
-  const double dx = xPixels - splat.xPixels, dy = yPixels - splat.yPixels;
-  const double c = std::cos(splat.angleRadians), s = std::sin(splat.angleRadians);
-  const double u = (c * dx + s * dy) / r, v = (-s * dx + c * dy) / r;  // brush units, the unit disc is its diameter
-  if (splat.brushLayer >= static_cast<std::uint32_t>(kBrushShapeCount)) return u * u + v * v <= 1.0;
-  static const std::array<BristleWave, 3> kWaves = bristleWaves(kDefaultBrushSeed);
-  return brushCoverage(static_cast<BrushShape>(splat.brushLayer), u, v, 1.0 / r, kWaves) >= 0.5;
-}
+namespace {
+
+// One splat's brush frame, worked out once for all the pixels it may cover.
+struct BrushFrame {
+  explicit BrushFrame(const SplatInstance& splat)
+      : s(splat), c(std::cos(splat.angleRadians)), sn(std::sin(splat.angleRadians)) {}
+
+  // Whether the splat covers the image point (x, y) (pixels, origin top-left) at least half.
+  bool coversHalf(double xPixels, double yPixels) const {
+    const double r = s.radiusPixels;
+    if (!(r > 0.0)) return false;
+    const double dx = xPixels - s.xPixels, dy = yPixels - s.yPixels;
+    const double u = (c * dx + sn * dy) / r, v = (-sn * dx + c * dy) / r;  // brush units, the unit disc is its diameter
+    if (s.brushLayer >= static_cast<std::uint32_t>(kBrushShapeCount)) return u * u + v * v <= 1.0;
+    static const std::array<BristleWave, 3> kWaves = bristleWaves(kDefaultBrushSeed);
+    return brushCoverage(static_cast<BrushShape>(s.brushLayer), u, v, 1.0 / r, kWaves) >= 0.5;
+  }
+
+  const SplatInstance& s;
+  double c, sn;
+};
+
+}  // namespace
 
 FrontStrokeMap frontStrokeMap(std::span<const SplatInstance> splats, std::span<const std::uint32_t> order,
                               int widthPixels, int heightPixels) {
@@ -43,9 +56,10 @@ FrontStrokeMap frontStrokeMap(std::span<const SplatInstance> splats, std::span<c
       if (y0 > y1) continue;
       const int x0 = std::max(0, static_cast<int>(std::ceil(s.xPixels - reach.xPixels - 0.5f)));
       const int x1 = std::min(widthPixels - 1, static_cast<int>(std::floor(s.xPixels + reach.xPixels - 0.5f)));
+      const BrushFrame frame(s);
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x)
-          if (splatCoversHalf(s, x + 0.5, y + 0.5)) {
+          if (frame.coversHalf(x + 0.5, y + 0.5)) {
             const std::size_t pixel = static_cast<std::size_t>(y) * widthPixels + x;
             map.strokeAt[pixel] = static_cast<std::int32_t>(s.strokeIndex);
             map.splatAt[pixel] = static_cast<std::int32_t>(index);

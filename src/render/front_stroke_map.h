@@ -24,13 +24,9 @@ struct FrontStrokeMap {
 FrontStrokeMap frontStrokeMap(std::span<const SplatInstance> splats, std::span<const std::uint32_t> order,
                               int widthPixels, int heightPixels);
 
-// Whether the splat covers the image point (x, y) (pixels, origin top-left) at least half.
-bool splatCoversHalf(const SplatInstance& splat, double xPixels, double yPixels);
-
 struct FrontStrokeChange {
   std::size_t changedPixels = 0;  // a stroke in either map, and not the same one
   std::size_t paintedPixels = 0;  // a stroke in either map
-  double share() const { return paintedPixels > 0 ? double(changedPixels) / double(paintedPixels) : 0.0; }
 };
 
 // How two maps of the same size differ. Throws ArgumentError when the sizes differ.

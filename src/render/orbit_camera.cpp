@@ -33,7 +33,6 @@ Camera framedCamera(const RenderScene& scene, const Camera& base, double fill) {
   const double ty = std::tan(0.5 * base.fovYDeg * kDeg), tx = ty * base.aspect();
   Camera c = base;
   Vec3 center = bounds.center();
-  double distance = (base.target - base.eye).norm();
   // Centre on the content's projected extent; with perspective the extent depends on the
   // distance, so fit and centre again (each round halves the off-centre error at least).
   for (int round = 0; round < 6; ++round) {
@@ -48,8 +47,8 @@ Camera framedCamera(const RenderScene& scene, const Camera& base, double fill) {
         nearest = std::max(nearest, -z);
       }
     // Orthographic: the eye sits in front of everything (its rays start on the eye plane).
-    distance = perspective ? std::max(fitDistance, nearest + 1e-6 * bounds.diagonal())
-                           : nearest + 0.1 * bounds.diagonal() + 1e-9;
+    const double distance = perspective ? std::max(fitDistance, nearest + 1e-6 * bounds.diagonal())
+                                        : nearest + 0.1 * bounds.diagonal() + 1e-9;
     if (!perspective) c.orthoHeight = 2.0 * std::max(maxY, maxX / base.aspect()) / fill;
     c.eye = center - distance * f;
     c.target = center;

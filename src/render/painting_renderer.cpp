@@ -123,11 +123,15 @@ void PaintingRenderer::prepareProxies() {
     auto pending = std::find_if(pendingPreviews_.begin(), pendingPreviews_.end(),
                                 [&](const PendingPreview& p) { return p.name == proxy.name && p.key == key; });
     if (pending == pendingPreviews_.end()) {
-      auto snapshot = std::make_shared<ProxyField>(proxy.field->meshDistance().mesh());
-      for (const SculptStroke& s : proxy.field->sculpts()) snapshot->addSculpt(s);
+      // Copied here, where the live field is not changing; the copy's distance structure is
+      // built in the task, off this thread.
       PendingPreview p{proxy.name, key, {}};
-      p.result = std::async(std::launch::async, [name = proxy.name, key, keyField = proxy.field, snapshot] {
-        return buildPreview(name, key, keyField, *snapshot);
+      p.result = std::async(std::launch::async, [name = proxy.name, key, keyField = proxy.field,
+                                                 mesh = proxy.field->meshDistance().mesh(),
+                                                 sculpts = proxy.field->sculpts()]() mutable {
+        ProxyField snapshot(std::move(mesh));
+        for (SculptStroke& s : sculpts) snapshot.addSculpt(std::move(s));
+        return buildPreview(name, key, keyField, snapshot);
       });
       pendingPreviews_.push_back(std::move(p));
       pending = std::prev(pendingPreviews_.end());

@@ -80,7 +80,6 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
   // Which points the sculpts reach, through the same kind of index the field uses.
   SculptIndex index(std::max(2.0 * meanRadius, 1e-9));
   for (std::size_t j = 0; j < sculpts.size(); ++j) index.add(static_cast<std::uint32_t>(j), sculpts[j]);
-  const auto sculpted = [&](const Vec3& p) { return !sculpts.empty() && index.evaluate(p, sculpts).contributing > 0; };
   // The smallest radius of the sculpts whose support holds p (infinite outside them): a
   // bump is resolved by edges of about its own radius, so small sculpts refine only their
   // own neighbourhood, not every sculpted region.
@@ -110,14 +109,13 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
   };
 
   std::vector<Vec3> moved, offset;  // onto the level set; and offset by `level` along the normal
-  std::vector<char> inRegion;       // inside a sculpt's support: refined where stretched
-  std::vector<double> radiusAt;     // localMinRadius at each vertex
+  // localMinRadius at each vertex: finite inside a sculpt's support, where edges are refined
+  std::vector<double> radiusAt;
   const auto project = [&]() {
     const std::size_t n = mesh.positionsWorld.size();
     const std::vector<Vec3> normals = vertexNormals(mesh.positionsWorld, mesh.triangles);
     moved = mesh.positionsWorld;
     offset.resize(n);
-    inRegion.assign(n, 0);
     radiusAt.assign(n, std::numeric_limits<double>::infinity());
     std::vector<double> residual(n, 0.0);
     std::vector<char> isMoved(n, 0);
@@ -126,8 +124,7 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
         offset[i] = mesh.positionsWorld[i] + level * normals[i];
         const Reach reach = reachAt(mesh.positionsWorld[i]);
         radiusAt[i] = reach.minRadius;
-        inRegion[i] = std::isfinite(radiusAt[i]) ? 1 : 0;
-        if (!inRegion[i] && level == 0.0) continue;  // on the zero level already
+        if (!std::isfinite(radiusAt[i]) && level == 0.0) continue;  // on the zero level already
         isMoved[i] = 1;
         double maxStep = 0.0;
         const int steps = stepsFor(reach, maxStep);
@@ -147,9 +144,10 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t a = t[k], b = t[(k + 1) % 3];
         const Vec3 mid = 0.5 * (mesh.positionsWorld[a] + mesh.positionsWorld[b]);
-        if (!inRegion[a] && !inRegion[b] && !sculpted(mid)) continue;
-        const double maxEdge =
-            options.maxEdgeOverRadius * std::min({radiusAt[a], radiusAt[b], localMinRadius(mid)});
+        // Outside every support (all three radii infinite): nothing to refine.
+        const double radius = std::min({radiusAt[a], radiusAt[b], localMinRadius(mid)});
+        if (!std::isfinite(radius)) continue;
+        const double maxEdge = options.maxEdgeOverRadius * radius;
         // Stretch against the edge offset to the level unsculpted, so a uniform offset is none.
         const double rest = (offset[b] - offset[a]).norm();
         const double now = (moved[b] - moved[a]).norm();

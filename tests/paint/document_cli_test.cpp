@@ -9,33 +9,19 @@
 
 #include "util/json_reader.h"
 #include "paint/painting.h"
-#include "run_command.h"
+#include "overcoat_cli.h"
 #include "script_files.h"
 
 using namespace overcoat;
 
-namespace {
-
-test::CommandResult cli(const std::string& args) {
-  const test::CommandResult r = test::runCommand(std::string(OVERCOAT_CLI) + " " + args);
-  UNSCOPED_INFO("$ overcoat " << args << " -> " << r.exitCode << "\n" << r.out << r.err);
-  return r;
-}
-
-// The painting of data/scripts/sphere_tools.json, painted into `folder`.
-std::string paintSphereTools(const test::TempFolder& folder) {
-  const std::string painting = folder.file("painting.json");
-  REQUIRE(cli("paint " + test::dataPath("scripts/sphere_tools.json") + " -o " + painting + " --quiet").exitCode == 0);
-  return painting;
-}
-
-}  // namespace
+using test::overcoatCli;
+using test::paintSphereTools;
 
 TEST_CASE("overcoat paint on a saved painting reproduces its 3D strokes to 1e-9", "[paint][cli][document]") {
   const test::TempFolder folder("cli-replay");
   const std::string first = paintSphereTools(folder);
   const std::string second = folder.file("again.json");
-  REQUIRE(cli("paint " + first + " -o " + second).exitCode == 0);
+  REQUIRE(overcoatCli("paint " + first + " -o " + second).exitCode == 0);
   const Painting a = loadPainting(first), b = loadPainting(second);
   REQUIRE(a.strokes.size() == b.strokes.size());
   REQUIRE(a.sculpts.size() == b.sculpts.size());
@@ -54,7 +40,7 @@ TEST_CASE("overcoat reembed after moving the proxy moves the strokes with it and
   const test::TempFolder folder("cli-reembed");
   const std::string painting = paintSphereTools(folder);
   const std::string moved = folder.file("moved.json");
-  const test::CommandResult r = cli("reembed " + painting + " -o " + moved + " --translate 0,0,0.2 --json");
+  const test::CommandResult r = overcoatCli("reembed " + painting + " -o " + moved + " --translate 0,0,0.2 --json");
   REQUIRE(r.exitCode == 0);
   const nlohmann::json report = nlohmann::json::parse(r.out);
   CHECK(report["moved"].get<int>() > 0);
@@ -69,9 +55,9 @@ TEST_CASE("overcoat reembed after moving the proxy moves the strokes with it and
   CHECK(dz / double(after.strokes[0].pointsWorld.size()) > 0.1);
 
   // Text report; replacing the mesh; dropping sculpts.
-  CHECK(cli("reembed " + painting + " -o " + moved + " --file " + test::dataPath("meshes/box.obj")).out.find("moved") !=
+  CHECK(overcoatCli("reembed " + painting + " -o " + moved + " --file " + test::dataPath("meshes/box.obj")).out.find("moved") !=
         std::string::npos);
-  REQUIRE(cli("reembed " + painting + " -o " + moved + " --remove-sculpts").exitCode == 0);
+  REQUIRE(overcoatCli("reembed " + painting + " -o " + moved + " --remove-sculpts").exitCode == 0);
   CHECK(loadPainting(moved).sculpts.empty());
 }
 
@@ -90,7 +76,7 @@ TEST_CASE("overcoat reembed refuses bad flags and writes nothing", "[paint][cli]
       {"reembed /nonexistent/p.json -o " + out + " --translate 0,1,0", "/nonexistent/p.json"},
   };
   for (const auto& [args, needle] : bad) {
-    const test::CommandResult r = cli(args);
+    const test::CommandResult r = overcoatCli(args);
     CHECK(r.exitCode != 0);
     CHECK((r.out + r.err).find(needle) != std::string::npos);
     CHECK(!std::filesystem::exists(out));
@@ -103,7 +89,7 @@ TEST_CASE("overcoat export writes OBJ polylines that read back as the strokes, a
   const std::string painting = paintSphereTools(folder);
   const Painting p = loadPainting(painting);
   const std::string obj = folder.file("curves.obj");
-  REQUIRE(cli("export " + painting + " --format obj -o " + obj).exitCode == 0);
+  REQUIRE(overcoatCli("export " + painting + " --format obj -o " + obj).exitCode == 0);
 
   // Read the OBJ back: objects, vertices and polyline elements.
   std::ifstream in(obj);
@@ -137,7 +123,7 @@ TEST_CASE("overcoat export writes OBJ polylines that read back as the strokes, a
   }
 
   const std::string curves = folder.file("curves.json");
-  REQUIRE(cli("export " + painting + " --format json-curves -o " + curves).exitCode == 0);
+  REQUIRE(overcoatCli("export " + painting + " --format json-curves -o " + curves).exitCode == 0);
   const nlohmann::json c = readJsonFile(curves);
   CHECK(c["format"] == "overcoat-curves");
   REQUIRE(c["curves"].size() == p.strokes.size());
@@ -145,8 +131,8 @@ TEST_CASE("overcoat export writes OBJ polylines that read back as the strokes, a
   CHECK(c["curves"][0]["widths"].size() == p.strokes[0].pointsWorld.size());
   CHECK(c["curves"][0]["color"].size() == 4);
 
-  CHECK(cli("export " + painting + " --format svg -o " + curves).exitCode != 0);
-  CHECK(cli("export " + painting + " --format obj -o /nonexistent-dir/x.obj").err.find("/nonexistent-dir/x.obj") !=
+  CHECK(overcoatCli("export " + painting + " --format svg -o " + curves).exitCode != 0);
+  CHECK(overcoatCli("export " + painting + " --format obj -o /nonexistent-dir/x.obj").err.find("/nonexistent-dir/x.obj") !=
         std::string::npos);
 }
 
@@ -154,7 +140,7 @@ TEST_CASE("overcoat stats counts proxies, strokes, sculpts, points and splats", 
   const test::TempFolder folder("cli-stats");
   const std::string painting = paintSphereTools(folder);
   const Painting p = loadPainting(painting);
-  const test::CommandResult r = cli("stats " + painting + " --json");
+  const test::CommandResult r = overcoatCli("stats " + painting + " --json");
   REQUIRE(r.exitCode == 0);
   const nlohmann::json s = nlohmann::json::parse(r.out);
   std::size_t points = 0;
@@ -165,10 +151,10 @@ TEST_CASE("overcoat stats counts proxies, strokes, sculpts, points and splats", 
   CHECK(s["points"] == points);
   CHECK(s["splats"].get<std::size_t>() > points);  // splats are stamped between the points
   CHECK(s["bbox"].size() == 2);
-  CHECK(nlohmann::json::parse(cli("stats " + painting + " --json --size 320x200").out)["splat_size"][0] == 320);
-  CHECK(cli("stats " + painting).out.find("splats") != std::string::npos);
-  CHECK(cli("stats " + painting + " --size 0x10").exitCode != 0);
-  CHECK(cli("stats " + painting + " --camera nosuch").err.find("nosuch") != std::string::npos);
+  CHECK(nlohmann::json::parse(overcoatCli("stats " + painting + " --json --size 320x200").out)["splat_size"][0] == 320);
+  CHECK(overcoatCli("stats " + painting).out.find("splats") != std::string::npos);
+  CHECK(overcoatCli("stats " + painting + " --size 0x10").exitCode != 0);
+  CHECK(overcoatCli("stats " + painting + " --camera nosuch").err.find("nosuch") != std::string::npos);
 }
 
 TEST_CASE("a progress bar shows on a terminal, not with --quiet nor on a pipe", "[paint][cli]") {

@@ -8,27 +8,15 @@
 
 #include "paint/painting.h"
 #include "render/gltf_export.h"
-#include "run_command.h"
-#include "temp_folder.h"
-#include "test_meshes.h"
+#include "overcoat_cli.h"
 #include "util/error.h"
 
 using namespace overcoat;
+using test::overcoatCli;
+using test::paintSphereTools;
 namespace fs = std::filesystem;
 
 namespace {
-
-test::CommandResult runOvercoat(const std::string& args) {
-  const test::CommandResult r = test::runCommand(test::cli() + " " + args);
-  UNSCOPED_INFO("$ overcoat " << args << " -> " << r.exitCode << "\n" << r.out << r.err);
-  return r;
-}
-
-std::string paintSphereTools(const test::TempFolder& folder) {
-  const std::string painting = folder.file("painting.json");
-  REQUIRE(runOvercoat("paint " + test::dataPath("scripts/sphere_tools.json") + " -o " + painting + " --quiet").exitCode == 0);
-  return painting;
-}
 
 const tinygltf::Accessor& accessor(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& name) {
   REQUIRE(p.attributes.count(name) == 1);
@@ -43,7 +31,7 @@ TEST_CASE("overcoat export --format gltf writes ribbons that tinygltf reads back
   const Painting p = loadPainting(painting);
   REQUIRE(p.strokes.size() > 3);
   const std::string glb = folder.file("painting.glb");
-  REQUIRE(runOvercoat("export " + painting + " --format gltf -o " + glb + " --with-proxies").exitCode == 0);
+  REQUIRE(overcoatCli("export " + painting + " --format gltf -o " + glb + " --with-proxies").exitCode == 0);
 
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
@@ -95,7 +83,7 @@ TEST_CASE("overcoat export --format gltf writes ribbons that tinygltf reads back
   CHECK(accessor(model, model.meshes[proxy.mesh].primitives.at(0), "POSITION").count >= 642);  // data/meshes/sphere.obj
 
   // Without --with-proxies, the strokes alone.
-  REQUIRE(runOvercoat("export " + painting + " --format gltf -o " + glb + " -q").exitCode == 0);
+  REQUIRE(overcoatCli("export " + painting + " --format gltf -o " + glb + " -q").exitCode == 0);
   tinygltf::Model plain;
   REQUIRE(loader.LoadBinaryFromFile(&plain, &err, &warn, glb));
   CHECK(plain.nodes.size() == 1);
@@ -106,13 +94,13 @@ TEST_CASE("overcoat export --format gltf refuses bad arguments and writes nothin
   const std::string painting = paintSphereTools(folder);
   const std::string glb = folder.file("out.glb");
 
-  test::CommandResult r = runOvercoat("export " + painting + " --format gltb -o " + glb);
+  test::CommandResult r = overcoatCli("export " + painting + " --format gltb -o " + glb);
   CHECK(r.exitCode != 0);
   CHECK(r.err.find("gltb not in {obj,json-curves,gltf}") != std::string::npos);
-  r = runOvercoat("export " + painting + " --format gltf -o /nonexistent-dir/out.glb");
+  r = overcoatCli("export " + painting + " --format gltf -o /nonexistent-dir/out.glb");
   CHECK(r.exitCode != 0);
   CHECK(r.err.find("/nonexistent-dir/out.glb") != std::string::npos);
-  r = runOvercoat("export " + painting + " --format obj --with-proxies -o " + glb);
+  r = overcoatCli("export " + painting + " --format obj --with-proxies -o " + glb);
   CHECK(r.exitCode != 0);
   CHECK(r.err.find("--with-proxies") != std::string::npos);
 
@@ -122,8 +110,8 @@ TEST_CASE("overcoat export --format gltf refuses bad arguments and writes nothin
   script["proxies"][0]["file"] = test::dataPath("meshes/sphere.obj");
   const std::string emptyScript = folder.file("empty_script.json"), empty = folder.file("empty.json");
   std::ofstream(emptyScript) << script.dump();
-  REQUIRE(runOvercoat("paint " + emptyScript + " -o " + empty + " --quiet").exitCode == 0);
-  r = runOvercoat("export " + empty + " --format gltf -o " + glb);
+  REQUIRE(overcoatCli("paint " + emptyScript + " -o " + empty + " --quiet").exitCode == 0);
+  r = overcoatCli("export " + empty + " --format gltf -o " + glb);
   CHECK(r.exitCode != 0);
   CHECK(r.err.find(empty) != std::string::npos);
   CHECK(r.err.find("no strokes") != std::string::npos);
@@ -136,7 +124,7 @@ TEST_CASE("overcoat export --format gltf refuses bad arguments and writes nothin
   const std::string moved = folder.file("moved.json");
   std::ofstream(moved) << movable.dump();
   fs::remove(folder.file("ball.obj"));
-  r = runOvercoat("export " + moved + " --format gltf -o " + glb);
+  r = overcoatCli("export " + moved + " --format gltf -o " + glb);
   CHECK(r.exitCode != 0);
   CHECK(r.err.find("ball.obj") != std::string::npos);
   CHECK_FALSE(fs::exists(glb));
