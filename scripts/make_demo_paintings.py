@@ -206,6 +206,17 @@ def tree(rng):
     palette = [(0.85, 0.35, 0.1), (0.95, 0.6, 0.15), (0.7, 0.2, 0.08), (0.9, 0.75, 0.25), (0.55, 0.3, 0.1)]
     seed = 1
     centres = {"canopy_a": (0.0, 2.3, 0.0), "canopy_b": (-1.1, 1.7, 0.3), "canopy_c": (1.0, 1.8, -0.2)}
+    # An underpainting on each canopy, darker, so the sky shows only at the canopies' rims.
+    for pname, (v, f) in canopies:
+        for p, n, cam in seen_samples(v, f, 500, rng, cams):
+            t, b = tangent_frame(n)
+            pts3 = [add(p, mul(t, 0.2 * (k / 4 - 0.5))) for k in range(5)]
+            pts2 = screen_polyline(cam, pts3)
+            if pts2:
+                actions.append({"type": "stroke", "camera": cam.name, "proxy": pname, "tool": "level_set", "level": 0.0,
+                                "brush": {"color": colour(mul(rng.choice(palette), 0.55), rng, 0.05), "width_px": 16,
+                                          "shape": "round"},
+                                "points": stroke_points(pts2)})
     for pname, (v, f) in canopies:
         c0 = centres[pname]
         for p, n, cam in seen_samples(v, f, 1100, rng, cams):
@@ -243,39 +254,125 @@ def tree(rng):
 
 
 def creature(rng):
-    """Furry bumble bee (paper Fig. 7): hair over the body, feathers for wings and tufts."""
-    body = ("body", blob(3, (0, 0, 0), (0.8, 0.65, 1.1), rng, noise=0.03))
-    head = ("head", blob(3, (0, 0.15, 1.35), (0.5, 0.48, 0.45), rng, noise=0.03))
-    cams = orbit_cameras((0, 0, 0.3), 5.5, [(15, 30), (20, 120), (10, 210), (25, 300), (60, 0)])
+    """Bumble bee (paper Fig. 7): abdomen, thorax and head proxies under a base coat in the
+    bee's bands, short fur combed back from the head, compound eyes, antennae and legs
+    growing from the surface, and translucent wings of feathers from the thorax."""
+    body = ("body", blob(3, (0, -0.05, -0.45), (0.72, 0.64, 1.0), rng, noise=0.03))
+    thorax = ("thorax", blob(3, (0, 0.12, 0.72), (0.58, 0.55, 0.52), rng, noise=0.03))
+    head = ("head", blob(3, (0, 0.02, 1.42), (0.44, 0.42, 0.36), rng, noise=0.03))
+    centres = {"body": (0, -0.05, -0.45), "thorax": (0, 0.12, 0.72), "head": (0, 0.02, 1.42)}
+    cams = orbit_cameras((0, 0, 0.3), 5.5, [(15, 30), (20, 120), (10, 210), (25, 300), (60, 0),
+                                            (-25, 90), (-25, 270), (5, 0)])
+    black, yellow, white = (0.07, 0.06, 0.05), (0.96, 0.74, 0.12), (0.95, 0.92, 0.84)
     actions = []
-    for pname, (v, f), count in [("body", body[1], 2600), ("head", head[1], 900)]:
-        for p, n, cam in seen_samples(v, f, count, rng, cams):
-            length = rng.uniform(0.12, 0.2)
-            # Fur leans backwards (-z) a little, as brushed.
-            lean = unit(add(n, (0, -0.2, -0.35)))
-            pts3 = [add(p, mul(lean, length * k / 4)) for k in range(5)]
-            pts2 = screen_polyline(cam, pts3)
-            if not pts2:
-                continue
-            band = math.sin(p[2] * 7.0) > 0.2 if pname == "body" else False
-            base = (0.08, 0.07, 0.06) if band or pname == "head" else (0.95, 0.75, 0.1)
-            actions.append({"type": "stroke", "camera": cam.name, "proxy": pname, "tool": "hair",
-                            "levels": [0.0, round(length * 0.8, 3)],
-                            "brush": {"color": colour(base, rng, 0.06), "width_px": rng.choice([3, 4]), "shape": "bristle"},
-                            "points": stroke_points(pts2, (1.0, 0.4))})
-    v, f = body[1]
-    for p, n, cam in seen_samples(v, f, 900, rng, cams, lambda p: p[1] >= 0.3):  # wings and tufts on the back
-        side = 1 if p[0] > 0 else -1
-        d = unit((side, 0.6, -0.3))
-        pts3 = [add(p, mul(d, 0.5 * k / 5)) for k in range(6)]
+
+    def band(pname, p):
+        """The bee's colour at p: a black head, a yellow thorax with a black saddle between
+        the wings, and a yellow, black, yellow, black, white abdomen; ragged edges."""
+        if pname == "head":
+            return black
+        if pname == "thorax":
+            return black if 0.5 < p[2] + rng.uniform(-0.04, 0.04) < 0.86 and p[1] > -0.1 else yellow
+        u = (0.55 - p[2]) / 2.0 + rng.uniform(-0.025, 0.025)  # 0 at the waist, 1 at the tail
+        return yellow if u < 0.22 else black if u < 0.45 else yellow if u < 0.6 else black if u < 0.8 else white
+
+    def stroke(cam, pname, tool, pts3, col, width, shape, pressure=(0.6, 1.0)):
+        """A stroke painted from `cam` along the screen projection of pts3."""
         pts2 = screen_polyline(cam, pts3)
-        if not pts2:
-            continue
-        actions.append({"type": "stroke", "camera": cam.name, "proxy": "body", "tool": "feather", "levels": [0.0, 0.35],
-                        "brush": {"color": colour((0.8, 0.88, 0.95), rng, 0.05, 0.6), "width_px": 6, "shape": "round"},
-                        "points": stroke_points(pts2, (0.9, 0.5))})
-    write_painting("creature", [body, head], cams, actions,
-                   "Angry bumble bee: hair tool over body and head, feather tool for wings and tufts.")
+        if pts2:
+            actions.append(dict({"type": "stroke", "camera": cam.name, "proxy": pname}, **tool,
+                                brush={"color": col, "width_px": width, "shape": shape},
+                                points=stroke_points(pts2, pressure)))
+
+    def around(p, n, pname, tilt):
+        """The direction around the bee's long axis at p, in the tangent plane."""
+        c = centres[pname]
+        a = (p[1] - c[1], -(p[0] - c[0]), tilt)
+        a = sub(a, mul(n, dot(a, n)))
+        return unit(a) if norm(a) > 1e-6 else tangent_frame(n)[0]
+
+    def backwards(p, n):
+        """Towards the tail, in the tangent plane at p."""
+        b = sub((0, -0.15, -1), mul(n, dot((0, -0.15, -1), n)))
+        return unit(b) if norm(b) > 1e-6 else tangent_frame(n)[0]
+
+    def level_of(pname, p):
+        """p's distance to a proxy (to its nearest vertex: the meshes are fine enough), the
+        level a stroke's far end lies on."""
+        return round(min(norm(sub(p, q)) for q in dict(proxies)[pname][0]), 3)
+
+    proxies = [body, thorax, head]
+    # The base coat first, on the surface, so no bare proxy shows between the hairs.
+    for (pname, (v, f)), count in zip(proxies, (2400, 900, 800)):
+        for p, n, cam in seen_samples(v, f, count, rng, cams):
+            d = around(p, n, pname, rng.uniform(-0.3, 0.3))
+            length = rng.uniform(0.12, 0.2)
+            pts3 = [add(p, mul(d, length * (k / 4 - 0.5))) for k in range(5)]
+            stroke(cam, pname, {"tool": "level_set", "level": 0.0}, pts3, colour(mul(band(pname, p), 0.8), rng, 0.04),
+                   rng.choice([12, 14]), "round")
+    # Fur, short and combed back, each hair in the colour of its band.
+    for (pname, (v, f)), count in zip(proxies, (1400, 650, 330)):
+        for p, n, cam in seen_samples(v, f, count, rng, cams):
+            length = rng.uniform(0.07, 0.13) * (0.7 if pname == "head" else 1.0)
+            d = unit(add(add(mul(n, 0.6), mul(backwards(p, n), 0.8)), (rng.uniform(-0.2, 0.2), 0, 0)))
+            pts3 = [add(p, mul(d, length * k / 4)) for k in range(5)]
+            stroke(cam, pname, {"tool": "hair", "levels": [0.0, round(0.55 * length, 3)]}, pts3,
+                   colour(band(pname, p), rng, 0.06), rng.choice([2, 3]), "bristle", (1.0, 0.4))
+    # Compound eyes: dark, glossy ovals on the sides of the head, a highlight in each.
+    hv, hf = head[1]
+    for side in (-1, 1):
+        axis = unit((side * 0.78, 0.25, 0.58))
+        for p, n, cam in seen_samples(hv, hf, 1200, rng, cams, lambda p: dot(unit(sub(p, centres["head"])), axis) > 0.9):
+            d = around(p, n, "head", 0.0)
+            pts3 = [add(p, mul(d, 0.05 * (k / 3 - 0.5))) for k in range(4)]
+            shine = max(0.0, dot(n, unit((0.2, 1.0, 0.4))))
+            stroke(cam, "head", {"tool": "level_set", "level": 0.012}, pts3,
+                   colour(add((0.3, 0.2, 0.14), mul((0.6, 0.62, 0.68), shine ** 8)), rng, 0.02), 8, "round")
+    # Antennae: a stalk up and forward from the brow, then the whip bending out and forward,
+    # each part crossing levels of the head's field.
+    for side in (-1, 1):
+        root = add(centres["head"], mul(unit((side * 0.3, 0.75, 0.6)), 0.4))
+        knee = add(root, (side * 0.1, 0.32, 0.12))
+        tip = add(knee, (side * 0.22, 0.05, 0.42))
+        for pts in ([root, knee], [knee, tip]):
+            levels = [level_of("head", pts[0]) if pts[0] is knee else 0.0, level_of("head", pts[1])]
+            pts3 = [add(pts[0], mul(sub(pts[1], pts[0]), k / 5)) for k in range(6)]
+            cam = best_camera(cams, pts[1], unit(sub(pts[1], centres["head"])))
+            if cam:
+                stroke(cam, "head", {"tool": "hair", "levels": levels}, pts3, colour(black, rng, 0.02), 5, "round", (0.9, 0.8))
+    # Legs: three pairs from the thorax's underside, bent down and back.
+    tv, tf = thorax[1]
+    for side in (-1, 1):
+        for k, z in enumerate((0.95, 0.72, 0.5)):
+            root = add(centres["thorax"], (side * 0.38, -0.36, z - 0.72))
+            foot = add(root, (side * (0.25 + 0.1 * k), -0.55, -0.15 * k))
+            pts3 = [add(root, mul(sub(foot, root), j / 5)) for j in range(6)]
+            cam = best_camera(cams, root, unit(sub(root, centres["thorax"])))
+            if cam:
+                stroke(cam, "thorax", {"tool": "hair", "levels": [0.0, level_of("thorax", foot)]}, pts3, colour(black, rng, 0.03), 5, "bristle", (1.0, 0.7))
+    # Wings: a fan of translucent feathers from each shoulder, out, back and up, their lengths
+    # tracing the wing's outline; a darker vein along each leading edge.
+    for side in (-1, 1):
+        base = add(centres["thorax"], (side * 0.22, 0.5, 0.05))
+        for k in range(70):
+            t = k / 69
+            ang = math.radians(15 + 50 * t)  # from the leading edge back
+            d = unit((side * math.cos(ang), 0.25, -math.sin(ang)))
+            length = 1.3 * (1 - 0.6 * t * t) + rng.uniform(-0.03, 0.03)  # longest at the leading edge
+            p0 = add(base, (0, rng.uniform(-0.02, 0.02), -0.12 * t))
+            end = add(p0, mul(d, length))
+            pts3 = [add(add(p0, mul(d, length * j / 6)), (0, 0.06 * math.sin(math.pi * j / 6), 0)) for j in range(7)]
+            # Seen from where the tip faces out of the thorax, the tip's ray meets its level there.
+            cam = best_camera(cams, end, unit(sub(end, centres["thorax"])))
+            if cam:
+                vein = k < 3
+                stroke(cam, "thorax", {"tool": "feather", "levels": [0.0, level_of("thorax", end)]}, pts3,
+                       colour((0.25, 0.2, 0.15) if vein else (0.72, 0.82, 0.94), rng, 0.03, 0.8 if vein else 0.45),
+                       3 if vein else 9, "round", (0.9, 0.6))
+    write_painting("creature", proxies, cams, actions,
+                   "Bumble bee: a base coat in its bands on three proxies (abdomen, thorax, head), short fur "
+                   "combed back (hair tool), compound eyes, antennae and legs growing from the surface (hair "
+                   "tool), and translucent wings of feathers (feather tool).")
 
 
 def head(rng):
@@ -313,57 +410,60 @@ def head(rng):
         return [face(cx + rx * math.cos(a0 + (a1 - a0) * k / (n - 1)), cy + ry * math.sin(a0 + (a1 - a0) * k / (n - 1)))
                 for k in range(n)]
 
+    # Each stroke is embedded on the surface the strokes before it made and adds its height
+    # there, so overlapping strokes build up as a sculpt brush does: the heights below are each
+    # feature's height divided by about how many strokes overlap in it.
     # Brow ridges: short overlapping strokes along each brow.
     for side in (-1, 1):
         for k in range(12):
             x = side * (0.08 + 0.03 * k)
             sculpt(front, [face(x, 0.3 + 0.02 * math.sin(k / 3)), face(x + side * 0.05, 0.3 + 0.02 * math.sin((k + 1) / 3))],
-                   0.03, 0.09)
+                   0.016, 0.09)
     # Eye sockets, inward, and the eyeballs' rounding inside them.
     for side in (-1, 1):
         for k in range(10):
             a = 2 * math.pi * k / 10
-            sculpt(front, [face(side * 0.25 + 0.06 * math.cos(a), 0.14 + 0.035 * math.sin(a))], -0.02, 0.07)
-        sculpt(front, [face(side * 0.25, 0.14)], 0.012, 0.04)
+            sculpt(front, [face(side * 0.25 + 0.06 * math.cos(a), 0.14 + 0.035 * math.sin(a))], -0.008, 0.07)
+        sculpt(front, [face(side * 0.25, 0.14)], 0.01, 0.04)
     # Nose: a bridge that rises towards the tip, the tip, and the wings of the nostrils.
     for k in range(15):
         y = 0.22 - 0.02 * k
-        sculpt(front, [face(0.0, y), face(0.0, y - 0.04)], 0.02 + 0.003 * k, 0.1)
+        sculpt(front, [face(0.0, y), face(0.0, y - 0.04)], 0.004 + 0.0008 * k, 0.1)
     for k in range(10):
         a = 2 * math.pi * k / 10
-        sculpt(front, [face(0.02 * math.cos(a), -0.1 + 0.02 * math.sin(a))], 0.04, 0.1)
+        sculpt(front, [face(0.02 * math.cos(a), -0.1 + 0.02 * math.sin(a))], 0.006, 0.1)
     for side in (-1, 1):
         for k in range(8):
             a = math.pi * k / 7
-            sculpt(front, [face(side * (0.07 + 0.02 * math.cos(a)), -0.12 + 0.02 * math.sin(a))], 0.02, 0.05)
+            sculpt(front, [face(side * (0.07 + 0.02 * math.cos(a)), -0.12 + 0.02 * math.sin(a))], 0.004, 0.05)
     # Cheekbones.
     for side in (-1, 1):
         for k in range(15):
             sculpt(front, [face(side * (0.22 + 0.015 * k), 0.0 - 0.004 * k), face(side * (0.26 + 0.015 * k), -0.02 - 0.004 * k)],
-                   0.025, 0.12)
+                   0.007, 0.12)
     # Lips: the upper and the lower one, and the line between them, inward.
     for k in range(20):
         x = -0.15 + 0.3 * k / 19
-        sculpt(front, [face(x, -0.27 + 0.02 * math.cos(math.pi * x / 0.3))], 0.018, 0.055)
-        sculpt(front, [face(x, -0.35 - 0.015 * math.cos(math.pi * x / 0.3))], 0.02, 0.06)
+        sculpt(front, [face(x, -0.27 + 0.02 * math.cos(math.pi * x / 0.3))], 0.004, 0.055)
+        sculpt(front, [face(x, -0.35 - 0.015 * math.cos(math.pi * x / 0.3))], 0.005, 0.06)
     for k in range(10):
         x = -0.14 + 0.28 * k / 9
-        sculpt(front, [face(x, -0.31), face(x + 0.03, -0.31)], -0.01, 0.03)
+        sculpt(front, [face(x, -0.31), face(x + 0.03, -0.31)], -0.004, 0.03)
     # Chin.
     for k in range(20):
         a = 2 * math.pi * k / 20
-        sculpt(front, [face(0.08 * math.cos(a), -0.58 + 0.05 * math.sin(a))], 0.035, 0.12)
+        sculpt(front, [face(0.08 * math.cos(a), -0.58 + 0.05 * math.sin(a))], 0.004, 0.12)
     # Ears, from the side cameras: a rim of bumps and a hollow inside.
     for side, cam in ((1, right), (-1, left)):
         centre = on_head((side, 0.05, -0.05))
         for k in range(30):
             a = 2 * math.pi * k / 30
             d = (0.0, 0.16 * math.sin(a), 0.1 * math.cos(a))
-            sculpt(cam, [on_head(add((side * 0.8, 0.05, -0.05), d))], 0.05, 0.09)
+            sculpt(cam, [on_head(add((side * 0.8, 0.05, -0.05), d))], 0.03, 0.09)
         for k in range(10):
             a = 2 * math.pi * k / 10
-            sculpt(cam, [on_head(add((side * 0.8, 0.05, -0.05), (0.0, 0.06 * math.sin(a), 0.04 * math.cos(a))))], -0.02, 0.05)
-        sculpt(cam, [centre], -0.02, 0.06)
+            sculpt(cam, [on_head(add((side * 0.8, 0.05, -0.05), (0.0, 0.06 * math.sin(a), 0.04 * math.cos(a))))], -0.006, 0.05)
+        sculpt(cam, [centre], -0.01, 0.06)
     # A mass of hair over the scalp, from the cameras that see it, in lines running back.
     for k in range(150):
         az = rng.uniform(0, 2 * math.pi)
@@ -376,7 +476,7 @@ def head(rng):
         n = unit(d)
         cam = best_camera(cams, p0, n)
         if cam:
-            sculpt(cam, [p0, p1], 0.04, 0.16)
+            sculpt(cam, [p0, p1], 0.02, 0.16)
     # Forehead lines, crow's feet, the folds from the nose to the mouth, inward.
     for row in range(3):
         for k in range(10):
@@ -393,7 +493,7 @@ def head(rng):
         x, y = rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.05)
         if abs(x) < 0.18:
             continue
-        sculpt(front, [face(x, y)], 0.005, 0.035)
+        sculpt(front, [face(x, y)], 0.003, 0.035)
     sculpts = len(actions)
 
     def skin_colour(p, n):
@@ -422,7 +522,7 @@ def head(rng):
     # tilted a little at random, over all of it but the scalp.
     v, f = skull[1]
     # The scalp first, in the hair's colour, so no bare proxy shows between the hairs.
-    for p, n, cam in seen_samples(v, f, 1800, rng, cams, on_scalp):
+    for p, n, cam in seen_samples(v, f, 2600, rng, cams, on_scalp):
         t, b = tangent_frame(n)
         pts3 = [add(p, mul(t, 0.12 * (k / 4 - 0.5))) for k in range(5)]
         paint(cam, pts3, {"tool": "level_set", "level": 0.0}, colour((0.26, 0.16, 0.09), rng, 0.03), 12, "round")
@@ -432,6 +532,22 @@ def head(rng):
         length = rng.uniform(0.08, 0.14)
         pts3 = [add(p, mul(d, length * (k / 4 - 0.5))) for k in range(5)]
         paint(cam, pts3, {"tool": "level_set", "level": 0.0}, skin_colour(p, n), rng.choice([9, 10, 12]), "round")
+    # The face again, from the front: the sculpted brows, sockets and nose hide parts of it
+    # from the higher cameras, whose strokes then land on the ridges and leave bare skin.
+    low = [c for c in cams if c.eye[1] < 1.0]
+    for p, n, cam in seen_samples(v, f, 2500, rng, low, lambda p: p[2] > 0.3 and -0.6 < p[1] < 0.6 and not on_scalp(p)):
+        around = unit((p[2], rng.uniform(-0.25, 0.25), -p[0]))
+        d = unit(sub(around, mul(n, dot(around, n))))
+        length = rng.uniform(0.06, 0.1)
+        pts3 = [add(p, mul(d, length * (k / 4 - 0.5))) for k in range(5)]
+        paint(cam, pts3, {"tool": "level_set", "level": 0.0}, skin_colour(p, n), rng.choice([8, 10]), "round")
+    # The brows' ridges stand out over the sockets, and the lips over the line between them:
+    # their skin in short rows from the front.
+    for y0, rows, x0, columns in ((0.17, 9, -0.5, 26), (-0.42, 6, -0.26, 14)):
+        for row, k in ((r, c) for r in range(rows) for c in range(columns)):
+            x, y = x0 + k * 0.04 + rng.uniform(-0.01, 0.01), y0 + 0.035 * row + rng.uniform(-0.01, 0.01)
+            pts3 = [face(x + 0.012 * (j - 2), y + 0.003 * (j - 2)) for j in range(5)]
+            paint(front, pts3, {"tool": "level_set", "level": 0.0}, skin_colour(face(x, y), unit(face(x, y))), 9, "round")
     # Lips, along their arcs.
     for k in range(60):
         y0, ry = (-0.27, 0.02) if k % 2 else (-0.355, -0.015)

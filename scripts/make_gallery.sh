@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README gallery: each bundled demo painted from its input script, then a still from its
 # painting camera, moved so the painting fills 90% of the image (render --fit), and one
-# turntable as an animated PNG (Pillow). Writes docs/img/gallery/ (committed), and each
+# turntable as an animated PNG (Pillow), and the head's sculpted canvas without its strokes. Writes docs/img/gallery/ (committed), and each
 # demo's counts (strokes, sculpts, splats: `overcoat stats`) at the end of its README. The
 # README quotes these commands under the images. Needs a build of the `overcoat` target.
 #   scripts/make_gallery.sh [BUILD_DIR]
@@ -19,6 +19,13 @@ for demo in head creature tree; do
   sed -i -e '/^## Counts$/,$d' "$readme"
   sed -i -e '${/^$/d}' "$readme"
   "$CLI" stats "$work/$demo.json" --json | jq -r '"\n## Counts\n\nReplayed by `overcoat paint` (`scripts/make_gallery.sh` writes this): \(.actions) actions, \(.strokes) strokes, \(.sculpts) sculpts, \(.points) stroke points; \(.splats) splats from camera \(.splat_camera) at \(.splat_size[0])x\(.splat_size[1])."' >> "$readme"
+done
+# The head's canvas without its strokes: the sculpted proxy preview, front and side, where
+# the 525 sculpt strokes show as the form they made.
+for view in "front 0,5" "side 60,5"; do
+  set -- $view
+  "$CLI" render "$work/head.json" -o "$OUT/head_sculpted_$1.png" --orbit "$2" --fit 0.9 --size 320x300 \
+    --show-proxies --hide-strokes --quiet
 done
 # A turn of the creature: 36 frames, 10 degrees apart, 0.1 s each, looping.
 "$CLI" turntable "$work/creature.json" -o "$work/turn" --frames 36 --size 320x200 --quiet

@@ -40,22 +40,63 @@ std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
   return (static_cast<std::uint64_t>(a) << 32) | b;
 }
 
-// Moves p along unit n onto f = level by Newton steps on g(s) = f(p + s n) - level, from
-// s = level (a distance field's level-l set lies about l along the normal); returns the
-// point and |f - level| there. Steps are limited so a vertex cannot jump through the canvas.
-Vec3 newtonAlongNormal(const ProxyField& field, const Vec3& p, const Vec3& n, double level, int steps, double maxStep,
-                       double& residual) {
-  double s = level;
-  FieldSample f = field.sample(p + s * n);
-  for (int k = 0; k < steps && std::abs(f.value - level) > 1e-12; ++k) {
-    double slope = f.gradient.dot(n);
-    // Nearly tangent gradient: fall back to a unit slope (the field is about a distance).
-    if (std::abs(slope) < 0.2) slope = slope < 0.0 ? -0.2 : 0.2;
-    const double step = std::clamp(-(f.value - level) / slope, -maxStep, maxStep);
-    s += step;
-    f = field.sample(p + s * n);
+// Moves p along unit n onto f = level, from s = level (a distance field's level-l set lies
+// about l along the normal); returns the point and |f - level| there. The root is searched
+// on the side the sign of f - level points to (outward from inside, inward from outside),
+// in steps of at most maxStep so a vertex cannot jump through the canvas: Newton's step where
+// f grows along n, as a distance does, a full step where it falls (sculpts stacked on
+// earlier ones raise f's crest above the base surface), until f - level changes sign; then
+// the bracket is closed by regula falsi (Illinois), which cannot leave it.
+Vec3 rootAlongNormal(const ProxyField& field, const Vec3& p, const Vec3& n, double level, int steps, double maxStep,
+                     double& residual) {
+  constexpr double kTolerance = 1e-12;
+  double a = level;
+  FieldSample fa = field.sample(p + a * n);
+  double ga = fa.value - level;
+  const double side = ga < 0.0 ? 1.0 : -1.0;  // inside the level: out along n; outside: in
+  double b = a, gb = ga;
+  bool bracketed = false;
+  for (int k = 0; k < steps && std::abs(ga) > kTolerance; ++k) {
+    const double slope = fa.gradient.dot(n);
+    double step = side * maxStep;
+    if (slope > 0.0) step = std::clamp(-ga / slope, -maxStep, maxStep);  // towards `side`
+    b = a + step;
+    const FieldSample fb = field.sample(p + b * n);
+    gb = fb.value - level;
+    if ((gb < 0.0) != (ga < 0.0) || gb == 0.0) {
+      bracketed = true;
+      break;
+    }
+    a = b;
+    fa = fb;
+    ga = gb;
   }
-  residual = std::abs(f.value - level);
+  if (!bracketed) {
+    residual = std::abs(ga);
+    return p + a * n;
+  }
+  // Illinois: an end kept twice in a row has its value halved, so the bracket closes from
+  // both sides; the answer is the last point tried, whose value is not scaled.
+  int lastKept = 0;
+  double s = std::abs(ga) < std::abs(gb) ? a : b;
+  double gs = std::min(std::abs(ga), std::abs(gb));
+  for (int k = 0; k < 60 && gs > kTolerance && std::abs(b - a) > 1e-14 * (1.0 + std::abs(a)); ++k) {
+    s = (a * gb - b * ga) / (gb - ga);
+    const double gc = field.sample(p + s * n).value - level;
+    gs = std::abs(gc);
+    if ((gc < 0.0) == (gb < 0.0)) {
+      b = s;
+      gb = gc;
+      if (lastKept == -1) ga *= 0.5;
+      lastKept = -1;
+    } else {
+      a = s;
+      ga = gc;
+      if (lastKept == 1) gb *= 0.5;
+      lastKept = 1;
+    }
+  }
+  residual = gs;
   return p + s * n;
 }
 
@@ -128,7 +169,7 @@ PreviewMesh sculptedPreviewMesh(const TriangleMesh& base, const ProxyField& fiel
         isMoved[i] = 1;
         double maxStep = 0.0;
         const int steps = stepsFor(reach, maxStep);
-        moved[i] = newtonAlongNormal(field, mesh.positionsWorld[i], normals[i], level, steps, maxStep, residual[i]);
+        moved[i] = rootAlongNormal(field, mesh.positionsWorld[i], normals[i], level, steps, maxStep, residual[i]);
       }
     });
     local.movedVertices = static_cast<std::size_t>(std::count(isMoved.begin(), isMoved.end(), 1));

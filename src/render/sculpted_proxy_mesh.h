@@ -23,9 +23,9 @@ struct PreviewMesh {
 
 struct SculptedPreviewOptions {
   // The level set the mesh is moved onto, field units (0: the sculpted surface; > 0 outside).
-  // At a level l != 0 every vertex moves: from l along its normal, Newton steps to f = l.
+  // At a level l != 0 every vertex moves: from l along its normal to f = l (sculpted_proxy_mesh.cpp).
   double level = 0.0;
-  int newtonSteps = 12;               // per vertex, along its normal to f = level
+  int newtonSteps = 12;               // per vertex, along its normal to f = level, before the bracket is closed
   double stretchLimit = 1.5;          // split an edge whose moved length exceeds this times its unmoved length
   double maxEdgeOverRadius = 0.5;     // and, inside supports, any edge longer than this times the smallest radius holding it
   int maxRounds = 8;                  // refinement rounds
@@ -36,7 +36,7 @@ struct SculptedPreviewStats {
   std::size_t movedVertices = 0;
   std::size_t splitEdges = 0;
   int rounds = 0;
-  double maxResidual = 0.0;    // largest |f - level| at a moved vertex after the Newton steps, field units
+  double maxResidual = 0.0;    // largest |f - level| at a moved vertex after its search along the normal, field units
   double maxStretch = 1.0;     // largest moved / unmoved edge length left in the sculpted region
 };
 

@@ -427,7 +427,7 @@ TEST_CASE("a bad event file is refused before a window opens, naming the place",
 
 TEST_CASE("twenty strokes on the dense bee demo are all kept, each shown once embedded", "[app][dense]") {
   AppRun app("dense");
-  // The bumble bee (2,908 strokes, about 250k splats), painted by the CLI as the demo does.
+  // The bumble bee (6,600 strokes, about 283k splats), painted by the CLI as the demo does.
   const std::string painting = app.path("creature.json").string();
   const CommandResult painted = runCommand(std::string("'") + OVERCOAT_CLI + "' paint '" + OVERCOAT_DATA_DIR +
                                            "/demos/creature/input.json' -o '" + painting + "'");

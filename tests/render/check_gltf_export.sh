@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Exports the sphere-tools painting and the head demo (525 sculpts, 6,358 strokes) to glTF
+# Exports the sphere-tools painting and the head demo (525 sculpts, 7,421 strokes) to glTF
 # binary and reads them back with Khronos' glTF-Validator and three.js's GLTFLoader
 # (scripts/check_gltf.mjs), and with Blender's importer where Blender is installed. Exit 2 (CTest: skipped) when Node.js or they are not installed.
 #   check_gltf_export.sh OVERCOAT_CLI SOURCE_DIR

@@ -99,3 +99,76 @@ TEST_CASE("The level preview of a sculpted proxy lies on that level of the sculp
   CHECK(highest > 1.15);
   CHECK(stats.movedVertices == preview.positionsWorld.size());
 }
+
+namespace {
+
+// Where the ray from the origin along dir crosses the field's zero level (bisection; the
+// sculpted sphere is star-shaped about its centre).
+Vec3 surfaceAlong(const ProxyField& field, const Vec3& dir) {
+  const Vec3 d = dir.normalized();
+  double lo = 0.0, hi = 3.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (field.sample(mid * d).value < 0.0 ? lo : hi) = mid;
+  }
+  return lo * d;
+}
+
+}  // namespace
+
+TEST_CASE("The sculpted preview follows sculpts stacked on earlier sculpts, raised and dented", "[render][preview]") {
+  const TriangleMesh sphere = test::loadTestMesh("sphere.obj");
+  ProxyField field(sphere);
+  // As an artist builds a ridge, a mass and a hollow: each stroke is embedded on the
+  // surface that the strokes before it made, overlapping them, so the kernels' centres climb
+  // and their sum moves the surface by several radii' worth of heights.
+  for (int k = 0; k < 12; ++k) {  // a ridge: short strokes along it
+    const std::vector<Vec3> line = {surfaceAlong(field, Vec3(-0.4 + 0.06 * k, 0.3, 1.0)),
+                                    surfaceAlong(field, Vec3(-0.35 + 0.06 * k, 0.3, 1.0))};
+    SculptStroke s{line, 0.12, 0.0};
+    s.amplitude = field.amplitudeForHeight(line, 0.04);
+    field.addSculpt(s);
+  }
+  for (int k = 0; k < 40; ++k) {  // a mass: strokes over the same cap, again and again
+    const double a = 0.7 * k, r = 0.25 * std::sqrt((k % 10) / 10.0);
+    const Vec3 d0(r * std::cos(a), 1.0, r * std::sin(a)), d1 = d0 + Vec3(0.0, -0.05, -0.12);
+    const std::vector<Vec3> line = {surfaceAlong(field, d0), surfaceAlong(field, d1)};
+    SculptStroke s{line, 0.25, 0.0};
+    s.amplitude = field.amplitudeForHeight(line, 0.06);
+    field.addSculpt(s);
+  }
+  for (int k = 0; k < 10; ++k) {  // a hollow with a bump inside it, as an eye in its socket
+    const double a = 2.0 * 3.14159265358979 * k / 10;
+    const std::vector<Vec3> line = {surfaceAlong(field, Vec3(1.0, 0.08 * std::cos(a), 0.08 * std::sin(a)))};
+    SculptStroke s{line, 0.1, 0.0};
+    s.amplitude = field.amplitudeForHeight(line, -0.03);
+    field.addSculpt(s);
+  }
+  {
+    const std::vector<Vec3> line = {surfaceAlong(field, Vec3(1, 0, 0))};
+    SculptStroke s{line, 0.06, 0.0};
+    s.amplitude = field.amplitudeForHeight(line, 0.015);
+    field.addSculpt(s);
+  }
+  // The mass's top, over rays through the cap (its strokes lean back, so it is off the axis).
+  double massTop = 0.0;
+  for (double x = -0.6; x <= 0.6; x += 0.03)
+    for (double z = -0.6; z <= 0.6; z += 0.03) massTop = std::max(massTop, surfaceAlong(field, Vec3(x, 1.0, z)).y());
+  INFO("the mass rises to y = " << massTop);
+  REQUIRE(massTop > 1.2);  // several strokes' heights, not one
+
+  SculptedPreviewStats stats;
+  const PreviewMesh preview = sculptedPreviewMesh(sphere, field, {}, &stats);
+  CHECK(stats.maxResidual < 1e-4);
+  std::size_t off = 0;
+  double worst = 0.0, highest = 0.0;
+  for (const Vec3& p : preview.positionsWorld) {
+    const double f = std::abs(field.sample(p).value);
+    off += f > 2e-3;
+    worst = std::max(worst, f);
+    highest = std::max(highest, p.y());
+  }
+  INFO(off << " of " << preview.positionsWorld.size() << " vertices off the surface, worst |f| " << worst);
+  CHECK(off == 0);
+  CHECK(highest == Approx(massTop).margin(0.02));
+}
