@@ -11,9 +11,21 @@ target_link_libraries(overcoat_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
 add_library(overcoat_geometry STATIC geometry/triangle_closest_point.cpp geometry/camera.cpp)
 target_link_libraries(overcoat_geometry PUBLIC Eigen3::Eigen PRIVATE overcoat_util)
 
+# The importer's child side: the socket server and assimp's reader. The helper executable
+# `overcoat-import` is that server alone; importMesh starts it with posix_spawn (a fork of a
+# process running TBB and worker threads can inherit a held lock and hang).
+add_library(overcoat_import_server STATIC mesh/import_server.cpp mesh/assimp_import.cpp)
+target_link_libraries(overcoat_import_server PUBLIC overcoat_geometry PRIVATE overcoat_util assimp::assimp)
+add_executable(overcoat-import mesh/import_helper_main.cpp)
+target_link_libraries(overcoat-import PRIVATE overcoat_import_server)
+
 add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/off_reader.cpp mesh/obj_reader.cpp mesh/mesh_validation.cpp
   mesh/child_process_import.cpp)
-target_link_libraries(overcoat_mesh PUBLIC overcoat_geometry PRIVATE assimp::assimp)
+target_link_libraries(overcoat_mesh PUBLIC overcoat_geometry overcoat_import_server)
+# Where importMesh finds the helper (OVERCOAT_IMPORT_HELPER in the environment overrides it),
+# and every program that imports meshes gets it built.
+set_source_files_properties(mesh/mesh_import.cpp PROPERTIES COMPILE_DEFINITIONS "OVERCOAT_IMPORT_HELPER_PATH=\"$<TARGET_FILE:overcoat-import>\"")
+add_dependencies(overcoat_mesh overcoat-import)
 
 add_library(overcoat_field STATIC
   field/canvas_field.cpp field/fast_winding_number.cpp field/pseudonormals.cpp field/mesh_distance.cpp field/sculpt_index.cpp

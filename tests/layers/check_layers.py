@@ -17,7 +17,7 @@ from pathlib import Path
 CONFINED = [
     (re.compile(r"#\s*include\s*[<\"]openvdb/"), "OpenVDB", lambda p: p.parts[0] == "cache" and p.suffix == ".cpp"),
     (re.compile(r"#\s*include\s*[<\"]embree3/"), "Embree", lambda p: p.as_posix() == "field/mesh_distance.cpp"),
-    (re.compile(r"#\s*include\s*[<\"]assimp/"), "assimp", lambda p: p.as_posix() == "mesh/mesh_import.cpp"),
+    (re.compile(r"#\s*include\s*[<\"]assimp/"), "assimp", lambda p: p.as_posix() == "mesh/assimp_import.cpp"),
 ]
 OUR_INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/')
 

@@ -1,10 +1,14 @@
 #include <catch2/catch.hpp>
 
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -134,10 +138,12 @@ TEST_CASE("a long-lived child serves import after import in one process", "[mesh
     if (path == "bad.ply") throw FormatError(path, "line 3", "no faces");
     TriangleMesh m = fromProcess();
     m.triangles.resize(std::min<std::size_t>(maxTriangles, m.triangles.size()));
-    return m;
+    return ImportedMesh{m, {path + ": a warning"}};
   }, 0);
-  const TriangleMesh first = child.import("a.ply", 4, 10.0);
+  std::vector<std::string> warnings;
+  const TriangleMesh first = child.import("a.ply", 4, 10.0, &warnings);
   REQUIRE(first.vertices[0].x() != static_cast<double>(::getpid()));  // not made here
+  REQUIRE(warnings == std::vector<std::string>{"a.ply: a warning"});  // the child's warnings come back
   REQUIRE(first.triangles.size() == 4);
   REQUIRE(child.import("b.ply", 2, 10.0).triangles.size() == 2);      // the request's own limit
   REQUIRE_THROWS_WITH(child.import("bad.ply", 4, 10.0), Catch::Contains("bad.ply") && Catch::Contains("no faces"));
@@ -149,7 +155,7 @@ TEST_CASE("after a crash or a hang a long-lived child is replaced, and the next 
     if (path == "crash.fbx") ::raise(SIGSEGV);
     if (path == "loop.glb")
       for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
-    return fromProcess();
+    return ImportedMesh{fromProcess(), {}};
   }, 0);
   const double firstPid = child.import("a.fbx", 4, 10.0).vertices[0].x();
   REQUIRE_THROWS_WITH(child.import("crash.fbx", 4, 10.0), Catch::Contains("crash.fbx") && Catch::Contains("signal 11"));
@@ -176,4 +182,55 @@ TEST_CASE("a mesh file reads the same through a long-lived assimp child as throu
     REQUIRE(kept.vertices == fresh.vertices);
     REQUIRE(kept.triangles == fresh.triangles);
   }
+}
+
+TEST_CASE("assimp's formats are read in the helper executable, which a missing one names", "[mesh][child]") {
+  const std::string path = test::dataPath("meshes/sphere.ply");
+  const std::size_t triangles = importMesh(path).triangles.size();
+  REQUIRE(triangles > 0);
+  // importMesh starts the helper OVERCOAT_IMPORT_HELPER names, not a fork of this process.
+  ::setenv("OVERCOAT_IMPORT_HELPER", "/nonexistent/overcoat-import", 1);
+  try {
+    importMesh(path);
+    FAIL("the import ran without its helper");
+  } catch (const IoError& e) {
+    CHECK(e.file() == "/nonexistent/overcoat-import");
+    CHECK(std::string(e.what()).find("sphere.ply") != std::string::npos);
+    CHECK(std::string(e.what()).find("No such file") != std::string::npos);
+  }
+  ::setenv("OVERCOAT_IMPORT_HELPER", OVERCOAT_IMPORT_HELPER_FOR_TESTS, 1);
+  CHECK(importMesh(path).triangles.size() == triangles);
+  ::unsetenv("OVERCOAT_IMPORT_HELPER");
+}
+
+TEST_CASE("the helper refuses a command line that is not its parent's", "[mesh][child]") {
+  for (const char* args : {"", " --serve-fd", " --serve-fd x --extra-bytes 0", " --serve-fd 3 --extra-bytes -1",
+                           " --serve-fd 3 --extra-bytes 0 more"}) {
+    INFO("overcoat-import" << args);
+    const std::string command = std::string(OVERCOAT_IMPORT_HELPER_FOR_TESTS) + args + " 2>/dev/null";
+    const int status = std::system(command.c_str());
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+  }
+}
+
+TEST_CASE("points and lines in an assimp format are dropped with a count", "[mesh][child]") {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("overcoat_points_and_lines_" + std::to_string(::getpid()) + ".ply")).string();
+  {
+    std::ofstream out(path);
+    out << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+           "element face 7\nproperty list uchar int vertex_indices\nend_header\n"
+           "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+           "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n2 0 1\n2 1 2\n1 3\n";
+  }
+  std::vector<std::string> warnings;
+  MeshImportOptions options;
+  options.warnings = &warnings;
+  const TriangleMesh mesh = importMesh(path, options);
+  CHECK(mesh.triangles.size() == 4);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].find(path) != std::string::npos);
+  CHECK(warnings[0].find("1 points, 2 lines") != std::string::npos);
+  std::filesystem::remove(path);
 }
