@@ -82,7 +82,8 @@ def measure(cli, folder, name, mesh, centre, distance, diagonal, seed):
     row = [name, len({s["action"] for s in strokes}), split, len(off), fallbacks]
     for part in (~past, past):
         d = off[part]
-        row += [f"{100 * (d < 1e-3).mean():.1f}%", f"{np.percentile(d, 99):.4f}", f"{d.max():.4f}"]
+        row += ([f"{100 * (d < 1e-3).mean():.1f}%", f"{np.percentile(d, 99):.4f}", f"{d.max():.4f}"] if d.size
+                else ["-", "-", "-"])
     return row
 
 

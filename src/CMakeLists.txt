@@ -11,13 +11,14 @@ target_link_libraries(overcoat_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
 add_library(overcoat_geometry STATIC geometry/triangle_closest_point.cpp geometry/camera.cpp)
 target_link_libraries(overcoat_geometry PUBLIC Eigen3::Eigen PRIVATE overcoat_util)
 
-# The importer's child side: the socket server and assimp's reader. The helper executable
-# `overcoat-import` is that server alone; importMesh starts it with posix_spawn (a fork of a
-# process running TBB and worker threads can inherit a held lock and hang).
-add_library(overcoat_import_server STATIC mesh/import_server.cpp mesh/assimp_import.cpp)
-target_link_libraries(overcoat_import_server PUBLIC overcoat_geometry PRIVATE overcoat_util assimp::assimp)
-add_executable(overcoat-import mesh/import_helper_main.cpp)
-target_link_libraries(overcoat-import PRIVATE overcoat_import_server)
+# The importer's child side: the socket server (which a forked child runs too), and the
+# helper executable `overcoat-import`, that server with assimp's reader, the one program that
+# links assimp. importMesh starts it with posix_spawn (a fork of a process running TBB and
+# worker threads can inherit a held lock and hang).
+add_library(overcoat_import_server STATIC mesh/import_server.cpp)
+target_link_libraries(overcoat_import_server PUBLIC overcoat_geometry PRIVATE overcoat_util)
+add_executable(overcoat-import mesh/import_helper_main.cpp mesh/assimp_import.cpp)
+target_link_libraries(overcoat-import PRIVATE overcoat_import_server overcoat_util assimp::assimp)
 
 add_library(overcoat_mesh STATIC mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/off_reader.cpp mesh/obj_reader.cpp mesh/mesh_validation.cpp
   mesh/child_process_import.cpp)

@@ -118,10 +118,9 @@ TriangleMesh decodeReport(const std::string& bytes, const std::string& path, std
           if (v >= nv) throw FormatError(path, "", "the importer's child process sent a vertex index out of range");
       const std::uint64_t count = r.u64();
       r.need(count > bytes.size() ? bytes.size() + 1 : count * sizeof(std::uint64_t));  // each has its length
-      for (std::uint64_t k = 0; k < count; ++k) {
-        std::string w = r.text();
-        if (warnings) warnings->push_back(std::move(w));
-      }
+      std::vector<std::string> read;  // handed over only when the whole report is sound
+      for (std::uint64_t k = 0; k < count; ++k) read.push_back(r.text());
+      if (warnings) warnings->insert(warnings->end(), read.begin(), read.end());
       return mesh;
     }
     case ImportOutcome::IoError: {
@@ -162,26 +161,40 @@ void ImportChild::start(const std::string& path) {
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
     throw IoError(path, "", std::string("cannot create a socket for the importer: ") + std::strerror(errno));
   if (!helper_.executable.empty()) {
-    // The child's end goes to descriptor 3 (dup2 clears close-on-exec there); every other
-    // descriptor of ours is close-on-exec or not the helper's business.
+    // The child's end goes to descriptor 3 (dup2 clears close-on-exec there), the only
+    // descriptor the helper gets (descriptors above it are closed there, close-on-exec or
+    // not), and it starts with no signal blocked, whatever this thread blocks.
     posix_spawn_file_actions_t actions;
-    ::posix_spawn_file_actions_init(&actions);
-    ::posix_spawn_file_actions_adddup2(&actions, fds[1], kHelperSocket);
-    const std::string fd = std::to_string(kHelperSocket), extra = std::to_string(extraBytes_);
-    std::vector<std::string> args = {helper_.executable, "--serve-fd", fd, "--extra-bytes", extra};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = -1;
-    const int failed = ::posix_spawn(&pid, helper_.executable.c_str(), &actions, nullptr, argv.data(), environ);
-    ::posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_t attributes;
+    sigset_t none;
+    ::sigemptyset(&none);
+    int failed = ::posix_spawn_file_actions_init(&actions);
+    if (failed == 0) {
+      failed = ::posix_spawnattr_init(&attributes);
+      if (failed == 0) {
+        failed = ::posix_spawn_file_actions_adddup2(&actions, fds[1], kHelperSocket);
+        if (failed == 0) failed = ::posix_spawn_file_actions_addclosefrom_np(&actions, kHelperSocket + 1);
+        if (failed == 0) failed = ::posix_spawnattr_setsigmask(&attributes, &none);
+        if (failed == 0) failed = ::posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+        const std::string fd = std::to_string(kHelperSocket), extra = std::to_string(extraBytes_);
+        std::vector<std::string> args = {helper_.executable, "--serve-fd", fd, "--extra-bytes", extra};
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        pid_t pid = -1;
+        if (failed == 0) failed = ::posix_spawn(&pid, helper_.executable.c_str(), &actions, &attributes, argv.data(), environ);
+        if (failed == 0) pid_ = pid;
+        ::posix_spawnattr_destroy(&attributes);
+      }
+      ::posix_spawn_file_actions_destroy(&actions);
+    }
     ::close(fds[1]);
     if (failed != 0) {
       ::close(fds[0]);
       throw IoError(helper_.executable, "", "cannot start the importer helper for '" + path + "': " + std::strerror(failed));
     }
-    pid_ = pid;
     socket_ = fds[0];
+    awaitReady(path);
     return;
   }
   const pid_t pid = ::fork();
@@ -197,6 +210,27 @@ void ImportChild::start(const std::string& path) {
   ::close(fds[1]);
   pid_ = pid;
   socket_ = fds[0];
+  awaitReady(path);
+}
+
+void ImportChild::awaitReady(const std::string& path) {
+  // Generous: a loaded machine or a sanitized helper can take a second or two to start.
+  constexpr int kReadyMilliseconds = 30000;
+  pollfd p{socket_, POLLIN, 0};
+  std::uint8_t hello = 0;
+  int ready = ::poll(&p, 1, kReadyMilliseconds);
+  while (ready < 0 && errno == EINTR) ready = ::poll(&p, 1, kReadyMilliseconds);
+  ssize_t got = ready > 0 ? ::recv(socket_, &hello, 1, 0) : -1;
+  while (got < 0 && ready > 0 && errno == EINTR) got = ::recv(socket_, &hello, 1, 0);
+  if (got == 1 && hello == kImportServerReady) return;
+  reap(true);
+  const std::string who = helper_.executable.empty() ? std::string("the importer's child process") : "the importer helper";
+  std::string why = ready == 0 ? "did not get ready within " + std::to_string(kReadyMilliseconds / 1000) + " s"
+                               : "stopped before it was ready";
+  if (WIFEXITED(status_)) why += " (exit status " + std::to_string(WEXITSTATUS(status_)) + ")";
+  if (WIFSIGNALED(status_) && ready != 0) why += " (signal " + std::to_string(WTERMSIG(status_)) + ")";
+  throw IoError(helper_.executable.empty() ? path : helper_.executable, "",
+                who + " " + why + ", so '" + path + "' was not read");
 }
 
 void ImportChild::reap(bool kill) {

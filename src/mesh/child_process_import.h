@@ -30,7 +30,7 @@ struct ImportHelper {
 };
 
 // A child process kept between imports, for callers that import many files: the mesh fuzz
-// target, where under ASan a fork costs ~35 ms and the import of a small file a few. The
+// target, where under ASan starting a child cost ~35 ms and the import of a small file a few. The
 // child starts on the first import. A crash or a hang costs only the file that caused it:
 // the child is reaped (or killed) and the next import starts a fresh one. Its address-space
 // budget is set once, when it starts. One import at a time (imports from several threads
@@ -41,7 +41,7 @@ class ImportChild {
   // process, so no lock another thread held (TBB's, the allocator's, a worker's) can hang it.
   ImportChild(ImportHelper helper, std::size_t extraBytes);
   // The child is a fork() of this process that runs `import`. Only for a process with no
-  // other threads (the tests' importers, the fuzz target): a fork copies a lock another
+  // other threads (the child-process tests): a fork copies a lock another
   // thread holds, locked, and a valid file would then fail by timeout.
   ImportChild(ChildImport import, std::size_t extraBytes);
   ~ImportChild();
@@ -51,12 +51,14 @@ class ImportChild {
   // The child's mesh for `path`, its warnings appended to `warnings` (if given). Its Error
   // (IoError, FormatError, ArgumentError) is rethrown here with its file, place and problem;
   // running out of the budget, passing `seconds`, a crash or any other failure is a
-  // FormatError on `path`; a helper that cannot be started is an IoError naming it.
+  // FormatError on `path`; a child that cannot be started, or stops or hangs before it is
+  // ready for requests, is an IoError naming the helper (or `path`, forked).
   TriangleMesh import(const std::string& path, std::size_t maxTriangles, double seconds,
                       std::vector<std::string>* warnings = nullptr);
 
  private:
   void start(const std::string& path);
+  void awaitReady(const std::string& path);  // the server's ready byte, or an IoError and no child
   void reap(bool kill);  // waits for the child (killing it first if asked); no child after it
 
   ImportHelper helper_;  // executable empty: fork and run import_

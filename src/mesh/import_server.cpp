@@ -105,6 +105,11 @@ std::string importReport(const ChildImport& import, const std::string& path, std
     const rlimit limit{cap, cap};
     ::setrlimit(RLIMIT_AS, &limit);
   }
+  // Ready: the parent tells a helper that cannot run (a missing library, another version's
+  // command line) from a file that crashed it by whether this byte came.
+  ImportMessage hello;
+  hello.byte(kImportServerReady);
+  if (!sendAllBytes(fd, hello.bytes())) ::_exit(0);
   for (;;) {
     std::uint64_t pathBytes = 0, maxTriangles = 0;
     if (!receiveAll(fd, &pathBytes, sizeof pathBytes)) break;

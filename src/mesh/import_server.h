@@ -25,11 +25,14 @@ struct ImportedMesh {
 // What a child runs for one request: the file, and the most triangles it may read.
 using ChildImport = std::function<ImportedMesh(const std::string& path, std::size_t maxTriangles)>;
 
-// A report: its length (u64), then one outcome byte and its payload. Mesh: vertex and
+// First the ready byte below; then per request a report: its length (u64), then one outcome byte and its payload. Mesh: vertex and
 // triangle counts (u64), the vertices (3 doubles each), the triangles (3 u32 each), the
 // warning count and the warnings (u64 length, then bytes). IoError, FormatError,
 // ArgumentError: file, place, problem. Other: a message. OutOfMemory: nothing.
 enum class ImportOutcome : std::uint8_t { Mesh = 0, IoError = 1, FormatError = 2, ArgumentError = 3, OutOfMemory = 4, Other = 5 };
+
+// The byte a server sends once, before any report, when it is ready for requests.
+inline constexpr std::uint8_t kImportServerReady = 0x5a;
 
 // Serves requests on the connected socket `fd` until the parent closes its end, then exits
 // the process (_exit(0)). Crash signals get their default action, so a crash ends the child

@@ -1,5 +1,6 @@
 #include "mesh/mesh_import.h"
 
+#include <dlfcn.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -201,11 +202,20 @@ void checkDeclaredCounts(const std::string& path, const TriangleLimit& limit, st
   }
 }
 
-// The helper executable the assimp formats are read in: OVERCOAT_IMPORT_HELPER if set (an
-// installed or moved build), else the one this build made.
+// The helper executable the assimp formats are read in: OVERCOAT_IMPORT_HELPER if set; else
+// `overcoat-import` beside the program or shared library this code is linked into (an
+// installed Python module, a copied program); else the one this build made.
 ImportHelper assimpHelper() {
   const char* chosen = std::getenv("OVERCOAT_IMPORT_HELPER");
-  return ImportHelper{chosen && *chosen ? std::string(chosen) : std::string(OVERCOAT_IMPORT_HELPER_PATH)};
+  if (chosen && *chosen) return ImportHelper{chosen};
+  Dl_info self{};
+  if (::dladdr(reinterpret_cast<void*>(&assimpHelper), &self) != 0 && self.dli_fname && *self.dli_fname) {
+    std::error_code ec;
+    const std::filesystem::path beside =
+        std::filesystem::weakly_canonical(self.dli_fname, ec).parent_path() / "overcoat-import";
+    if (!ec && ::access(beside.c_str(), X_OK) == 0) return ImportHelper{beside.string()};
+  }
+  return ImportHelper{OVERCOAT_IMPORT_HELPER_PATH};
 }
 
 }  // namespace

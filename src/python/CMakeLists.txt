@@ -27,4 +27,6 @@ add_custom_command(TARGET overcoat_python POST_BUILD
 set(OVERCOAT_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
     CACHE STRING "Where `cmake --install --component python` puts the module, relative to the prefix")
 install(TARGETS overcoat_python LIBRARY DESTINATION ${OVERCOAT_PYTHON_INSTALL_DIR} COMPONENT python)
+# The mesh importer's helper goes beside the module, where importMesh looks first.
+install(TARGETS overcoat-import RUNTIME DESTINATION ${OVERCOAT_PYTHON_INSTALL_DIR} COMPONENT python)
 install(FILES ${PROJECT_SOURCE_DIR}/python/overcoat.pyi DESTINATION ${OVERCOAT_PYTHON_INSTALL_DIR} COMPONENT python)

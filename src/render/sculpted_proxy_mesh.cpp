@@ -55,6 +55,7 @@ Vec3 rootAlongNormal(const ProxyField& field, const Vec3& p, const Vec3& n, doub
   double ga = fa.value - level;
   const double side = ga < 0.0 ? 1.0 : -1.0;  // inside the level: out along n; outside: in
   double b = a, gb = ga;
+  double best = a, bestResidual = std::abs(ga);  // returned when no sign change is found
   bool bracketed = false;
   for (int k = 0; k < steps && std::abs(ga) > kTolerance; ++k) {
     const double slope = fa.gradient.dot(n);
@@ -70,10 +71,14 @@ Vec3 rootAlongNormal(const ProxyField& field, const Vec3& p, const Vec3& n, doub
     a = b;
     fa = fb;
     ga = gb;
+    if (std::abs(ga) < bestResidual) {
+      best = a;
+      bestResidual = std::abs(ga);
+    }
   }
   if (!bracketed) {
-    residual = std::abs(ga);
-    return p + a * n;
+    residual = bestResidual;
+    return p + best * n;
   }
   // Illinois: an end kept twice in a row has its value halved, so the bracket closes from
   // both sides; the answer is the last point tried, whose value is not scaled.

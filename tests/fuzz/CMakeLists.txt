@@ -43,3 +43,7 @@ overcoat_add_fuzzer(fuzz_painting_load SOURCES fuzz_painting_load.cpp LIBS overc
                     CORPUS painting RUNS 40000)
 overcoat_add_fuzzer(fuzz_paint_replay SOURCES fuzz_paint_replay.cpp LIBS overcoat_paint DICT json.dict
                     CORPUS paint_replay RUNS 25000)
+# The app's event scripts (overcoat-app --play): the loader's source alone, since the app's
+# library needs GL, which the fuzz build leaves out; it uses GLFW's key names from its header.
+overcoat_add_fuzzer(fuzz_event_script SOURCES fuzz_event_script.cpp ${PROJECT_SOURCE_DIR}/src/app/event_script.cpp
+                    LIBS overcoat_paint DICT json.dict CORPUS event_script RUNS 30000)

@@ -24,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     return 0;
   }
-  // One long-lived importer child for all inputs (a fork per input cost 35 ms of the 40 under
+  // One long-lived importer helper for all inputs (a child per input cost 35 ms of the 40 under
   // ASan); a crash or hang in it still costs only that input, and the next starts a fresh one.
   static const std::shared_ptr<overcoat::ImportChild> assimpChild = overcoat::makeAssimpChild();
   try {

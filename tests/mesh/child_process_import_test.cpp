@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "mesh/child_process_import.h"
@@ -184,30 +185,47 @@ TEST_CASE("a mesh file reads the same through a long-lived assimp child as throu
   }
 }
 
-TEST_CASE("assimp's formats are read in the helper executable, which a missing one names", "[mesh][child]") {
+namespace {
+
+// OVERCOAT_IMPORT_HELPER set for a scope, and unset after it whatever happens in it.
+struct HelperOverride {
+  explicit HelperOverride(const std::string& path) { ::setenv("OVERCOAT_IMPORT_HELPER", path.c_str(), 1); }
+  ~HelperOverride() { ::unsetenv("OVERCOAT_IMPORT_HELPER"); }
+  HelperOverride(const HelperOverride&) = delete;
+  HelperOverride& operator=(const HelperOverride&) = delete;
+};
+
+}  // namespace
+
+TEST_CASE("assimp's formats are read in the helper executable, which a missing or broken one names", "[mesh][child]") {
   const std::string path = test::dataPath("meshes/sphere.ply");
   const std::size_t triangles = importMesh(path).triangles.size();
   REQUIRE(triangles > 0);
-  // importMesh starts the helper OVERCOAT_IMPORT_HELPER names, not a fork of this process.
-  ::setenv("OVERCOAT_IMPORT_HELPER", "/nonexistent/overcoat-import", 1);
-  try {
-    importMesh(path);
-    FAIL("the import ran without its helper");
-  } catch (const IoError& e) {
-    CHECK(e.file() == "/nonexistent/overcoat-import");
-    CHECK(std::string(e.what()).find("sphere.ply") != std::string::npos);
-    CHECK(std::string(e.what()).find("No such file") != std::string::npos);
+  // importMesh starts the helper OVERCOAT_IMPORT_HELPER names, not a fork of this process;
+  // one that is missing, or runs but never serves (another program, or a helper missing a
+  // library), is the helper's fault, not the file's.
+  for (const auto& [helper, problem] : {std::pair<std::string, std::string>{"/nonexistent/overcoat-import", "No such file"},
+                                        {"/bin/true", "stopped before it was ready"}}) {
+    INFO(helper);
+    const HelperOverride chosen(helper);
+    try {
+      importMesh(path);
+      FAIL("the import ran without a working helper");
+    } catch (const IoError& e) {
+      CHECK(e.file() == helper);
+      CHECK(std::string(e.what()).find(problem) != std::string::npos);
+      CHECK(std::string(e.what()).find("sphere.ply") != std::string::npos);
+    }
   }
-  ::setenv("OVERCOAT_IMPORT_HELPER", OVERCOAT_IMPORT_HELPER_FOR_TESTS, 1);
+  const HelperOverride built(OVERCOAT_IMPORT_HELPER_FOR_TESTS);
   CHECK(importMesh(path).triangles.size() == triangles);
-  ::unsetenv("OVERCOAT_IMPORT_HELPER");
 }
 
 TEST_CASE("the helper refuses a command line that is not its parent's", "[mesh][child]") {
   for (const char* args : {"", " --serve-fd", " --serve-fd x --extra-bytes 0", " --serve-fd 3 --extra-bytes -1",
                            " --serve-fd 3 --extra-bytes 0 more"}) {
     INFO("overcoat-import" << args);
-    const std::string command = std::string(OVERCOAT_IMPORT_HELPER_FOR_TESTS) + args + " 2>/dev/null";
+    const std::string command = "'" + std::string(OVERCOAT_IMPORT_HELPER_FOR_TESTS) + "'" + args + " 2>/dev/null";
     const int status = std::system(command.c_str());
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 2);
