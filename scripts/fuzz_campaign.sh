@@ -10,9 +10,9 @@ cd "$(dirname "$0")/.."
 runs="${1:-1000000}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_input_script fuzz_painting_load fuzz_mesh_import fuzz_paint_replay)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_input_script fuzz_painting_load fuzz_mesh_import fuzz_paint_replay fuzz_event_script)
 declare -A corpus=([fuzz_mesh_import]=mesh [fuzz_input_script]=input_script [fuzz_painting_load]=painting
-                   [fuzz_paint_replay]=paint_replay)
+                   [fuzz_paint_replay]=paint_replay [fuzz_event_script]=event_script)
 status=0
 for t in "${targets[@]}"; do
   dir="build-fuzz/campaign/$t"
