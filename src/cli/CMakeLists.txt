@@ -11,7 +11,7 @@ target_link_libraries(overcoat_cli_ops PUBLIC overcoat_paint overcoat_cache over
 add_library(overcoat_cli_render STATIC render_flags.cpp)
 target_link_libraries(overcoat_cli_render PUBLIC overcoat_render)
 
-add_executable(overcoat main.cpp info_command.cpp field_command.cpp)
+add_executable(overcoat main.cpp command_interrupter.cpp info_command.cpp field_command.cpp)
 # `overcoat compare`, `overcoat export-field` and `field --cached` (issue 3): the sparse cache.
 target_sources(overcoat PRIVATE compare_command.cpp export_field_command.cpp)
 # `overcoat render` and `overcoat turntable` (issue 6): stills and turntables, headless.

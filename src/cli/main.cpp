@@ -6,6 +6,7 @@
 
 #include "cli/cli_command.h"
 #include "util/error.h"
+#include "util/interrupter.h"
 
 int main(int argc, char** argv) {
   using namespace overcoat;
@@ -34,6 +35,11 @@ int main(int argc, char** argv) {
   try {
     for (const auto& c : commands)
       if (c.app->parsed()) return c.run();
+  } catch (const InterruptedError& e) {
+    // 128 + SIGINT: the shell's code for a command Ctrl+C ended. Outputs are written whole or
+    // not at all, so nothing the command would have replaced was touched.
+    std::cerr << "overcoat: " << e.what() << " (Ctrl+C); nothing more was written\n";
+    return 130;
   } catch (const Error& e) {
     std::cerr << "overcoat: " << e.what() << "\n";
     return 1;

@@ -8,10 +8,10 @@
 #include <optional>
 
 #include "cli/cli_command.h"
+#include "cli/command_interrupter.h"
 #include "cli/script_source.h"
 #include "paint/script_replay.h"
 #include "util/durable_file.h"
-#include "util/progress_bar.h"
 
 namespace overcoat::cli {
 
@@ -44,14 +44,14 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
                                            "splits, cache errors and polishes");
   addQuietFlag(*app, opt->quiet);
   return {app, [opt]() {
+            // From the start, so Ctrl+C while the script loads also stops the replay cleanly,
+            // between actions; nothing is written then.
+            CommandInterrupter interrupter(opt->quiet);
             const InputScript script = loadScriptOrPaintingInput(opt->input);
             ReplayOptions options;
             options.mode = opt->cached ? FieldMode::Cached : FieldMode::Exact;
             options.prefillBands = opt->prefill;
-            ProgressBar bar("painting", script.actions.size(), opt->quiet);
-            const ReplayResult result =
-                replayInputScript(script, options, [&](std::size_t done, std::size_t) { bar.update(done); });
-            bar.finish();
+            const ReplayResult result = replayInputScript(script, options, &interrupter);
 
             // Both files are complete before either replaces anything.
             DurableFile painting(opt->output);

@@ -23,7 +23,7 @@ std::vector<StrokeMove> strokeMoves(const std::vector<DocumentAction>& before, c
 }  // namespace
 
 ReembedOutcome reembedPainting(Document& doc, const ProxyChange& change, const std::string& paintingFile,
-                               const std::function<void(std::size_t, std::size_t)>& progress) {
+                               Interrupter* interrupter) {
   if (change.file.empty() && !change.worldFromMesh && !change.translateWorld && !change.removeSculpts)
     throw ArgumentError("reembed", "nothing to change: give --file, --transform, --translate or --remove-sculpts");
   if (change.worldFromMesh) {
@@ -70,7 +70,7 @@ ReembedOutcome reembedPainting(Document& doc, const ProxyChange& change, const s
   ReplayOptions options;
   options.mode = change.cached || state.embedding == "cached" ? FieldMode::Cached : FieldMode::Exact;
   changed.embedding = options.mode == FieldMode::Cached ? "cached" : "exact";
-  std::vector<DocumentAction> actions = reembedActions(changed, paintingFile, options, progress);
+  std::vector<DocumentAction> actions = reembedActions(changed, paintingFile, options, interrupter);
 
   ReembedOutcome outcome{name, strokeMoves(changed.actions, actions)};
   doc.execute(replaceCanvasCommand("Re-embed '" + name + "'", changed.proxies, std::move(actions)));

@@ -3,7 +3,7 @@
 // replace or move a proxy, or drop its sculpts, then embed every stroke again from its
 // stored 2D input, and measure how far each stroke moved.
 
-#include <functional>
+
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -11,6 +11,7 @@
 
 #include "paint/document.h"
 #include "paint/stroke_displacement.h"
+#include "util/interrupter.h"
 
 namespace overcoat::cli {
 
@@ -38,9 +39,10 @@ struct ReembedOutcome {
 // the change before any work: ArgumentError (naming the flag: --proxy, --transform) for no
 // change, an unknown or missing proxy name or a bad transform; IoError for a file that
 // cannot be opened. Re-embedding throws as reembedActions, naming `paintingFile`.
-// `progress(done, total)` is called after each action when given.
+// `interrupter` (if given) hears of each action done and may stop the work: InterruptedError,
+// and `document` is left as it was.
 ReembedOutcome reembedPainting(Document& document, const ProxyChange& change, const std::string& paintingFile,
-                               const std::function<void(std::size_t, std::size_t)>& progress = {});
+                               Interrupter* interrupter = nullptr);
 
 // The outcome as `overcoat reembed --json` prints it; `output` is the painting written.
 nlohmann::json reembedOutcomeJson(const ReembedOutcome& outcome, const std::string& output);

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_command.h"
+#include "cli/command_interrupter.h"
 #include "cli/painting_reembed.h"
 #include "cli/render_flags.h"
-#include "util/progress_bar.h"
 
 namespace overcoat::cli {
 
@@ -52,11 +52,9 @@ CommandRegistration registerReembedCommand(CLI::App& parent) {
               change.translateWorld = Vec3(v[0], v[1], v[2]);
             }
 
+            CommandInterrupter interrupter(opt->quiet);  // Ctrl+C: nothing is written
             Document doc = loadDocument(opt->painting);
-            ProgressBar bar("re-embedding", doc.state().actions.size(), opt->quiet);
-            const ReembedOutcome outcome =
-                reembedPainting(doc, change, opt->painting, [&](std::size_t done, std::size_t) { bar.update(done); });
-            bar.finish();
+            const ReembedOutcome outcome = reembedPainting(doc, change, opt->painting, &interrupter);
             saveDocument(doc, opt->output);
 
             const nlohmann::json j = reembedOutcomeJson(outcome, opt->output);

@@ -2,7 +2,7 @@
 //  [--elevation DEG] [--video OUT.mp4] [-q|--quiet] ...`: frames evenly around the painting,
 // written as DIR/frame_0000.png ... (the index of the frame in the full turn, whatever slice
 // is rendered, so a farm can split the range across machines), with the progress bar of
-// util/progress_bar.h on a terminal stderr.
+// util/progress_bar.h on a terminal stderr; Ctrl+C stops it between frames (exit 130).
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -19,11 +19,11 @@
 #include "util/durable_file.h"
 #include "render/painting_renderer.h"
 #include "render/png_writer.h"
+#include "cli/command_interrupter.h"
 #include "cli/render_flags.h"
 #include "render/render_scene.h"
 #include "render/turntable.h"
 #include "util/error.h"
-#include "util/progress_bar.h"
 
 extern char** environ;
 
@@ -132,6 +132,7 @@ CommandRegistration registerTurntableCommand(CLI::App& parent) {
                 throw IoError(opt->video, "", "the folder " + v.parent_path().string() + " does not exist");
             }
 
+            CommandInterrupter interrupter(opt->quiet);  // from here Ctrl+C stops between frames
             const Painting painting = loadPainting(opt->painting);
             RenderScene scene = renderSceneFromPainting(painting, opt->painting);
             if (flags.options.showProxies) attachPaintingProxies(scene, painting);
@@ -146,15 +147,17 @@ CommandRegistration registerTurntableCommand(CLI::App& parent) {
 
             std::unique_ptr<GlContext> context = createHeadlessContext();
             PaintingRenderer renderer(*context, scene);
-            // On a terminal stderr only, and not with --quiet (progress_bar.h).
-            ProgressBar progress("rendering frames", static_cast<std::size_t>(last - first), opt->quiet);
-            progress.showTimeLeft();
-            for (int frame = first; frame < last; ++frame) {
-              const RgbaImage image = renderer.render(turntableCamera(scene, base, spec, frame), flags.options);
-              writePngAtomic((dir / turntableFrameName(frame)).string(), image);
-              progress.update(static_cast<std::size_t>(frame - first + 1));
+            // The progress bar on a terminal stderr, not with --quiet; Ctrl+C stops between
+            // frames: each frame written is whole (written durably), the rest keep what they
+            // held, and no video is made.
+            {
+              const InterruptScope interrupt(&interrupter, "rendering frames");
+              for (int frame = first; frame < last; ++frame) {
+                const RgbaImage image = renderer.render(turntableCamera(scene, base, spec, frame), flags.options);
+                writePngAtomic((dir / turntableFrameName(frame)).string(), image);
+                interrupt.step(static_cast<std::size_t>(frame - first + 1), static_cast<std::size_t>(last - first));
+              }
             }
-            progress.finish();
             if (!opt->video.empty()) {
               for (int frame = 0; frame < opt->frames; ++frame)
                 if (!fs::exists(dir / turntableFrameName(frame)))

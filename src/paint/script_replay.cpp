@@ -18,8 +18,8 @@ std::string actionPath(std::size_t i) { return "actions[" + std::to_string(i) + 
 // going into the canvas as they come, each carrying the strokes before it that it reaches
 // (paint/sculpt_carry.h). Reports go to `reports` when given.
 void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, const std::string& file,
-              DocumentCanvas& canvas, std::vector<StrokeReport>* reports,
-              const std::function<void(std::size_t, std::size_t)>& progress) {
+              DocumentCanvas& canvas, std::vector<StrokeReport>* reports, Interrupter* interrupter) {
+  const InterruptScope interrupt(interrupter, "painting");
   canvas.sync(state);
   for (std::size_t i = 0; i < state.proxies.size(); ++i) {
     const std::string error = canvas.error(state.proxies[i].name);
@@ -59,7 +59,7 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
       }
       sculptReport.carryMilliseconds = millisecondsSince(start);
     }
-    if (progress) progress(ai + 1, actions.size());
+    interrupt.step(ai + 1, actions.size());
   }
   if (!reports) return;
   std::size_t strokes = 0, sculpts = 0;
@@ -74,7 +74,7 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
 }  // namespace
 
 ReplayResult replayInputScript(const InputScript& script, const ReplayOptions& options,
-                               const std::function<void(std::size_t, std::size_t)>& progress) {
+                               Interrupter* interrupter) {
   const auto start = std::chrono::steady_clock::now();
   DocumentState state;
   state.embedding = options.mode == FieldMode::Cached ? "cached" : "exact";
@@ -85,7 +85,7 @@ ReplayResult replayInputScript(const InputScript& script, const ReplayOptions& o
   result.report.input = script.file;
   result.report.mode = state.embedding;
   DocumentCanvas canvas(options);
-  embedAll(state, script.actions, script.file, canvas, &result.report.strokes, progress);
+  embedAll(state, script.actions, script.file, canvas, &result.report.strokes, interrupter);
 
   result.painting = paintingOf(state);
   result.painting.input.file = script.file;
@@ -98,7 +98,7 @@ ReplayResult replayInputScript(const InputScript& script, const ReplayOptions& o
 
 std::vector<DocumentAction> reembedActions(const DocumentState& state, const std::string& file,
                                            const ReplayOptions& options,
-                                           const std::function<void(std::size_t, std::size_t)>& progress) {
+                                           Interrupter* interrupter) {
   DocumentState fresh;
   fresh.embedding = state.embedding;
   fresh.proxies = state.proxies;
@@ -107,7 +107,7 @@ std::vector<DocumentAction> reembedActions(const DocumentState& state, const std
   std::vector<ScriptAction> actions;
   for (const DocumentAction& a : state.actions) actions.push_back(a.input);
   DocumentCanvas canvas(options);
-  embedAll(fresh, actions, file, canvas, nullptr, progress);
+  embedAll(fresh, actions, file, canvas, nullptr, interrupter);
   return fresh.actions;
 }
 

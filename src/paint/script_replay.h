@@ -7,6 +7,7 @@
 #include "paint/document_canvas.h"
 #include "paint/paint_report.h"
 #include "paint/painting.h"
+#include "util/interrupter.h"
 
 namespace overcoat {
 
@@ -21,16 +22,16 @@ struct ReplayResult {
 // and the JSON path when a proxy mesh cannot be loaded (the mesh loader's message
 // included), or an action cannot be embedded. Deterministic: the same script and options
 // give the same painting.
-// `progress(done, total)` is called after each action when given.
+// `interrupter` (if given) hears of each action done and may stop the replay after any
+// action: InterruptedError, nothing returned.
 ReplayResult replayInputScript(const InputScript& script, const ReplayOptions& options = {},
-                               const std::function<void(std::size_t, std::size_t)>& progress = {});
+                               Interrupter* interrupter = nullptr);
 
 // Embeds every action of `state` again, in order, on a fresh canvas of its proxies (the
 // re-embed of the painting issue: after a proxy was replaced or moved, or sculpts
 // changed). Sculpt kernels are re-measured on the new canvas. Throws as replayInputScript,
 // naming `file`.
 std::vector<DocumentAction> reembedActions(const DocumentState& state, const std::string& file,
-                                           const ReplayOptions& options = {},
-                                           const std::function<void(std::size_t, std::size_t)>& progress = {});
+                                           const ReplayOptions& options = {}, Interrupter* interrupter = nullptr);
 
 }  // namespace overcoat

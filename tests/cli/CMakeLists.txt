@@ -5,3 +5,6 @@ overcoat_add_test(test_hostile_inputs SOURCES hostile_inputs_test.cpp LIBS overc
 add_dependencies(test_hostile_inputs overcoat)
 # The render flags the CLI's render commands and the Python module share.
 overcoat_add_test(test_cli_render_flags SOURCES render_flags_test.cpp LIBS overcoat_cli_render LABEL cli)
+# Ctrl+C during paint and turntable (SIGINT through coreutils' timeout): exit 130, outputs intact.
+overcoat_add_test(test_cli_interrupt SOURCES cli_interrupt_test.cpp LIBS overcoat_geometry LABEL cli)
+add_dependencies(test_cli_interrupt overcoat)

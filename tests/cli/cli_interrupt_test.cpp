@@ -1,0 +1,78 @@
+// Ctrl+C during long commands: SIGINT (sent by coreutils' timeout, as a terminal would) stops
+// the work at its next step, the command exits 130, and what was there before stays whole.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "overcoat_cli.h"
+
+using namespace overcoat::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string contents(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Files in `folder` that a durable write leaves while it works (NAME.tmp.PID...).
+std::size_t temporaries(const std::string& folder) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(folder)) n += e.path().filename().string().find(".tmp.") != std::string::npos;
+  return n;
+}
+
+// `overcoat ARGS`, sent SIGINT after `seconds` (the command must take longer).
+CommandResult interrupted(const std::string& args, double seconds) {
+  const CommandResult r = runCommand("timeout --preserve-status -s INT " + std::to_string(seconds) + " " + cli() + " " + args);
+  UNSCOPED_INFO("$ overcoat " << args << " (SIGINT after " << seconds << " s) -> " << r.exitCode << "\n" << r.out << r.err);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("Ctrl+C during paint exits 130 and leaves the painting and report as they were", "[cli][interrupt]") {
+  const TempFolder folder("interrupt-paint");
+  const std::string painting = folder.file("head.json"), report = folder.file("head.report.json");
+  std::ofstream(painting) << "the painting from before\n";
+  std::ofstream(report) << "the report from before\n";
+  // The 7,864-action head demo replays for seconds; the interrupt comes well before its end.
+  const CommandResult r =
+      interrupted("paint " + dataPath("demos/head/input.json") + " -o " + painting + " --report " + report, 0.5);
+  CHECK(r.exitCode == 130);
+  CHECK(r.err.find("painting interrupted") != std::string::npos);
+  CHECK(contents(painting) == "the painting from before\n");
+  CHECK(contents(report) == "the report from before\n");
+  CHECK(temporaries(fs::path(painting).parent_path().string()) == 0);
+}
+
+TEST_CASE("Ctrl+C during turntable exits 130: frames written are whole, the rest as they were, no video",
+          "[cli][interrupt]") {
+  const TempFolder folder("interrupt-turntable");
+  const std::string painting = paintSphereTools(folder);
+  const std::string frames = folder.file("frames");
+  fs::create_directories(frames);
+  const std::string last = (fs::path(frames) / "frame_0359.png").string();
+  std::ofstream(last) << "a frame from before\n";
+  // 360 frames take far longer than the interrupt's second.
+  const CommandResult r = interrupted("turntable " + painting + " -o " + frames + " --frames 360 --size 320x200", 1.0);
+  CHECK(r.exitCode == 130);
+  CHECK(r.err.find("rendering frames interrupted") != std::string::npos);
+  CHECK(contents(last) == "a frame from before\n");
+  std::size_t written = 0;
+  for (const auto& e : fs::directory_iterator(frames))
+    if (e.path() != fs::path(last)) {
+      ++written;
+      CHECK(contents(e.path().string()).rfind("\x89PNG\r\n\x1a\n", 0) == 0);  // each one a whole PNG
+    }
+  INFO(written << " frames written before the interrupt");
+  CHECK(written < 359);
+  CHECK(temporaries(frames) == 0);
+}
