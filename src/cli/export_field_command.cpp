@@ -15,6 +15,7 @@
 #include "cache/level_set_export.h"
 #include "cli/canvas_source.h"
 #include "cli/cli_command.h"
+#include "cli/command_interrupter.h"
 #include "util/error.h"
 
 namespace overcoat::cli {
@@ -42,6 +43,7 @@ int runExportField(const ExportFieldOptions& o, bool voxelGiven) {
   if (!(o.band >= 1.0 && o.band <= 64.0))
     throw ArgumentError("--band", "must be a number of voxels in [1, 64], got " + flagNumber(o.band));
 
+  CommandInterrupter interrupter(o.quiet);  // Ctrl+C stops the fill; no .vdb is written then
   const std::unique_ptr<CanvasSource> source = loadCanvasSource(o.source, o.proxy);
   const ProxyField& field = *source->field;
   if (voxelGiven) checkVoxelsAcross(field, o.voxel);
@@ -57,11 +59,17 @@ int runExportField(const ExportFieldOptions& o, bool voxelGiven) {
   // Progress on a terminal only, so that logs and pipes stay clean; none with --quiet. The
   // band's size is not known until it is filled, so this counts leaves instead of a bar.
   const bool terminal = !o.quiet && ::isatty(2);
-  cache.fillBands(seeds, [terminal](std::size_t leaves) {
-    if (terminal) std::fprintf(stderr, "\rfilling the band: %zu leaves", leaves);
-    return true;
-  });
+  bool interrupted = false;
+  {
+    const InterruptScope interrupt(&interrupter, "filling the band");
+    cache.fillBands(seeds, [&](std::size_t leaves) {
+      if (terminal) std::fprintf(stderr, "\rfilling the band: %zu leaves", leaves);
+      interrupted = interrupter.wasInterrupted(-1);  // the band's size is not known: no percent
+      return !interrupted;
+    });
+  }
   if (terminal) std::fprintf(stderr, "\n");
+  if (interrupted) throw InterruptedError("filling the band");
   const LevelSetExportReport report = writeLevelSetVdb(cache, o.output);
   std::printf("wrote %s: level set grid 'surface', voxel %g, band %g voxels, %llu active voxels in %zu leaves, %zu bytes\n",
               o.output.c_str(), cache.voxelSize(), o.band, static_cast<unsigned long long>(report.activeVoxels),

@@ -1,4 +1,4 @@
-// Ctrl+C during long commands: SIGINT (sent by coreutils' timeout, as a terminal would) stops
+// Ctrl+C during long commands (paint, turntable, export-field): SIGINT (sent by coreutils' timeout, as a terminal would) stops
 // the work at its next step, the command exits 130, and what was there before stays whole.
 
 #include <catch2/catch.hpp>
@@ -75,4 +75,17 @@ TEST_CASE("Ctrl+C during turntable exits 130: frames written are whole, the rest
   INFO(written << " frames written before the interrupt");
   CHECK(written < 359);
   CHECK(temporaries(frames) == 0);
+}
+
+TEST_CASE("Ctrl+C during export-field's band fill exits 130 and leaves the .vdb from before", "[cli][interrupt]") {
+  const TempFolder folder("interrupt-export-field");
+  const std::string vdb = folder.file("head.vdb");
+  std::ofstream(vdb) << "the level set from before\n";
+  // The head proxy at 4 mm voxels: about 20,000 leaves, seconds of filling.
+  const CommandResult r =
+      interrupted("export-field " + dataPath("demos/head/head.obj") + " -o " + vdb + " --voxel 0.004", 0.5);
+  CHECK(r.exitCode == 130);
+  CHECK(r.err.find("filling the band interrupted") != std::string::npos);
+  CHECK(contents(vdb) == "the level set from before\n");
+  CHECK(temporaries(fs::path(vdb).parent_path().string()) == 0);
 }
