@@ -168,6 +168,15 @@ def colour(base, rng, spread=0.08, alpha=1.0):
     return [round(min(1, max(0, c + rng.uniform(-spread, spread))), 3) for c in base] + [alpha]
 
 
+def add_stroke(actions, cam, proxy, tool, pts3, col, width, shape, pressure=(0.6, 1.0)):
+    """Appends a stroke painted from `cam` along the screen projection of pts3 (none when it
+    leaves the image); `tool` holds the tool and its level or levels."""
+    pts2 = screen_polyline(cam, pts3)
+    if pts2:
+        actions.append(dict({"type": "stroke", "camera": cam.name, "proxy": proxy}, **tool,
+                            brush={"color": col, "width_px": width, "shape": shape}, points=stroke_points(pts2, pressure)))
+
+
 def write_painting(name, proxies, cams, actions, description):
     folder = os.path.join(ROOT, name)
     os.makedirs(folder, exist_ok=True)
@@ -276,14 +285,6 @@ def creature(rng):
         u = (0.55 - p[2]) / 2.0 + rng.uniform(-0.025, 0.025)  # 0 at the waist, 1 at the tail
         return yellow if u < 0.22 else black if u < 0.45 else yellow if u < 0.6 else black if u < 0.8 else white
 
-    def stroke(cam, pname, tool, pts3, col, width, shape, pressure=(0.6, 1.0)):
-        """A stroke painted from `cam` along the screen projection of pts3."""
-        pts2 = screen_polyline(cam, pts3)
-        if pts2:
-            actions.append(dict({"type": "stroke", "camera": cam.name, "proxy": pname}, **tool,
-                                brush={"color": col, "width_px": width, "shape": shape},
-                                points=stroke_points(pts2, pressure)))
-
     def around(p, n, pname, tilt):
         """The direction around the bee's long axis at p, in the tangent plane."""
         c = centres[pname]
@@ -308,7 +309,7 @@ def creature(rng):
             d = around(p, n, pname, rng.uniform(-0.3, 0.3))
             length = rng.uniform(0.12, 0.2)
             pts3 = [add(p, mul(d, length * (k / 4 - 0.5))) for k in range(5)]
-            stroke(cam, pname, {"tool": "level_set", "level": 0.0}, pts3, colour(mul(band(pname, p), 0.8), rng, 0.04),
+            add_stroke(actions, cam, pname, {"tool": "level_set", "level": 0.0}, pts3, colour(mul(band(pname, p), 0.8), rng, 0.04),
                    rng.choice([12, 14]), "round")
     # Fur, short and combed back, each hair in the colour of its band.
     for (pname, (v, f)), count in zip(proxies, (1400, 650, 330)):
@@ -316,7 +317,7 @@ def creature(rng):
             length = rng.uniform(0.07, 0.13) * (0.7 if pname == "head" else 1.0)
             d = unit(add(add(mul(n, 0.6), mul(backwards(p, n), 0.8)), (rng.uniform(-0.2, 0.2), 0, 0)))
             pts3 = [add(p, mul(d, length * k / 4)) for k in range(5)]
-            stroke(cam, pname, {"tool": "hair", "levels": [0.0, round(0.55 * length, 3)]}, pts3,
+            add_stroke(actions, cam, pname, {"tool": "hair", "levels": [0.0, round(0.55 * length, 3)]}, pts3,
                    colour(band(pname, p), rng, 0.06), rng.choice([2, 3]), "bristle", (1.0, 0.4))
     # Compound eyes: dark, glossy ovals on the sides of the head, a highlight in each.
     hv, hf = head[1]
@@ -326,7 +327,7 @@ def creature(rng):
             d = around(p, n, "head", 0.0)
             pts3 = [add(p, mul(d, 0.05 * (k / 3 - 0.5))) for k in range(4)]
             shine = max(0.0, dot(n, unit((0.2, 1.0, 0.4))))
-            stroke(cam, "head", {"tool": "level_set", "level": 0.012}, pts3,
+            add_stroke(actions, cam, "head", {"tool": "level_set", "level": 0.012}, pts3,
                    colour(add((0.3, 0.2, 0.14), mul((0.6, 0.62, 0.68), shine ** 8)), rng, 0.02), 8, "round")
     # Antennae: a stalk up and forward from the brow, then the whip bending out and forward,
     # each part crossing levels of the head's field.
@@ -339,7 +340,7 @@ def creature(rng):
             pts3 = [add(pts[0], mul(sub(pts[1], pts[0]), k / 5)) for k in range(6)]
             cam = best_camera(cams, pts[1], unit(sub(pts[1], centres["head"])))
             if cam:
-                stroke(cam, "head", {"tool": "hair", "levels": levels}, pts3, colour(black, rng, 0.02), 5, "round", (0.9, 0.8))
+                add_stroke(actions, cam, "head", {"tool": "hair", "levels": levels}, pts3, colour(black, rng, 0.02), 5, "round", (0.9, 0.8))
     # Legs: three pairs from the thorax's underside, bent down and back.
     tv, tf = thorax[1]
     for side in (-1, 1):
@@ -349,7 +350,7 @@ def creature(rng):
             pts3 = [add(root, mul(sub(foot, root), j / 5)) for j in range(6)]
             cam = best_camera(cams, root, unit(sub(root, centres["thorax"])))
             if cam:
-                stroke(cam, "thorax", {"tool": "hair", "levels": [0.0, level_of("thorax", foot)]}, pts3, colour(black, rng, 0.03), 5, "bristle", (1.0, 0.7))
+                add_stroke(actions, cam, "thorax", {"tool": "hair", "levels": [0.0, level_of("thorax", foot)]}, pts3, colour(black, rng, 0.03), 5, "bristle", (1.0, 0.7))
     # Wings: a fan of translucent feathers from each shoulder, out, back and up, their lengths
     # tracing the wing's outline; a darker vein along each leading edge.
     for side in (-1, 1):
@@ -366,7 +367,7 @@ def creature(rng):
             cam = best_camera(cams, end, unit(sub(end, centres["thorax"])))
             if cam:
                 vein = k < 3
-                stroke(cam, "thorax", {"tool": "feather", "levels": [0.0, level_of("thorax", end)]}, pts3,
+                add_stroke(actions, cam, "thorax", {"tool": "feather", "levels": [0.0, level_of("thorax", end)]}, pts3,
                        colour((0.25, 0.2, 0.15) if vein else (0.72, 0.82, 0.94), rng, 0.03, 0.8 if vein else 0.45),
                        3 if vein else 9, "round", (0.9, 0.6))
     write_painting("creature", proxies, cams, actions,
@@ -505,10 +506,7 @@ def head(rng):
         return colour(mul(c, 0.78 + 0.22 * max(0.0, n[1] + 0.3)), rng, 0.04)
 
     def paint(cam, pts3, tool, col, width, shape, pressure=(0.6, 1.0)):
-        pts2 = screen_polyline(cam, pts3)
-        if pts2:
-            actions.append(dict({"type": "stroke", "camera": cam.name, "proxy": "head"}, **tool,
-                                brush={"color": col, "width_px": width, "shape": shape}, points=stroke_points(pts2, pressure)))
+        add_stroke(actions, cam, "head", tool, pts3, col, width, shape, pressure)
 
     def on_scalp(p):
         """Where hair grows: the crown, and the back of the head above the nape, not the ears."""

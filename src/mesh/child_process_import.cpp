@@ -144,6 +144,37 @@ TriangleMesh decodeReport(const std::string& bytes, const std::string& path, std
   throw FormatError(path, "", "the importer's child process sent a broken report");
 }
 
+// Starts `executable --serve-fd 3 --extra-bytes N` with `childEnd` on descriptor 3 (dup2
+// clears close-on-exec there), the only descriptor it gets (those above are closed in it,
+// close-on-exec or not), and no signal blocked, whatever this thread blocks. Returns 0 and
+// the pid, or posix_spawn's error number.
+int spawnHelper(const std::string& executable, std::size_t extraBytes, int childEnd, pid_t& pid) {
+  posix_spawn_file_actions_t actions;
+  int failed = ::posix_spawn_file_actions_init(&actions);
+  if (failed != 0) return failed;
+  posix_spawnattr_t attributes;
+  failed = ::posix_spawnattr_init(&attributes);
+  if (failed != 0) {
+    ::posix_spawn_file_actions_destroy(&actions);
+    return failed;
+  }
+  sigset_t none;
+  ::sigemptyset(&none);
+  failed = ::posix_spawn_file_actions_adddup2(&actions, childEnd, kHelperSocket);
+  if (failed == 0) failed = ::posix_spawn_file_actions_addclosefrom_np(&actions, kHelperSocket + 1);
+  if (failed == 0) failed = ::posix_spawnattr_setsigmask(&attributes, &none);
+  if (failed == 0) failed = ::posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+  std::vector<std::string> args = {executable, "--serve-fd", std::to_string(kHelperSocket), "--extra-bytes",
+                                   std::to_string(extraBytes)};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  if (failed == 0) failed = ::posix_spawn(&pid, executable.c_str(), &actions, &attributes, argv.data(), environ);
+  ::posix_spawnattr_destroy(&attributes);
+  ::posix_spawn_file_actions_destroy(&actions);
+  return failed;
+}
+
 }  // namespace
 
 ImportChild::ImportChild(ImportHelper helper, std::size_t extraBytes) : helper_(std::move(helper)), extraBytes_(extraBytes) {
@@ -160,54 +191,25 @@ void ImportChild::start(const std::string& path) {
   int fds[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
     throw IoError(path, "", std::string("cannot create a socket for the importer: ") + std::strerror(errno));
+  pid_t pid = -1;
+  int failed = 0;
   if (!helper_.executable.empty()) {
-    // The child's end goes to descriptor 3 (dup2 clears close-on-exec there), the only
-    // descriptor the helper gets (descriptors above it are closed there, close-on-exec or
-    // not), and it starts with no signal blocked, whatever this thread blocks.
-    posix_spawn_file_actions_t actions;
-    posix_spawnattr_t attributes;
-    sigset_t none;
-    ::sigemptyset(&none);
-    int failed = ::posix_spawn_file_actions_init(&actions);
-    if (failed == 0) {
-      failed = ::posix_spawnattr_init(&attributes);
-      if (failed == 0) {
-        failed = ::posix_spawn_file_actions_adddup2(&actions, fds[1], kHelperSocket);
-        if (failed == 0) failed = ::posix_spawn_file_actions_addclosefrom_np(&actions, kHelperSocket + 1);
-        if (failed == 0) failed = ::posix_spawnattr_setsigmask(&attributes, &none);
-        if (failed == 0) failed = ::posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
-        const std::string fd = std::to_string(kHelperSocket), extra = std::to_string(extraBytes_);
-        std::vector<std::string> args = {helper_.executable, "--serve-fd", fd, "--extra-bytes", extra};
-        std::vector<char*> argv;
-        for (std::string& a : args) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        pid_t pid = -1;
-        if (failed == 0) failed = ::posix_spawn(&pid, helper_.executable.c_str(), &actions, &attributes, argv.data(), environ);
-        if (failed == 0) pid_ = pid;
-        ::posix_spawnattr_destroy(&attributes);
-      }
-      ::posix_spawn_file_actions_destroy(&actions);
-    }
-    ::close(fds[1]);
-    if (failed != 0) {
+    failed = spawnHelper(helper_.executable, extraBytes_, fds[1], pid);
+  } else {
+    pid = ::fork();
+    if (pid == 0) {
       ::close(fds[0]);
-      throw IoError(helper_.executable, "", "cannot start the importer helper for '" + path + "': " + std::strerror(failed));
+      serveImports(fds[1], import_, extraBytes_);
     }
-    socket_ = fds[0];
-    awaitReady(path);
-    return;
-  }
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw IoError(path, "", std::string("cannot start the importer's child process: ") + std::strerror(errno));
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    serveImports(fds[1], import_, extraBytes_);
+    failed = pid < 0 ? errno : 0;
   }
   ::close(fds[1]);
+  if (failed != 0) {
+    ::close(fds[0]);
+    if (helper_.executable.empty())
+      throw IoError(path, "", std::string("cannot start the importer's child process: ") + std::strerror(failed));
+    throw IoError(helper_.executable, "", "cannot start the importer helper for '" + path + "': " + std::strerror(failed));
+  }
   pid_ = pid;
   socket_ = fds[0];
   awaitReady(path);
