@@ -62,9 +62,18 @@ FieldCache::Impl::Impl(const ProxyField& exactField, const FieldCacheOptions& op
       options(opts),
       lattice(lat),
       fixed{lat.h / 65536.0},
+      capLeaves(leavesUnderCap(opts) - poolLeavesFor(opts)),
+      leaves(poolLeavesFor(opts)),
       band(lat, opts.bandHalfWidthVoxels),
-      sculpts(exactField, lat, FixedPoint{lat.h / 65536.0}, opts.minGridSculptRadiusVoxels) {
-  capLeaves = std::max<std::size_t>(1, opts.memoryCapBytes / LeafStore::bytesPerLeaf());
+      sculpts(exactField, lat, FixedPoint{lat.h / 65536.0}, opts.minGridSculptRadiusVoxels) {}
+
+std::size_t FieldCache::Impl::leavesUnderCap(const FieldCacheOptions& opts) {
+  return std::max<std::size_t>(1, opts.memoryCapBytes / LeafStore::bytesPerLeaf());
+}
+
+std::size_t FieldCache::Impl::poolLeavesFor(const FieldCacheOptions& opts) {
+  // Up to 256 leaves (2.7 MB) made ahead, an eighth of the cap at most; they count in it.
+  return std::min<std::size_t>(256, leavesUnderCap(opts) / 8);
 }
 
 void FieldCache::Impl::ensureFresh() {

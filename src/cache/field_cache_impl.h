@@ -38,7 +38,9 @@ struct FieldCache::Impl {
   FieldCacheOptions options;
   VoxelLattice lattice;
   FixedPoint fixed;
-  std::size_t capLeaves = 0;
+  std::size_t capLeaves = 0;  // resident leaves kept, the pool's taken from the memory cap
+  static std::size_t leavesUnderCap(const FieldCacheOptions& options);
+  static std::size_t poolLeavesFor(const FieldCacheOptions& options);
 
   // Readers hold their shard while they read or fill voxels; structure changes (leaves
   // allocated or evicted, sculpts applied, band decisions) hold it exclusively.

@@ -1,10 +1,15 @@
 #include "cache/leaf_store.h"
 
 #include <openvdb/openvdb.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <bit>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <unordered_map>
 
 namespace overcoat {
@@ -22,21 +27,101 @@ int CacheLeaf::filledCount() const {
   return n;
 }
 
-struct LeafStore::Tree {
-  SampleTree tree{openvdb::Vec4i(0)};
-  std::unordered_map<std::uint64_t, std::unique_ptr<CacheLeaf>> leaves;
+// Empty leaves made ahead of need by a thread of their own. The first touch of fresh memory
+// is what a new leaf costs: measured on this project's 2-core VM, 9 us per 4 KB page, so 24 us
+// a leaf made on the query's thread (under the exclusive lock) against 1 us once its pages
+// are touched. The thread touches them on the idle core. A leaf is all zeros whoever made
+// it, so nothing a query answers depends on the pool.
+class LeafPool {
+ public:
+  struct Made {
+    std::unique_ptr<SampleLeaf> node;
+    std::unique_ptr<CacheLeaf> leaf;
+  };
+  static Made make() {
+    return {std::make_unique<SampleLeaf>(openvdb::Coord(0), openvdb::Vec4i(0), false), std::make_unique<CacheLeaf>()};
+  }
+
+  explicit LeafPool(std::size_t target) : target_(target) {}
+  ~LeafPool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    if (worker_.joinable()) worker_.join();
+  }
+
+  // A made leaf: from the pool when it has one, else made here.
+  Made take() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!worker_.joinable() && target_ > 0) worker_ = std::thread([this] { run(); });
+      if (!ready_.empty()) {
+        Made m = std::move(ready_.back());
+        ready_.pop_back();
+        if (ready_.size() < target_ / 2) wake_.notify_one();
+        return m;
+      }
+      ++madeOnDemand_;
+      if (target_ > 0) wake_.notify_one();
+    }
+    return make();
+  }
+  std::size_t size() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return ready_.size();
+  }
+  std::size_t madeOnDemand() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return madeOnDemand_;
+  }
+
+ private:
+  void run() {
+    // Nice 10, as the band prefill: it holds no cache lock, so waiting on it costs nothing.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return stop_ || ready_.size() < target_ / 2; });
+      if (stop_) return;
+      while (!stop_ && ready_.size() < target_) {
+        lock.unlock();
+        Made m = make();
+        lock.lock();
+        ready_.push_back(std::move(m));
+      }
+    }
+  }
+
+  const std::size_t target_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<Made> ready_;
+  std::size_t madeOnDemand_ = 0;
+  bool stop_ = false;
+  std::thread worker_;
 };
 
-LeafStore::LeafStore() : tree_(std::make_unique<Tree>()) { table_.resize(64); }
+struct LeafStore::Tree {
+  explicit Tree(std::size_t poolLeaves) : pool(poolLeaves) {}
+  SampleTree tree{openvdb::Vec4i(0)};
+  std::unordered_map<std::uint64_t, std::unique_ptr<CacheLeaf>> leaves;
+  LeafPool pool;  // last: its thread stops before the rest goes
+};
+
+LeafStore::LeafStore(std::size_t poolLeaves) : tree_(std::make_unique<Tree>(poolLeaves)) { table_.resize(64); }
 LeafStore::~LeafStore() { clear(); }
 
 CacheLeaf* LeafStore::insert(std::uint64_t key) {
   if (CacheLeaf* found = find(key)) return found;
   const openvdb::Coord origin(unpackKeyAxis(key, 0) * kLeafDim, unpackKeyAxis(key, 1) * kLeafDim,
                               unpackKeyAxis(key, 2) * kLeafDim);
-  auto* node = new SampleLeaf(origin, openvdb::Vec4i(0), false);
+  LeafPool::Made made = tree_->pool.take();
+  made.node->setOrigin(origin);
+  SampleLeaf* node = made.node.release();
   tree_->tree.addLeaf(node);
-  auto leaf = std::make_unique<CacheLeaf>();
+  std::unique_ptr<CacheLeaf> leaf = std::move(made.leaf);
   for (int k = 0; k < 3; ++k) leaf->origin[k] = origin[k];
   leaf->voxels = reinterpret_cast<VoxelSample*>(node->buffer().data());
   leaf->serial = nextSerial_++;
@@ -108,6 +193,9 @@ std::size_t LeafStore::memoryBytes() const {
   return tree_->tree.memUsage() + tree_->leaves.size() * (sizeof(CacheLeaf) + 3 * sizeof(void*)) +
          table_.capacity() * sizeof(Slot);
 }
+
+std::size_t LeafStore::pooledLeaves() const { return tree_->pool.size(); }
+std::size_t LeafStore::leavesMadeOnDemand() const { return tree_->pool.madeOnDemand(); }
 
 std::size_t LeafStore::bytesPerLeaf() {
   return SampleLeaf(openvdb::Coord(0), openvdb::Vec4i(0), false).memUsage() + sizeof(CacheLeaf) + 5 * sizeof(void*);

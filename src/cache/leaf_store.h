@@ -75,7 +75,9 @@ struct CacheLeaf {
 
 class LeafStore {
  public:
-  LeafStore();
+  // poolLeaves: empty leaves kept made ahead of need by a thread of the store's own (started
+  // by the first insert), so a query does not pay the first touch of their memory; 0: none.
+  explicit LeafStore(std::size_t poolLeaves = 0);
   ~LeafStore();
   LeafStore(const LeafStore&) = delete;
   LeafStore& operator=(const LeafStore&) = delete;
@@ -105,7 +107,11 @@ class LeafStore {
   std::size_t evictTo(std::size_t target, std::uint32_t protectedStamp);
 
   // Bytes: the OpenVDB tree (leaf buffers and internal nodes), the bookkeeping and the table.
+  // Not the pooled leaves, whose number follows thread timing (at most the pool's size).
   std::size_t memoryBytes() const;
+  // Empty leaves waiting in the pool, and the leaves insert had to make itself.
+  std::size_t pooledLeaves() const;
+  std::size_t leavesMadeOnDemand() const;
   // Bytes one more leaf costs.
   static std::size_t bytesPerLeaf();
 

@@ -1,6 +1,8 @@
 // LeafStore, the cache's table of leaves, against a std::unordered_map doing the same.
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <catch2/catch.hpp>
 #include <random>
 #include <set>
@@ -35,7 +37,9 @@ void checkSame(const LeafStore& store, const std::unordered_map<std::uint64_t, C
 }  // namespace
 
 TEST_CASE("LeafStore insert, find and erase agree with an unordered_map", "[cache][leafstore]") {
-  LeafStore store;
+  const std::size_t poolLeaves = GENERATE(std::size_t{0}, std::size_t{16});
+  CAPTURE(poolLeaves);
+  LeafStore store(poolLeaves);
   std::unordered_map<std::uint64_t, CacheLeaf*> model;
   std::set<std::uint64_t> serials;
   std::mt19937_64 rng(7);
@@ -55,6 +59,9 @@ TEST_CASE("LeafStore insert, find and erase agree with an unordered_map", "[cach
         for (int k = 0; k < 3; ++k) REQUIRE(leaf->origin[k] == unpackKeyAxis(key, k) * kLeafDim);
         REQUIRE(leaf->filledCount() == 0);
         REQUIRE(leaf->voxels != nullptr);
+        REQUIRE(std::all_of(leaf->voxels, leaf->voxels + 512, [](const VoxelSample& v) {
+          return v.value == 0 && v.gradient[0] == 0 && v.gradient[1] == 0 && v.gradient[2] == 0;
+        }));
         REQUIRE(serials.insert(leaf->serial).second);
         // Its voxels are its own: write a marker the later checks read back.
         leaf->voxels[0].value = static_cast<std::int32_t>(key & 0x7fffffff);
@@ -144,4 +151,29 @@ TEST_CASE("LeafStore::evictTo drops the least recently stamped leaves and spares
     if (evicted > 0 && oldestKept != ~0u) CHECK(newestDropped <= oldestKept);
     CHECK(store.evictTo(store.size(), protectedStamp) == 0);  // already there
   }
+}
+
+TEST_CASE("LeafStore's pool hands out leaves made ahead on its own thread, empty and apart", "[cache][leafstore]") {
+  LeafStore store(16);
+  CHECK(store.pooledLeaves() == 0);  // the thread starts with the first insert
+  CacheLeaf* first = store.insert(packKey(0, 0, 0));
+  first->voxels[3].value = 7;
+  CHECK(store.leavesMadeOnDemand() == 1);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (store.pooledLeaves() < 16 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(store.pooledLeaves() == 16);
+  // Eight leaves now come from the pool: none is made on demand, each is empty and its own.
+  std::set<VoxelSample*> buffers{first->voxels};
+  for (int i = 1; i <= 8; ++i) {
+    CacheLeaf* leaf = store.insert(packKey(i, -i, 2 * i));
+    CHECK(leaf->origin[0] == i * kLeafDim);
+    CHECK(leaf->origin[1] == -i * kLeafDim);
+    CHECK(leaf->filledCount() == 0);
+    CHECK(leaf->voxels[3].value == 0);
+    CHECK(buffers.insert(leaf->voxels).second);
+  }
+  CHECK(store.leavesMadeOnDemand() == 1);
+  CHECK(store.find(packKey(0, 0, 0))->voxels[3].value == 7);
+  CHECK(store.size() == 9);
 }
