@@ -145,6 +145,26 @@ CellLookup FieldCache::Impl::lookupCell(const Cell& c, bool forQuery, CellCorner
     missingForQuery = forQuery;
     return CellLookup::MissingLeaf;
   }
+  out.leaf = leaf0;
+  const int offset0 = voxelOffsetInLeaf(c.i[0], c.i[1], c.i[2]);
+  const bool interior = (c.i[0] & 7) != 7 && (c.i[1] & 7) != 7 && (c.i[2] & 7) != 7;
+  // Below half the cap nothing is near eviction, so reads leave the LRU stamps (set when
+  // leaves are allocated) alone: a warm hit then reads the leaf's first cache line only.
+  const bool stampReads = 2 * leaves.size() >= capLeaves;
+  const std::uint32_t now = tick.load(std::memory_order_relaxed);
+  const auto stamp = [now, stampReads](CacheLeaf& leaf) {
+    if (stampReads && leaf.lastUse.load(std::memory_order_relaxed) != now)
+      leaf.lastUse.store(now, std::memory_order_relaxed);
+  };
+  // A ready cell lies in a leaf inside a band (forgetBand clears both together), so its
+  // band need not be read.
+  if (interior && leaf0->ready(offset0)) {
+    stamp(*leaf0);
+    const VoxelSample* v = leaf0->voxels + offset0;
+    out.corner[0] = v, out.corner[1] = v + 1, out.corner[2] = v + 8, out.corner[3] = v + 9;
+    out.corner[4] = v + 64, out.corner[5] = v + 65, out.corner[6] = v + 72, out.corner[7] = v + 73;
+    return CellLookup::Hit;
+  }
   if (forQuery) {
     const std::uint8_t b = leaf0->band.load(std::memory_order_acquire);
     if (b == CacheLeaf::kOutside) return CellLookup::Outside;
@@ -153,20 +173,6 @@ CellLookup FieldCache::Impl::lookupCell(const Cell& c, bool forQuery, CellCorner
       missingForQuery = true;
       return CellLookup::MissingLeaf;
     }
-  }
-  out.leaf = leaf0;
-  const int offset0 = voxelOffsetInLeaf(c.i[0], c.i[1], c.i[2]);
-  const bool interior = (c.i[0] & 7) != 7 && (c.i[1] & 7) != 7 && (c.i[2] & 7) != 7;
-  const std::uint32_t now = tick.load(std::memory_order_relaxed);
-  const auto stamp = [now](CacheLeaf& leaf) {
-    if (leaf.lastUse.load(std::memory_order_relaxed) != now) leaf.lastUse.store(now, std::memory_order_relaxed);
-  };
-  if (interior && leaf0->ready(offset0)) {
-    stamp(*leaf0);
-    const VoxelSample* v = leaf0->voxels + offset0;
-    out.corner[0] = v, out.corner[1] = v + 1, out.corner[2] = v + 8, out.corner[3] = v + 9;
-    out.corner[4] = v + 64, out.corner[5] = v + 65, out.corner[6] = v + 72, out.corner[7] = v + 73;
-    return CellLookup::Hit;
   }
   CacheLeaf* cornerLeaf[8];
   int cornerOffset[8];

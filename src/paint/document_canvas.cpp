@@ -114,21 +114,37 @@ void DocumentCanvas::sync(const DocumentState& state) {
   }
 }
 
+void DocumentCanvas::syncAppended(const DocumentState& state) {
+  if (state.actions.empty()) return;
+  const DocumentAction& appended = state.actions.back();
+  const auto found = entries_.find(appended.input.proxy);
+  Proxy* proxy = scene_.find(appended.input.proxy);
+  if (found == entries_.end() || !proxy) return sync(state);
+  Entry& entry = found->second;
+  if (!appended.sculpts.empty()) {
+    std::optional<FieldCache::PrefillPause> pause;
+    if (entry.cache) pause.emplace(*entry.cache);
+    for (const PaintingSculpt& p : appended.sculpts) {
+      const SculptStroke s{p.pointsWorld, p.radius, p.amplitude};
+      proxy->field->addSculpt(s);
+      entry.sculpts.push_back(s);
+    }
+  }
+  if (entry.cache) {
+    std::set<double> levels;
+    insertActionLevels(levels, appended.input, appended.input.proxy);
+    addLevels(appended.input.proxy, {levels.begin(), levels.end()});
+  }
+}
+
 void DocumentCanvas::addLevels(const std::string& proxy, const std::vector<double>& levels) {
   const auto it = entries_.find(proxy);
   if (it == entries_.end() || !it->second.cache) return;
-  std::vector<double> active = it->second.cache->activeLevels();
-  std::set<double> have(active.begin(), active.end());
-  bool changed = false;
+  std::vector<double> active = it->second.cache->activeLevels();  // sorted, each once
+  const std::size_t before = active.size();
   for (double l : levels)
-    if (have.insert(l).second) {  // each new level once, even if `levels` repeats it
-      active.push_back(l);
-      changed = true;
-    }
-  if (changed) {
-    std::sort(active.begin(), active.end());
-    it->second.cache->setActiveLevels(active);
-  }
+    if (!std::binary_search(active.begin(), active.begin() + before, l)) active.push_back(l);
+  if (active.size() > before) it->second.cache->setActiveLevels(std::move(active));  // sorts, drops repeats
 }
 
 const ProxyField* DocumentCanvas::exactField(const std::string& proxy) const {
@@ -198,7 +214,6 @@ ActionEmbedding embedAction(const DocumentCanvas& canvas, const DocumentState& s
   if (action.type == ActionType::Sculpt) tool = ToolSettings{EmbedTool::LevelSet, action.tool.level, 0.0, {}};
 
   StrokeEmbedding embedding = embedder.embed(camera->camera, screen, tool);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   ActionEmbedding result;
   result.action.input = action;
@@ -209,7 +224,6 @@ ActionEmbedding embedAction(const DocumentCanvas& canvas, const DocumentState& s
     report.splits = embedding.splits;
     report.inputPoints = action.sPixels.size();
     report.anyHit = embedding.anyHit;
-    report.milliseconds = ms;
     if (cache) {
       const CrossCheckResult check =
           crossCheckAndPolish(*cache, embedder, camera->camera, piece, options.polishIterations);
@@ -252,6 +266,9 @@ ActionEmbedding embedAction(const DocumentCanvas& canvas, const DocumentState& s
     }
     result.reports.push_back(std::move(report));
   }
+  // The whole action's time: the cross-check, polish and the sculpt's measurement included.
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  for (StrokeReport& report : result.reports) report.milliseconds = ms;
   return result;
 }
 

@@ -41,6 +41,11 @@ class DocumentCanvas {
   // and applies or takes back sculpts so each field has exactly the document's. A proxy
   // that cannot be loaded (missing or bad file) gets no field; error() says why.
   void sync(const DocumentState& state);
+  // The same, when the only change since the last sync is the state's last action, appended
+  // (a replay's step): its sculpts go into its proxy's field and its levels into the cache,
+  // without comparing every earlier sculpt. At 10,000 sculpts that comparison cost about a
+  // millisecond per action.
+  void syncAppended(const DocumentState& state);
 
   // Cached mode: make sure the cache of `proxy` keeps bands at these levels too (sync adds
   // the levels the document's actions and settings use).

@@ -35,7 +35,8 @@ struct StrokeReport {
   std::optional<double> maxErrorVoxels;  // cached mode: largest |cached - exact| at the final points
   bool polished = false;
   std::optional<DepthOptimizerResult> polish;
-  double milliseconds = 0.0;        // embedding wall time of the whole action
+  double milliseconds = 0.0;        // wall time of the whole action: embedding, cross-check and
+                                    // polish; in a replay, a sculpt's field update and carry too
   // A sculpt (its first piece): how many earlier strokes it reached and embedded again,
   // those that moved, and the time their re-embedding took (milliseconds).
   std::size_t reembeddedStrokes = 0;

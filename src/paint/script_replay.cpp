@@ -32,6 +32,7 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
 
   std::vector<std::vector<StrokeReport>> actionReports;  // a carried stroke's are replaced
   for (std::size_t ai = 0; ai < actions.size(); ++ai) {
+    const auto actionStart = std::chrono::steady_clock::now();
     ActionEmbedding embedded;
     try {
       embedded = embedAction(canvas, state, actions[ai]);
@@ -42,7 +43,7 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
     state.actions.push_back(std::move(embedded.action));
     actionReports.push_back(std::move(embedded.reports));
     if (sculpted) {
-      canvas.sync(state);  // the kernel goes into the exact field and the cache
+      canvas.syncAppended(state);  // the kernel goes into the exact field and the cache
       const auto start = std::chrono::steady_clock::now();
       std::vector<CarriedStroke> carried;
       try {
@@ -55,10 +56,18 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
       for (CarriedStroke& c : carried) {
         if (c.moved.maxWorld > 0.0 || c.moved.resplit) sculptReport.movedStrokes.push_back({c.action, c.moved});
         state.actions[c.action] = std::move(c.embedded);
+        // The stroke's own time stays its action's; its re-embedding is the sculpt's carry.
+        const double strokeMs = actionReports[c.action].empty() ? 0.0 : actionReports[c.action].front().milliseconds;
+        for (StrokeReport& r : c.reports) r.milliseconds = strokeMs;
         actionReports[c.action] = std::move(c.reports);
       }
       sculptReport.carryMilliseconds = millisecondsSince(start);
     }
+    // The action's time as the painter waits for it: a sculpt's kernel going into the field
+    // and the strokes it carries included. (The cache applies the kernel at its next query,
+    // so that part lands in the next action's time.)
+    const double actionMs = millisecondsSince(actionStart);
+    for (StrokeReport& r : actionReports.back()) r.milliseconds = actionMs;
     interrupt.step(ai + 1, actions.size());
   }
   if (!reports) return;

@@ -2,6 +2,7 @@
 // byte-identical, old and unknown versions, a missing proxy, re-embedding after a move,
 // and replay of a saved painting's input.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -135,6 +136,50 @@ TEST_CASE("undo restores the canvas: a sculpt undone leaves the field as before"
   canvas.sync(doc.state());
   CHECK(canvas.exactField("ball")->sculpts().size() == 1);
   CHECK(canvas.exactField("ball")->sample(probe).value == before);
+}
+
+TEST_CASE("syncAppended after an appended action leaves the canvas as a full sync does", "[paint][document]") {
+  const test::TempFolder folder("doc-sync-appended");
+  Document doc(replayed(folder));
+  for (const FieldMode mode : {FieldMode::Exact, FieldMode::Cached}) {
+    CAPTURE(mode == FieldMode::Cached);
+    CanvasOptions options;
+    options.mode = mode;
+    DocumentCanvas full(options), appended(options);
+    DocumentState state = doc.state();
+    full.sync(state);
+    appended.sync(state);
+    // Append a second sculpt and a hair stroke on new levels, one after the other.
+    ScriptAction sculpt = state.actions[1].input;
+    sculpt.heightWorld = 0.08;
+    sculpt.tool.level = 0.02;
+    ScriptAction hair = state.actions[2].input;
+    hair.tool.level = 0.01;
+    hair.tool.endLevel = 0.25;
+    for (const ScriptAction& next : {sculpt, hair}) {
+      state.actions.push_back(embedAction(full, state, next).action);
+      full.sync(state);
+      appended.syncAppended(state);
+      const ProxyField& a = *full.exactField("ball");
+      const ProxyField& b = *appended.exactField("ball");
+      REQUIRE(a.sculpts().size() == b.sculpts().size());
+      for (std::size_t i = 0; i < a.sculpts().size(); ++i) {
+        CHECK(a.sculpts()[i].pointsWorld == b.sculpts()[i].pointsWorld);
+        CHECK(a.sculpts()[i].amplitude == b.sculpts()[i].amplitude);
+        CHECK(a.sculpts()[i].radius == b.sculpts()[i].radius);
+      }
+      for (const Vec3& probe : {Vec3(0.1, 0.5, 0.9), Vec3(-0.3, 0.2, 1.0), Vec3(0.0, 0.0, 1.05)})
+        CHECK(a.sample(probe).value == b.sample(probe).value);
+      if (mode == FieldMode::Cached) {
+        // The levels the full sync adds from the document and its settings are the replay's
+        // to add up front; the appended action's own must be there.
+        const std::vector<double> levels = appended.cache("ball")->activeLevels();
+        for (double l : {next.tool.level, next.tool.crossesLevels() ? next.tool.endLevel : next.tool.level})
+          CHECK(std::binary_search(levels.begin(), levels.end(), l));
+      }
+    }
+    CHECK(full.exactField("ball")->sculpts().size() == 2);
+  }
 }
 
 TEST_CASE("modified follows the saved state through undo and redo", "[paint][document]") {
