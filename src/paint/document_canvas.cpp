@@ -229,7 +229,10 @@ ActionEmbedding embedAction(const DocumentCanvas& canvas, const DocumentState& s
           crossCheckAndPolish(*cache, embedder, camera->camera, piece, options.polishIterations);
       report.maxErrorVoxels = check.maxErrorVoxels;
       report.polished = check.polished;
-      if (check.polished) report.polish = check.polish;
+      if (check.polished) {
+        report.polish = check.polish;
+        report.polishExactPoints = check.exactPoints;
+      }
     }
     report.points = piece.size();
     report.insertedPoints = piece.insertedPoints;

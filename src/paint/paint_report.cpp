@@ -68,7 +68,8 @@ nlohmann::json paintReportToJson(const PaintReport& report) {
     if (s.polish)
       j["polish"] = {{"iterations", s.polish->iterations},
                      {"energy", termsJson(s.polish->final)},
-                     {"solver_note", s.polish->note}};
+                     {"solver_note", s.polish->note},
+                     {"exact_points", s.polishExactPoints}};
     if (s.kind == "sculpt" && s.piece == 0) {
       nlohmann::json moved = nlohmann::json::array();
       for (const CarriedStrokeMove& m : s.movedStrokes)

@@ -35,6 +35,7 @@ struct StrokeReport {
   std::optional<double> maxErrorVoxels;  // cached mode: largest |cached - exact| at the final points
   bool polished = false;
   std::optional<DepthOptimizerResult> polish;
+  std::size_t polishExactPoints = 0;  // points the polish put on the exact field (all: polished whole)
   double milliseconds = 0.0;        // wall time of the whole action: embedding, cross-check and
                                     // polish; in a replay, a sculpt's field update and carry too
   // A sculpt (its first piece): how many earlier strokes it reached and embedded again,

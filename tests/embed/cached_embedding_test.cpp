@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "embed/cached_embedding.h"
+#include "embed/patched_cache_field.h"
 #include "embed_fixtures.h"
 
 using namespace overcoat;
@@ -56,4 +59,89 @@ TEST_CASE("exact and cached embedding agree; strokes over tolerance are polished
   for (std::size_t i = 0; i < e.pieces[0].size(); ++i)
     CHECK((camera.project(e.pieces[0].pointsWorld[i]) - e.pieces[0].sPixels[i]).norm() < 1e-9);  // measured 5.7e-14 px
   for (const Vec3& p : e.pieces[0].pointsWorld) CHECK(std::abs(exact.sample(p).value) < 2e-3);  // measured 1.05e-3
+}
+
+TEST_CASE("a polish goes exact near the points over tolerance only, and wholly when another point ends over it",
+          "[embed][cache]") {
+  ProxyField exact(test::loadTestMesh("sphere.obj"));
+  SculptStroke bump;
+  bump.pointsWorld = {Vec3(-0.2, 0.1, 0.97), Vec3(0.2, 0.15, 0.96)};
+  bump.radius = 0.3;
+  bump.amplitude = 0.06;
+  exact.addSculpt(bump);
+  const Camera camera = test::frontCamera();
+  const ScreenStroke screen = test::arcStroke(Vec2(320.0, 240.0), 70.0, -0.3, 3.4, 40);
+  StrokeEmbedderOptions options;
+  options.lengthScaleWorld = 1.0;
+
+  // The tolerance at the median of this stroke's own cache errors: about half its points over.
+  double median = 0.0;
+  {
+    FieldCache probe(exact);
+    EmbeddedStroke s = StrokeEmbedder(probe, options).embed(camera, screen, ToolSettings{}).pieces.at(0);
+    std::vector<double> e = probe.crossCheck(s.pointsWorld);
+    std::sort(e.begin(), e.end());
+    median = e[e.size() / 2];
+  }
+  REQUIRE(median > 0.0);
+  FieldCacheOptions halfOver;
+  halfOver.toleranceVoxels = median;
+  FieldCache cache(exact, halfOver);
+  const StrokeEmbedder embedder(cache, options);
+  EmbeddedStroke stroke = embedder.embed(camera, screen, ToolSettings{}).pieces.at(0);
+  const std::vector<double> before = cache.crossCheck(stroke.pointsWorld);
+  std::vector<Vec3> over;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    if (before[i] > median) over.push_back(stroke.pointsWorld[i]);
+  REQUIRE(!over.empty());
+  REQUIRE(over.size() < stroke.size());
+  const CrossCheckResult check = crossCheckAndPolish(cache, embedder, camera, stroke);
+  CHECK(check.polished);
+  CHECK(check.exactPoints >= over.size());
+  INFO(check.exactPoints << " of " << stroke.size() << " points exact, " << over.size() << " over the tolerance");
+  if (check.exactPoints < stroke.size()) {
+    // Each point ends in a patch (its terms were exact) or within the tolerance.
+    const PatchedCacheField patches(cache, over, kPolishPatchRadiusVoxels * cache.voxelSize());
+    const std::vector<double> after = cache.crossCheck(stroke.pointsWorld);
+    std::size_t inPatches = 0;
+    for (std::size_t i = 0; i < stroke.size(); ++i) {
+      const bool patched = patches.patched(stroke.pointsWorld[i]);
+      inPatches += patched ? 1 : 0;
+      CHECK((patched || after[i] <= median));
+    }
+    CHECK(inPatches == check.exactPoints);
+  }
+  for (const Vec3& p : stroke.pointsWorld) CHECK(std::abs(exact.sample(p).value) < 2e-3);
+
+  // Patches of no width hold no point once it moves: every polish then goes whole.
+  FieldCacheOptions strict;
+  strict.toleranceVoxels = 1e-9;
+  FieldCache strictCache(exact, strict);
+  const StrokeEmbedder strictEmbedder(strictCache, options);
+  EmbeddedStroke whole = strictEmbedder.embed(camera, screen, ToolSettings{}).pieces.at(0);
+  const CrossCheckResult wholeCheck = crossCheckAndPolish(strictCache, strictEmbedder, camera, whole, 30, 0.0);
+  CHECK(wholeCheck.polished);
+  CHECK(wholeCheck.exactPoints == whole.size());
+  // Its result is the exact polish's from the patched round's end: on the exact level.
+  for (const Vec3& p : whole.pointsWorld) CHECK(std::abs(exact.sample(p).value) < 2e-3);
+}
+
+TEST_CASE("PatchedCacheField answers exactly within its patches and as the cache elsewhere", "[embed][cache]") {
+  ProxyField exact(test::loadTestMesh("sphere.obj"));
+  FieldCache cache(exact);
+  const double h = cache.voxelSize();
+  const Vec3 centre(0.0, 0.0, 1.0);
+  const PatchedCacheField patched(cache, {centre}, 2.0 * h);
+  for (const Vec3& offset : {Vec3(0, 0, 0), Vec3(1.9 * h, 0, 0), Vec3(0, -1.2 * h, 1.2 * h)}) {
+    const Vec3 p = centre + offset;
+    CHECK(patched.patched(p));
+    CHECK(patched.sample(p).value == exact.sample(p).value);
+    CHECK(patched.sample(p).gradient == exact.sample(p).gradient);
+  }
+  for (const Vec3& offset : {Vec3(2.1 * h, 0, 0), Vec3(0, 0, -3.0 * h)}) {
+    const Vec3 p = centre + offset;
+    CHECK_FALSE(patched.patched(p));
+    CHECK(patched.sample(p).value == cache.sample(p).value);
+    CHECK(patched.sample(p).value != exact.sample(p).value);
+  }
 }
