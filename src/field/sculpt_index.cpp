@@ -127,6 +127,15 @@ void SculptIndex::add(std::uint32_t id, const SculptStroke& stroke) {
     box.extend(a);
     box.extend(b);
     box = box.expanded(stroke.radius);
+    Entry entry{id, k, {}, 0.0f};
+    const Vec3 mid = 0.5 * (a + b);
+    double rounding = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      entry.centre[axis] = static_cast<float>(mid[axis]);
+      rounding += std::abs(double(entry.centre[axis]) - mid[axis]);
+    }
+    const double reach = (stroke.radius + 0.5 * (b - a).norm() + rounding) * (1.0 + 1e-6);
+    entry.reach2 = std::nextafter(static_cast<float>(reach * reach), std::numeric_limits<float>::infinity());
     const Eigen::Vector3i lo = cellOf(box.lo), hi = cellOf(box.hi);
     for (int z = lo.z(); z <= hi.z(); ++z)
       for (int y = lo.y(); y <= hi.y(); ++y)
@@ -136,7 +145,7 @@ void SculptIndex::add(std::uint32_t id, const SculptStroke& stroke) {
           const Vec3 centre = (Vec3(x, y, z) + Vec3::Constant(0.5)) * cellSize_;
           const Vec3 q = a + closestParameterOnSegment(centre, a, b) * (b - a);
           if ((centre - q).norm() > stroke.radius + 0.8660254037844387 * cellSize_) continue;
-          cells_[key(x, y, z)].push_back({id, k});
+          cells_[key(x, y, z)].push_back(entry);
         }
   }
 }
@@ -163,20 +172,25 @@ SculptEvaluation SculptIndex::evaluate(const Vec3& p, const std::vector<SculptSt
   // Entries of one stroke are contiguous (strokes are added whole, in id order).
   for (std::size_t i = 0; i < entries.size();) {
     const std::uint32_t id = entries[i].stroke;
-    const SculptStroke& s = strokes[id];
-    double best2 = s.radius * s.radius;  // only segments within the support matter
+    const SculptStroke* s = nullptr;  // read only once a segment may reach p
+    double best2 = 0.0;               // then R^2: only segments within the support matter
     Vec3 bestQ = Vec3::Zero();
     bool inside = false;
     for (; i < entries.size() && entries[i].stroke == id; ++i) {
+      if (!entries[i].mayReach(p)) continue;
+      if (!s) {
+        s = &strokes[id];
+        best2 = s->radius * s->radius;
+      }
       Vec3 q;
-      const double r2 = segmentDistanceSquared(p, s, entries[i].segment, q);
+      const double r2 = segmentDistanceSquared(p, *s, entries[i].segment, q);
       if (r2 < best2) {
         best2 = r2;
         bestQ = q;
         inside = true;
       }
     }
-    if (inside) accumulate(e, p, id, s, std::sqrt(best2), bestQ, perStroke);
+    if (inside) accumulate(e, p, id, *s, std::sqrt(best2), bestQ, perStroke);
   }
   return e;
 }

@@ -88,6 +88,15 @@ class SculptIndex {
   struct Entry {
     std::uint32_t stroke;
     std::uint32_t segment;  // segment k joins points k and k+1 (k = 0 for a dab)
+    // A sphere holding the segment's support, kept beside the entry: evaluate() skips a
+    // segment whose sphere misses the point without loading the stroke's points, which is
+    // what an entry mostly costs (a cache miss) on a canvas of thousands of sculpts.
+    float centre[3];        // the segment's midpoint, world units
+    float reach2;           // at least (R + half its length + the centre's rounding)^2
+    bool mayReach(const Vec3& p) const {
+      const double dx = p.x() - centre[0], dy = p.y() - centre[1], dz = p.z() - centre[2];
+      return dx * dx + dy * dy + dz * dz <= double(reach2);
+    }
   };
   using StepBoundSink = std::function<void(std::uint32_t stroke, double segmentDistance)>;
   void accumulateCell(int x, int y, int z, const Vec3& p, const std::vector<SculptStroke>& strokes,

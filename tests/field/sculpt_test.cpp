@@ -49,6 +49,23 @@ TEST_CASE("the sculpt index agrees with evaluating every stroke", "[field][sculp
     // Far segments of holding strokes may lower it, but never below the hold margin.
     REQUIRE(fastBound.supportDistance >= std::min(slowBound.supportDistance, index.holdMargin()) - 1e-12);
   }
+  // Points just inside and just outside a support's rim, where the index's per-segment
+  // spheres must not drop a segment that reaches.
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, strokes.size() - 1);
+  std::uniform_real_distribution<double> along(0.0, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    const SculptStroke& s = strokes[pick(rng)];
+    const std::size_t k = std::min<std::size_t>(s.pointsWorld.size() - 1, static_cast<std::size_t>(along(rng) * double(s.pointsWorld.size())));
+    const Vec3 a = s.pointsWorld[k], b = s.pointsWorld[std::min(k + 1, s.pointsWorld.size() - 1)];
+    const Vec3 onSegment = a + along(rng) * (b - a);
+    const Vec3 dir = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const Vec3 p = onSegment + dir * s.radius * (i % 2 ? 1.0 - 1e-7 : 1.0 + 1e-7);
+    const SculptEvaluation fast = index.evaluate(p, strokes);
+    const SculptEvaluation slow = SculptIndex::evaluateBruteForce(p, strokes);
+    REQUIRE(fast.contributing == slow.contributing);
+    REQUIRE(fast.value == Approx(slow.value).margin(1e-12));
+  }
 }
 
 TEST_CASE("the sculpted field's gradient matches its finite differences", "[field][sculpt]") {
