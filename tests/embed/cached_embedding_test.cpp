@@ -8,13 +8,22 @@
 
 using namespace overcoat;
 
-TEST_CASE("exact and cached embedding agree; strokes over tolerance are polished", "[embed][cache]") {
-  ProxyField exact(test::loadTestMesh("sphere.obj"));
+namespace {
+
+// A bump across the front of the unit sphere, where the arc strokes below pass.
+SculptStroke frontBump() {
   SculptStroke bump;
   bump.pointsWorld = {Vec3(-0.2, 0.1, 0.97), Vec3(0.2, 0.15, 0.96)};
   bump.radius = 0.3;
   bump.amplitude = 0.06;
-  exact.addSculpt(bump);
+  return bump;
+}
+
+}  // namespace
+
+TEST_CASE("exact and cached embedding agree; strokes over tolerance are polished", "[embed][cache]") {
+  ProxyField exact(test::loadTestMesh("sphere.obj"));
+  exact.addSculpt(frontBump());
   const Camera camera = test::frontCamera();
   const ScreenStroke stroke = test::arcStroke(Vec2(320.0, 240.0), 70.0, -0.3, 3.4, 40);
 
@@ -64,11 +73,7 @@ TEST_CASE("exact and cached embedding agree; strokes over tolerance are polished
 TEST_CASE("a polish goes exact near the points over tolerance only, and wholly when another point ends over it",
           "[embed][cache]") {
   ProxyField exact(test::loadTestMesh("sphere.obj"));
-  SculptStroke bump;
-  bump.pointsWorld = {Vec3(-0.2, 0.1, 0.97), Vec3(0.2, 0.15, 0.96)};
-  bump.radius = 0.3;
-  bump.amplitude = 0.06;
-  exact.addSculpt(bump);
+  exact.addSculpt(frontBump());
   const Camera camera = test::frontCamera();
   const ScreenStroke screen = test::arcStroke(Vec2(320.0, 240.0), 70.0, -0.3, 3.4, 40);
   StrokeEmbedderOptions options;
