@@ -60,7 +60,7 @@ class LeafPool {
       if (!ready_.empty()) {
         Made m = std::move(ready_.back());
         ready_.pop_back();
-        if (ready_.size() < target_ / 2) wake_.notify_one();
+        if (ready_.size() <= target_ / 2) wake_.notify_one();
         return m;
       }
       ++madeOnDemand_;
@@ -83,7 +83,7 @@ class LeafPool {
     setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
-      wake_.wait(lock, [this] { return stop_ || ready_.size() < target_ / 2; });
+      wake_.wait(lock, [this] { return stop_ || ready_.size() <= target_ / 2; });  // a pool of one refills too
       if (stop_) return;
       while (!stop_ && ready_.size() < target_) {
         lock.unlock();

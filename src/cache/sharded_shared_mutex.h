@@ -6,7 +6,9 @@
 // here, two threads sampling through one std::shared_mutex ran 2-3x slower per sample
 // than one thread.
 //
-// A thread must not take a second lock on the same mutex while it holds one.
+// A thread must not take a second lock on the same mutex while it holds one: writers come
+// first, so a second shared lock would wait for a writer that waits for the first. Nothing
+// in the cache runs TBB work or another cache query under its lock (docs/cache.md).
 
 #include <array>
 #include <atomic>

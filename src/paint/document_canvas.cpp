@@ -51,6 +51,7 @@ std::vector<double> actionLevels(const std::vector<ScriptAction>& actions, const
 }
 
 void DocumentCanvas::sync(const DocumentState& state) {
+  syncedActions_ = state.actions.size();
   // Drop proxies the document no longer has.
   for (auto it = entries_.begin(); it != entries_.end();) {
     if (state.findProxy(it->first)) {
@@ -115,26 +116,31 @@ void DocumentCanvas::sync(const DocumentState& state) {
 }
 
 void DocumentCanvas::syncAppended(const DocumentState& state) {
-  if (state.actions.empty()) return;
-  const DocumentAction& appended = state.actions.back();
-  const auto found = entries_.find(appended.input.proxy);
-  Proxy* proxy = scene_.find(appended.input.proxy);
-  if (found == entries_.end() || !proxy) return sync(state);
-  Entry& entry = found->second;
-  if (!appended.sculpts.empty()) {
-    std::optional<FieldCache::PrefillPause> pause;
-    if (entry.cache) pause.emplace(*entry.cache);
-    for (const PaintingSculpt& p : appended.sculpts) {
-      const SculptStroke s{p.pointsWorld, p.radius, p.amplitude};
-      proxy->field->addSculpt(s);
-      entry.sculpts.push_back(s);
+  if (state.actions.size() <= syncedActions_) return sync(state);
+  for (std::size_t a = syncedActions_; a < state.actions.size(); ++a) {
+    const std::string& name = state.actions[a].input.proxy;
+    if (entries_.find(name) == entries_.end() || !scene_.find(name)) return sync(state);
+  }
+  for (std::size_t a = syncedActions_; a < state.actions.size(); ++a) {
+    const DocumentAction& appended = state.actions[a];
+    Entry& entry = entries_.find(appended.input.proxy)->second;
+    Proxy* proxy = scene_.find(appended.input.proxy);
+    if (!appended.sculpts.empty()) {
+      std::optional<FieldCache::PrefillPause> pause;
+      if (entry.cache) pause.emplace(*entry.cache);
+      for (const PaintingSculpt& p : appended.sculpts) {
+        const SculptStroke s{p.pointsWorld, p.radius, p.amplitude};
+        proxy->field->addSculpt(s);
+        entry.sculpts.push_back(s);
+      }
+    }
+    if (entry.cache) {
+      std::set<double> levels;
+      insertActionLevels(levels, appended.input, appended.input.proxy);
+      addLevels(appended.input.proxy, {levels.begin(), levels.end()});
     }
   }
-  if (entry.cache) {
-    std::set<double> levels;
-    insertActionLevels(levels, appended.input, appended.input.proxy);
-    addLevels(appended.input.proxy, {levels.begin(), levels.end()});
-  }
+  syncedActions_ = state.actions.size();
 }
 
 void DocumentCanvas::addLevels(const std::string& proxy, const std::vector<double>& levels) {

@@ -41,10 +41,10 @@ class DocumentCanvas {
   // and applies or takes back sculpts so each field has exactly the document's. A proxy
   // that cannot be loaded (missing or bad file) gets no field; error() says why.
   void sync(const DocumentState& state);
-  // The same, when the only change since the last sync is the state's last action, appended
-  // (a replay's step): its sculpts go into its proxy's field and its levels into the cache,
-  // without comparing every earlier sculpt. At 10,000 sculpts that comparison cost about a
-  // millisecond per action.
+  // The same, when the only change since the last sync is actions appended to the state (a
+  // replay's steps): their sculpts go into their proxies' fields and their levels into the
+  // caches, without comparing every earlier sculpt. At 10,000 sculpts that comparison cost
+  // about a millisecond per action. When no action was appended since: a full sync.
   void syncAppended(const DocumentState& state);
 
   // Cached mode: make sure the cache of `proxy` keeps bands at these levels too (sync adds
@@ -78,6 +78,7 @@ class DocumentCanvas {
     std::unique_ptr<FieldCache> cache;
   };
   CanvasOptions options_;
+  std::size_t syncedActions_ = 0;  // the state's actions when it was last synced
   CanvasScene scene_;
   std::map<std::string, Entry> entries_;
 };

@@ -64,8 +64,8 @@ void embedAll(DocumentState& state, const std::vector<ScriptAction>& actions, co
       sculptReport.carryMilliseconds = millisecondsSince(start);
     }
     // The action's time as the painter waits for it: a sculpt's kernel going into the field
-    // and the strokes it carries included. (The cache applies the kernel at its next query,
-    // so that part lands in the next action's time.)
+    // and the strokes it carries included. (The cache applies the kernel at its next query:
+    // in the carry when strokes are carried, else in the next action's time.)
     const double actionMs = millisecondsSince(actionStart);
     for (StrokeReport& r : actionReports.back()) r.milliseconds = actionMs;
     interrupt.step(ai + 1, actions.size());

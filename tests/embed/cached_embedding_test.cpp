@@ -103,8 +103,9 @@ TEST_CASE("a polish goes exact near the points over tolerance only, and wholly w
   const CrossCheckResult check = crossCheckAndPolish(cache, embedder, camera, stroke);
   CHECK(check.polished);
   CHECK(check.exactPoints >= over.size());
+  REQUIRE(check.exactPoints < stroke.size());  // this stroke's polish stays partial (2 of 40 points exact)
   INFO(check.exactPoints << " of " << stroke.size() << " points exact, " << over.size() << " over the tolerance");
-  if (check.exactPoints < stroke.size()) {
+  {
     // Each point ends in a patch (its terms were exact) or within the tolerance.
     const PatchedCacheField patches(cache, over, kPolishPatchRadiusVoxels * cache.voxelSize());
     const std::vector<double> after = cache.crossCheck(stroke.pointsWorld);

@@ -66,6 +66,23 @@ TEST_CASE("the sculpt index agrees with evaluating every stroke", "[field][sculp
     REQUIRE(fast.contributing == slow.contributing);
     REQUIRE(fast.value == Approx(slow.value).margin(1e-12));
   }
+  // Along each segment's axis beyond its ends, where the sphere round the segment touches
+  // the support: the tightest case for its reach.
+  for (std::size_t id = 0; id < strokes.size(); ++id) {
+    const SculptStroke& s = strokes[id];
+    for (std::size_t k = 0; k + 1 < s.pointsWorld.size(); ++k) {
+      const Vec3 a = s.pointsWorld[k], b = s.pointsWorld[k + 1];
+      if ((b - a).norm() == 0.0) continue;
+      const Vec3 axis = (b - a).normalized();
+      for (const double f : {1.0 - 1e-9, 1.0 + 1e-9})
+        for (const Vec3& p : {Vec3(b + f * s.radius * axis), Vec3(a - f * s.radius * axis)}) {
+          const SculptEvaluation fast = index.evaluate(p, strokes);
+          const SculptEvaluation slow = SculptIndex::evaluateBruteForce(p, strokes);
+          REQUIRE(fast.contributing == slow.contributing);
+          REQUIRE(fast.value == Approx(slow.value).margin(1e-12));
+        }
+    }
+  }
 }
 
 TEST_CASE("the sculpted field's gradient matches its finite differences", "[field][sculpt]") {

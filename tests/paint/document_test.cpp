@@ -145,10 +145,11 @@ TEST_CASE("syncAppended after an appended action leaves the canvas as a full syn
     CAPTURE(mode == FieldMode::Cached);
     CanvasOptions options;
     options.mode = mode;
-    DocumentCanvas full(options), appended(options);
+    DocumentCanvas full(options), appended(options), batched(options);
     DocumentState state = doc.state();
     full.sync(state);
     appended.sync(state);
+    batched.sync(state);
     // Append a second sculpt and a hair stroke on new levels, one after the other.
     ScriptAction sculpt = state.actions[1].input;
     sculpt.heightWorld = 0.08;
@@ -179,6 +180,16 @@ TEST_CASE("syncAppended after an appended action leaves the canvas as a full syn
       }
     }
     CHECK(full.exactField("ball")->sculpts().size() == 2);
+    // Both actions at once, as a replay appends strokes without syncing; and once more with
+    // nothing appended, which must not add the sculpts again.
+    batched.syncAppended(state);
+    batched.syncAppended(state);
+    appended.syncAppended(state);
+    for (const DocumentCanvas* c : {&batched, &appended}) {
+      REQUIRE(c->exactField("ball")->sculpts().size() == 2);
+      CHECK(c->exactField("ball")->sculpts()[1].pointsWorld == full.exactField("ball")->sculpts()[1].pointsWorld);
+      CHECK(c->exactField("ball")->sample(Vec3(0.1, 0.5, 0.9)).value == full.exactField("ball")->sample(Vec3(0.1, 0.5, 0.9)).value);
+    }
   }
 }
 
