@@ -1,12 +1,8 @@
 #include "cache/band_prefill.h"
 
-#include <pthread.h>
-#include <sched.h>
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <chrono>
 
+#include "cache/background_priority.h"
 #include "cache/field_cache_impl.h"
 
 namespace overcoat {
@@ -17,11 +13,6 @@ namespace {
 constexpr std::size_t kSeedsPerLevel = 4096;
 constexpr std::size_t kSeedBatch = 64;
 
-// A low priority, but not SCHED_IDLE or nice 19: the worker holds the cache's locks for
-// short spells, and a thread that busy cores never schedule would hold up the painting
-// (measured: 4x slower strokes under SCHED_IDLE with both cores loaded). At nice 10 it gets
-// about a tenth of a core that the painting also wants.
-void lowerThisThreadsPriority() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10); }
 
 }  // namespace
 

@@ -1,8 +1,6 @@
 #include "cache/leaf_store.h"
 
 #include <openvdb/openvdb.h>
-#include <sys/resource.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <bit>
@@ -11,6 +9,8 @@
 #include <mutex>
 #include <thread>
 #include <unordered_map>
+
+#include "cache/background_priority.h"
 
 namespace overcoat {
 namespace {
@@ -79,8 +79,8 @@ class LeafPool {
 
  private:
   void run() {
-    // Nice 10, as the band prefill: it holds no cache lock, so waiting on it costs nothing.
-    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+    // It holds no cache lock, so a query that finds the pool empty only makes its own leaf.
+    lowerThisThreadsPriority();
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
       wake_.wait(lock, [this] { return stop_ || ready_.size() <= target_ / 2; });  // a pool of one refills too

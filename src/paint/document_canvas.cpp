@@ -102,17 +102,19 @@ void DocumentCanvas::sync(const DocumentState& state) {
       proxy->field->removeLastSculpt();
       entry.sculpts.pop_back();
     }
-    for (std::size_t i = common; i < wanted.size(); ++i) {
-      const SculptStroke s{wanted[i]->pointsWorld, wanted[i]->radius, wanted[i]->amplitude};
-      proxy->field->addSculpt(s);
-      entry.sculpts.push_back(s);
-    }
+    for (std::size_t i = common; i < wanted.size(); ++i) addSculpt(entry, *proxy->field, *wanted[i]);
     pause.reset();
     if (entry.cache) {
       addLevels(p.name, documentLevels(state, p.name));
       if (options_.prefillBands) entry.cache->startPrefill();  // once; it follows later levels itself
     }
   }
+}
+
+void DocumentCanvas::addSculpt(Entry& entry, ProxyField& field, const PaintingSculpt& sculpt) {
+  const SculptStroke s{sculpt.pointsWorld, sculpt.radius, sculpt.amplitude};
+  field.addSculpt(s);
+  entry.sculpts.push_back(s);
 }
 
 void DocumentCanvas::syncAppended(const DocumentState& state) {
@@ -128,11 +130,7 @@ void DocumentCanvas::syncAppended(const DocumentState& state) {
     if (!appended.sculpts.empty()) {
       std::optional<FieldCache::PrefillPause> pause;
       if (entry.cache) pause.emplace(*entry.cache);
-      for (const PaintingSculpt& p : appended.sculpts) {
-        const SculptStroke s{p.pointsWorld, p.radius, p.amplitude};
-        proxy->field->addSculpt(s);
-        entry.sculpts.push_back(s);
-      }
+      for (const PaintingSculpt& s : appended.sculpts) addSculpt(entry, *proxy->field, s);
     }
     if (entry.cache) {
       std::set<double> levels;

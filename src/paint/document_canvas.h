@@ -77,6 +77,8 @@ class DocumentCanvas {
     std::vector<SculptStroke> sculpts;  // applied to the field, in order
     std::unique_ptr<FieldCache> cache;
   };
+  // Puts the document's sculpt into the proxy's field, and remembers it in the entry.
+  static void addSculpt(Entry& entry, ProxyField& field, const PaintingSculpt& sculpt);
   CanvasOptions options_;
   std::size_t syncedActions_ = 0;  // the state's actions when it was last synced
   CanvasScene scene_;
