@@ -1,5 +1,7 @@
 #include "heavy_sculpt_session.h"
 
+#include "bench_meshes.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -42,18 +44,6 @@ class SurfaceSampler {
   std::vector<double> cumulative_;
 };
 
-void writeObj(const TriangleMesh& mesh, const std::string& path) {
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) throw IoError(path, "", "cannot create the session's proxy mesh");
-  char line[128];
-  for (const Vec3& v : mesh.vertices) {
-    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", v.x(), v.y(), v.z());
-    out << line;
-  }
-  for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
-  if (!out.flush()) throw IoError(path, "", "cannot write the session's proxy mesh");
-}
-
 // A gentle 2D arc of `count` points, `lengthPixels` long, starting at start in direction angle.
 std::vector<Vec2> arcPixels(const Vec2& start, double angle, double lengthPixels, double bend, int count) {
   std::vector<Vec2> points;
@@ -70,35 +60,7 @@ std::vector<Vec2> arcPixels(const Vec2& start, double angle, double lengthPixels
 }  // namespace
 
 TriangleMesh sessionProxyMesh() {
-  TriangleMesh mesh;
-  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
-  for (const Vec3& v : {Vec3(-1, g, 0), Vec3(1, g, 0), Vec3(-1, -g, 0), Vec3(1, -g, 0), Vec3(0, -1, g), Vec3(0, 1, g),
-                        Vec3(0, -1, -g), Vec3(0, 1, -g), Vec3(g, 0, -1), Vec3(g, 0, 1), Vec3(-g, 0, -1), Vec3(-g, 0, 1)})
-    mesh.vertices.push_back(v.normalized());
-  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                    {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-  for (int level = 0; level < 5; ++level) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
-    const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
-      const auto key = std::minmax(a, b);
-      const auto found = midpoints.find(key);
-      if (found != midpoints.end()) return found->second;
-      mesh.vertices.push_back((mesh.vertices[a] + mesh.vertices[b]).normalized());
-      const auto id = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
-      midpoints.emplace(key, id);
-      return id;
-    };
-    std::vector<std::array<std::uint32_t, 3>> finer;
-    for (const auto& t : mesh.triangles) {
-      const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
-      finer.push_back({t[0], ab, ca});
-      finer.push_back({t[1], bc, ab});
-      finer.push_back({t[2], ca, bc});
-      finer.push_back({ab, bc, ca});
-    }
-    mesh.triangles = std::move(finer);
-  }
+  TriangleMesh mesh = unitIcosphere(5);
   // Low-frequency bumps, so the proxy is not a sphere the field could guess.
   for (Vec3& v : mesh.vertices)
     v *= 1.0 + 0.08 * std::sin(3.0 * v.x() + 1.0) * std::sin(2.0 * v.y()) + 0.05 * std::cos(4.0 * v.z());
@@ -112,7 +74,7 @@ TriangleMesh sessionProxyMesh() {
 InputScript makeHeavySculptSession(const SessionShape& shape, const std::string& folder) {
   const TriangleMesh mesh = sessionProxyMesh();
   const std::string meshPath = (std::filesystem::path(folder) / "session_proxy.obj").string();
-  writeObj(mesh, meshPath);
+  writeObjFile(mesh, meshPath, "the session's proxy mesh");
 
   InputScript script;
   ScriptProxy proxy;

@@ -3,6 +3,7 @@
 //
 //   overcoat-bench [--quick] [--json OUT.json] [--only NAME] [--backend auto|osmesa|egl] [--diameter PX]
 //   overcoat-bench --write-session DIR [--sculpts N] [--strokes M]
+//   overcoat-bench --write-scale-painting DIR [--strokes M]
 //
 // --only runs the cases whose name is NAME or starts with it ("field", "render.table1").
 
@@ -28,6 +29,8 @@
 #include "quality_cases.h"
 #include "render_cases.h"
 #include "render_popping_case.h"
+#include "scale_cases.h"
+#include "scale_painting.h"
 #include "session_cases.h"
 
 using namespace overcoat::bench;
@@ -55,6 +58,7 @@ std::vector<CaseEntry> allCases() {
       {{"quality.silhouette"}, qualitySilhouetteCase},
       {{"session.heavy_sculpt"}, sessionHeavySculptCase},
       {{"app.dense_painting"}, appDensePaintingCase},
+      {{"scale.million_strokes"}, scaleMillionStrokesCase},
   };
 }
 
@@ -119,8 +123,29 @@ int main(int argc, char** argv) {
   app.add_option("--write-session", sessionFolder,
                  "write the session.heavy_sculpt script (session.json, session_proxy.obj) into this folder and exit");
   app.add_option("--sculpts", session.sculpts, "--write-session: sculpt strokes")->check(CLI::Range(0, 100000));
-  app.add_option("--strokes", session.strokes, "--write-session: paint strokes")->check(CLI::Range(0, 100000));
+  std::string scaleFolder;
+  app.add_option("--write-scale-painting", scaleFolder,
+                 "write the scale.million_strokes painting of --strokes strokes (painting.json, scale_proxy.obj) "
+                 "into this folder and exit");
+  app.add_option("--strokes", session.strokes, "--write-session, --write-scale-painting: paint strokes")
+      ->check(CLI::Range(0, 10000000));
   CLI11_PARSE(app, argc, argv);
+
+  if (!scaleFolder.empty()) {
+    if (!std::filesystem::is_directory(scaleFolder)) {
+      std::fprintf(stderr, "overcoat-bench: --write-scale-painting %s: not a folder\n", scaleFolder.c_str());
+      return 2;
+    }
+    try {
+      const std::string path = (std::filesystem::path(scaleFolder) / "painting.json").string();
+      overcoat::savePainting(makeScalePainting(session.strokes, scaleFolder), path);
+      std::printf("%s: %zu strokes\n", path.c_str(), session.strokes);
+      return 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "overcoat-bench: %s\n", e.what());
+      return 1;
+    }
+  }
 
   if (!sessionFolder.empty()) {
     if (!std::filesystem::is_directory(sessionFolder)) {

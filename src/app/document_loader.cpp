@@ -1,16 +1,15 @@
 #include "app/document_loader.h"
 
 #include "paint/input_script.h"
-#include "util/json_reader.h"
+#include "util/streamed_json.h"
 #include "paint/script_replay.h"
 #include "util/error.h"
 
 namespace overcoat::app {
 
 LoadedDocument loadAnyDocument(const std::string& path, const CanvasOptions& options) {
-  const nlohmann::json json = readJsonFile(path);
-  std::string format;
-  if (json.is_object() && json.contains("format") && json["format"].is_string()) format = json["format"].get<std::string>();
+  // Only as far as the format: a painting is then read once, a stroke at a time.
+  const std::string format = jsonFileFormat(path);
   LoadedDocument loaded;
   if (format == "overcoat-painting") {
     loaded.document = loadDocument(path);

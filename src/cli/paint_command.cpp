@@ -57,7 +57,7 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
             DurableFile painting(opt->output);
             std::optional<DurableFile> report;
             const std::string folder = std::filesystem::path(opt->output).parent_path().string();
-            painting.write(paintingToJson(result.painting, folder.empty() ? "." : folder).dump(1) + "\n");
+            writePainting(result.painting, folder.empty() ? "." : folder, painting);
             if (!opt->report.empty()) {
               report.emplace(opt->report);
               report->write(paintReportToJson(result.report).dump(1) + "\n");

@@ -1,19 +1,15 @@
 #include "cli/script_source.h"
 
-#include <filesystem>
 
-#include "util/json_reader.h"
+#include "util/streamed_json.h"
 #include "paint/painting.h"
 #include "util/error.h"
 
 namespace overcoat::cli {
 
 InputScript loadScriptOrPaintingInput(const std::string& path) {
-  const nlohmann::json json = readJsonFile(path);
-  if (!json.is_object() || !json.contains("format") || json["format"] != "overcoat-painting")
-    return loadInputScript(path);
-  const std::string folder = std::filesystem::path(path).parent_path().string();
-  Painting painting = parsePainting(json, path, folder.empty() ? "." : folder);
+  if (jsonFileFormat(path) != "overcoat-painting") return loadInputScript(path);
+  Painting painting = loadPainting(path);
   for (std::size_t i = 0; i < painting.input.proxies.size(); ++i) {
     const ScriptProxy& p = painting.input.proxies[i];
     if (p.missing)

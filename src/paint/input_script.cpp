@@ -102,7 +102,30 @@ LevelJitter parseJitter(const JsonReader& r, bool& seedGiven) {
   return j;
 }
 
-ScriptAction parseAction(const JsonReader& r, const InputScript& script, const std::string& folder, bool checkFiles,
+}  // namespace
+
+std::uint64_t parseScriptSeed(const JsonReader& r) { return parseSeed(r); }
+
+std::string resolveFileIn(const std::string& folder, const std::string& name) {
+  const std::filesystem::path p(name);
+  std::error_code ec;
+  const std::filesystem::path full = std::filesystem::absolute(p.is_absolute() ? p : std::filesystem::path(folder) / p, ec);
+  return (ec ? p : full).lexically_normal().string();
+}
+
+const ScriptProxy* InputScript::findProxy(const std::string& name) const {
+  for (const ScriptProxy& p : proxies)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+const ScriptCamera* InputScript::findCamera(const std::string& name) const {
+  for (const ScriptCamera& c : cameras)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+ScriptAction parseScriptAction(const JsonReader& r, const InputScript& script, const std::string& folder, bool checkFiles,
                          const InputScriptLimits& limits, bool& seedGiven) {
   seedGiven = false;
   ScriptAction a;
@@ -148,31 +171,9 @@ ScriptAction parseAction(const JsonReader& r, const InputScript& script, const s
   return a;
 }
 
-}  // namespace
 
-std::string resolveFileIn(const std::string& folder, const std::string& name) {
-  const std::filesystem::path p(name);
-  std::error_code ec;
-  const std::filesystem::path full = std::filesystem::absolute(p.is_absolute() ? p : std::filesystem::path(folder) / p, ec);
-  return (ec ? p : full).lexically_normal().string();
-}
-
-const ScriptProxy* InputScript::findProxy(const std::string& name) const {
-  for (const ScriptProxy& p : proxies)
-    if (p.name == name) return &p;
-  return nullptr;
-}
-
-const ScriptCamera* InputScript::findCamera(const std::string& name) const {
-  for (const ScriptCamera& c : cameras)
-    if (c.name == name) return &c;
-  return nullptr;
-}
-
-InputScript parseInputScript(const nlohmann::json& json, const std::string& file, const std::string& folder,
-                             bool checkFiles, const std::string& pathPrefix, const InputScriptLimits& limits) {
-  const JsonReader root(json, file, pathPrefix);
-  root.allowOnly({"format", "version", "seed", "proxies", "cameras", "actions"});
+InputScript parseInputScriptHeader(const JsonReader& root, const std::string& folder, bool checkFiles,
+                                   const InputScriptLimits& limits) {
   const JsonReader format = root.member("format");
   if (format.string() != "overcoat-input") format.fail("expected \"overcoat-input\", found \"" + format.string() + "\"");
   const JsonReader version = root.member("version");
@@ -180,7 +181,7 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
     version.fail("unsupported version " + version.value().dump() + " (this build reads version 1)");
 
   InputScript script;
-  script.file = file;
+  script.file = root.file();
   if (auto seed = root.optionalMember("seed")) script.seed = parseSeed(*seed);
   const JsonReader proxies = root.member("proxies");
   const std::size_t nProxies = proxies.arraySize(limits.minProxies, limits.maxProxies);
@@ -198,7 +199,7 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
     std::error_code ec;
     p.missing = !std::filesystem::is_regular_file(p.path, ec);
     if (checkFiles && p.missing)
-      throw IoError(file, fileField.path(), "mesh file '" + p.file + "' not found (looked for " + p.path + ")");
+      throw IoError(root.file(), fileField.path(), "mesh file '" + p.file + "' not found (looked for " + p.path + ")");
     if (auto t = r.optionalMember("transform")) p.worldFromMesh = parseTransform(*t);
     if (auto v = r.optionalMember("visible")) p.visible = v->boolean();
     script.proxies.push_back(std::move(p));
@@ -215,18 +216,33 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
     c.camera = parseCamera(r);
     script.cameras.push_back(std::move(c));
   }
+  return script;
+}
 
-  const JsonReader actions = root.member("actions");
-  const std::size_t nActions = actions.arraySize(0, limits.maxActions);
+void deriveStrokeSeeds(InputScript& script, const std::vector<bool>& seedGiven) {
   StrokeSeeder seeder(script.seed);
-  for (std::size_t i = 0; i < nActions; ++i) {
-    bool seedGiven = false;
-    script.actions.push_back(parseAction(actions.element(i), script, folder, checkFiles, limits, seedGiven));
-    ScriptAction& a = script.actions.back();
+  for (std::size_t i = 0; i < script.actions.size(); ++i) {
+    ScriptAction& a = script.actions[i];
     if (a.type != ActionType::Stroke) continue;
     const std::uint64_t derived = seeder.next(a);
-    if (!seedGiven) a.tool.jitter.seed = derived;
+    if (!seedGiven[i]) a.tool.jitter.seed = derived;
   }
+}
+
+InputScript parseInputScript(const nlohmann::json& json, const std::string& file, const std::string& folder,
+                             bool checkFiles, const std::string& pathPrefix, const InputScriptLimits& limits) {
+  const JsonReader root(json, file, pathPrefix);
+  root.allowOnly({"format", "version", "seed", "proxies", "cameras", "actions"});
+  InputScript script = parseInputScriptHeader(root, folder, checkFiles, limits);
+  const JsonReader actions = root.member("actions");
+  const std::size_t nActions = actions.arraySize(0, limits.maxActions);
+  std::vector<bool> seedGiven(nActions, false);
+  for (std::size_t i = 0; i < nActions; ++i) {
+    bool given = false;
+    script.actions.push_back(parseScriptAction(actions.element(i), script, folder, checkFiles, limits, given));
+    seedGiven[i] = given;
+  }
+  deriveStrokeSeeds(script, seedGiven);
   return script;
 }
 
@@ -256,6 +272,37 @@ nlohmann::json cameraToJson(const ScriptCamera& sc) {
           {"height", c.heightPixels}};
 }
 
+nlohmann::json scriptActionToJson(const ScriptAction& a, const std::function<std::string(const std::string&)>& tipFile) {
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t i = 0; i < a.sPixels.size(); ++i) points.push_back({a.sPixels[i].x(), a.sPixels[i].y(), a.pressure[i]});
+  nlohmann::json j = {{"type", a.type == ActionType::Stroke ? "stroke" : "sculpt"},
+                      {"camera", a.camera},
+                      {"proxy", a.proxy}};
+  if (a.type == ActionType::Sculpt) {
+    j["level"] = a.tool.level;
+    j["height"] = a.heightWorld;
+    j["radius"] = a.radiusWorld;
+  } else {
+    j["tool"] = toolName(a.tool.tool);
+    if (a.tool.tool == EmbedTool::LevelSet)
+      j["level"] = a.tool.level;
+    else
+      j["levels"] = {a.tool.level, a.tool.endLevel};
+    if (a.hasJitter)
+      j["jitter"] = {{"amount", a.tool.jitter.amount}, {"per", jitterPerName(a.tool.jitter.per)}, {"seed", a.tool.jitter.seed}};
+    j["brush"] = {{"color", a.brush.color}, {"width_px", a.brush.widthPixels}, {"shape", a.brush.shape}};
+    // Written only where not the defaults (brush.h), so older scripts save unchanged.
+    const Brush defaults;
+    if (a.brush.pressureToWidth != defaults.pressureToWidth) j["brush"]["pressure_to_width"] = a.brush.pressureToWidth;
+    if (a.brush.pressureToOpacity != defaults.pressureToOpacity)
+      j["brush"]["pressure_to_opacity"] = a.brush.pressureToOpacity;
+    if (!a.brush.tip.empty()) j["brush"]["tip"] = tipFile(a.brush.tip);
+    if (a.pinned) j["pinned"] = true;  // written only when pinned, as "visible"
+  }
+  j["points"] = points;
+  return j;
+}
+
 nlohmann::json inputScriptToJson(const InputScript& script,
                                  const std::function<std::string(const ScriptProxy&)>& proxyFile,
                                  const std::function<std::string(const std::string&)>& tipFile) {
@@ -271,36 +318,7 @@ nlohmann::json inputScriptToJson(const InputScript& script,
   nlohmann::json cameras = nlohmann::json::array();
   for (const ScriptCamera& c : script.cameras) cameras.push_back(cameraToJson(c));
   nlohmann::json actions = nlohmann::json::array();
-  for (const ScriptAction& a : script.actions) {
-    nlohmann::json points = nlohmann::json::array();
-    for (std::size_t i = 0; i < a.sPixels.size(); ++i) points.push_back({a.sPixels[i].x(), a.sPixels[i].y(), a.pressure[i]});
-    nlohmann::json j = {{"type", a.type == ActionType::Stroke ? "stroke" : "sculpt"},
-                        {"camera", a.camera},
-                        {"proxy", a.proxy}};
-    if (a.type == ActionType::Sculpt) {
-      j["level"] = a.tool.level;
-      j["height"] = a.heightWorld;
-      j["radius"] = a.radiusWorld;
-    } else {
-      j["tool"] = toolName(a.tool.tool);
-      if (a.tool.tool == EmbedTool::LevelSet)
-        j["level"] = a.tool.level;
-      else
-        j["levels"] = {a.tool.level, a.tool.endLevel};
-      if (a.hasJitter)
-        j["jitter"] = {{"amount", a.tool.jitter.amount}, {"per", jitterPerName(a.tool.jitter.per)}, {"seed", a.tool.jitter.seed}};
-      j["brush"] = {{"color", a.brush.color}, {"width_px", a.brush.widthPixels}, {"shape", a.brush.shape}};
-      // Written only where not the defaults (brush.h), so older scripts save unchanged.
-      const Brush defaults;
-      if (a.brush.pressureToWidth != defaults.pressureToWidth) j["brush"]["pressure_to_width"] = a.brush.pressureToWidth;
-      if (a.brush.pressureToOpacity != defaults.pressureToOpacity)
-        j["brush"]["pressure_to_opacity"] = a.brush.pressureToOpacity;
-      if (!a.brush.tip.empty()) j["brush"]["tip"] = tipFile(a.brush.tip);
-      if (a.pinned) j["pinned"] = true;  // written only when pinned, as "visible"
-    }
-    j["points"] = points;
-    actions.push_back(std::move(j));
-  }
+  for (const ScriptAction& a : script.actions) actions.push_back(scriptActionToJson(a, tipFile));
   nlohmann::json j = {{"format", "overcoat-input"}, {"version", 1}};
   if (script.seed != kDefaultPaintingSeed) j["seed"] = script.seed;  // older files save unchanged
   j["proxies"] = proxies;

@@ -12,6 +12,7 @@
 #include "geometry/camera.h"
 #include "embed/embed_tool.h"
 #include "paint/brush.h"
+#include "util/json_reader.h"
 
 namespace overcoat {
 
@@ -82,11 +83,29 @@ InputScript parseInputScript(const nlohmann::json& json, const std::string& file
                              bool checkFiles = true, const std::string& pathPrefix = "",
                              const InputScriptLimits& limits = {});
 
+// The pieces of parseInputScript, for a reader that has the actions one at a time (a
+// painting streams its input's actions; paint/painting.h):
+// - the script without its actions: format, version, seed, proxies, cameras (the seed as far
+//   as it is known: a seed read later must be set before deriveStrokeSeeds);
+// - one action, checked against the script's proxies and cameras (seedGiven: whether its
+//   jitter named a seed);
+// - the seeds of the strokes that named none, from the script's seed (seedGiven per action).
+InputScript parseInputScriptHeader(const JsonReader& root, const std::string& folder, bool checkFiles,
+                                   const InputScriptLimits& limits);
+ScriptAction parseScriptAction(const JsonReader& r, const InputScript& script, const std::string& folder,
+                               bool checkFiles, const InputScriptLimits& limits, bool& seedGiven);
+void deriveStrokeSeeds(InputScript& script, const std::vector<bool>& seedGiven);
+// The script's seed member, as parseInputScriptHeader reads it.
+std::uint64_t parseScriptSeed(const JsonReader& r);
+
 // The script as JSON (version 1), proxy files written as `proxyFile(proxy)` and brush tip
 // images as `tipFile(absolute path)` (by default as they are).
 nlohmann::json inputScriptToJson(
     const InputScript& script, const std::function<std::string(const ScriptProxy&)>& proxyFile,
     const std::function<std::string(const std::string&)>& tipFile = [](const std::string& path) { return path; });
+
+// One action as inputScriptToJson writes it.
+nlohmann::json scriptActionToJson(const ScriptAction& action, const std::function<std::string(const std::string&)>& tipFile);
 
 // `name` as a file of `folder`: itself when absolute, else folder/name; made absolute and
 // normalised.

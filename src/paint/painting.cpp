@@ -7,6 +7,7 @@
 
 #include "util/durable_file.h"
 #include "util/json_reader.h"
+#include "util/streamed_json.h"
 #include "util/error.h"
 
 namespace overcoat {
@@ -122,55 +123,122 @@ PaintSettings readSettings(const JsonReader& r, const std::string& folder, long 
   return s;
 }
 
-}  // namespace
+nlohmann::json sculptToJson(const PaintingSculpt& s) {
+  return {{"action", s.action},
+          {"proxy", s.proxy},
+          {"points", vec3Array(s.pointsWorld)},
+          {"radius", s.radius},
+          {"amplitude", s.amplitude},
+          {"height", s.height},
+          {"level", s.level}};
+}
 
-nlohmann::json paintingToJson(const Painting& painting, const std::string& folder) {
-  const auto proxyFile = [&](const ScriptProxy& p) { return relativeTo(p.path, folder); };
-  const auto tipFile = [&](const std::string& path) { return relativeTo(path, folder); };
-  const nlohmann::json input = inputScriptToJson(painting.input, proxyFile, tipFile);
+nlohmann::json strokeToJson(const PaintingStroke& s, const std::string& folder) {
+  nlohmann::json screen = nlohmann::json::array();
+  for (const Vec2& p : s.sPixels) screen.push_back({p.x(), p.y()});
+  nlohmann::json j = {{"action", s.action},
+                      {"seq", s.seq},
+                      {"piece", s.piece},
+                      {"pieces", s.pieces},
+                      {"proxy", s.proxy},
+                      {"camera", s.camera},
+                      {"tool", toolName(s.tool.tool)}};
+  if (s.tool.tool == EmbedTool::LevelSet)
+    j["level"] = s.tool.level;
+  else
+    j["levels"] = {s.tool.level, s.tool.endLevel};
+  j["jitter"] = {{"amount", s.tool.jitter.amount}, {"per", jitterPerName(s.tool.jitter.per)}, {"seed", s.tool.jitter.seed}};
+  j["brush"] = brushToJson(s.brush, folder);
+  j["color"] = s.brush.color;
+  j["opacity"] = s.brush.color[3];
+  j["points"] = vec3Array(s.pointsWorld);
+  j["rays"] = vec3Array(s.rays);
+  j["width"] = s.widthWorld;
+  j["pressure"] = s.pressure;
+  j["screen_points"] = screen;
+  return j;
+}
 
-  nlohmann::json sculpts = nlohmann::json::array();
-  for (const PaintingSculpt& s : painting.sculpts)
-    sculpts.push_back({{"action", s.action},
-                       {"proxy", s.proxy},
-                       {"points", vec3Array(s.pointsWorld)},
-                       {"radius", s.radius},
-                       {"amplitude", s.amplitude},
-                       {"height", s.height},
-                       {"level", s.level}});
-
-  nlohmann::json strokes = nlohmann::json::array();
-  for (const PaintingStroke& s : painting.strokes) {
-    nlohmann::json screen = nlohmann::json::array();
-    for (const Vec2& p : s.sPixels) screen.push_back({p.x(), p.y()});
-    nlohmann::json j = {{"action", s.action},
-                        {"seq", s.seq},
-                        {"piece", s.piece},
-                        {"pieces", s.pieces},
-                        {"proxy", s.proxy},
-                        {"camera", s.camera},
-                        {"tool", toolName(s.tool.tool)}};
-    if (s.tool.tool == EmbedTool::LevelSet)
-      j["level"] = s.tool.level;
-    else
-      j["levels"] = {s.tool.level, s.tool.endLevel};
-    j["jitter"] = {{"amount", s.tool.jitter.amount}, {"per", jitterPerName(s.tool.jitter.per)}, {"seed", s.tool.jitter.seed}};
-    j["brush"] = brushToJson(s.brush, folder);
-    j["color"] = s.brush.color;
-    j["opacity"] = s.brush.color[3];
-    j["points"] = vec3Array(s.pointsWorld);
-    j["rays"] = vec3Array(s.rays);
-    j["width"] = s.widthWorld;
-    j["pressure"] = s.pressure;
-    j["screen_points"] = screen;
-    strokes.push_back(std::move(j));
-  }
+nlohmann::json brushesToJson(const Painting& painting, const std::string& folder) {
   nlohmann::json brushes = nlohmann::json::array();
   for (const NamedBrush& b : painting.brushes) {
     nlohmann::json j = brushToJson(b.brush, folder);
     j["name"] = b.name;
     brushes.push_back(std::move(j));
   }
+  return brushes;
+}
+
+// The input script without its actions (which are written one by one).
+nlohmann::json inputHeaderToJson(const Painting& painting, const std::string& folder) {
+  InputScript header;
+  header.seed = painting.input.seed;
+  header.proxies = painting.input.proxies;
+  header.cameras = painting.input.cameras;
+  nlohmann::json j = inputScriptToJson(header, [&](const ScriptProxy& p) { return relativeTo(p.path, folder); });
+  j.erase("actions");
+  return j;
+}
+
+std::string tipFileIn(const std::string& path, const std::string& folder) { return relativeTo(path, folder); }
+
+// Collects text and hands it to the file in large pieces.
+class ChunkedWriter {
+ public:
+  explicit ChunkedWriter(DurableFile& file) : file_(file) {}
+  void add(std::string_view text) {
+    buffer_ += text;
+    if (buffer_.size() >= (4u << 20)) flush();
+  }
+  void flush() {
+    file_.write(buffer_);
+    buffer_.clear();
+  }
+
+ private:
+  DurableFile& file_;
+  std::string buffer_;
+};
+
+// A member whose value is small, as dump(1) indents it, at `depth` inside the document.
+void addMember(ChunkedWriter& out, int depth, const char* key, const nlohmann::json& value, bool last = false) {
+  const std::string indent(static_cast<std::size_t>(depth), ' ');
+  std::string text = value.dump(1);
+  std::string indented;
+  for (const char c : text) {
+    indented += c;
+    if (c == '\n') indented += indent;
+  }
+  out.add(indent + nlohmann::json(key).dump() + ": " + indented + (last ? "\n" : ",\n"));
+}
+
+// A member whose value is a long array: one element per line, compact.
+template <typename Items, typename ToJson>
+void addArrayMember(ChunkedWriter& out, int depth, const char* key, const Items& items, ToJson&& toJson, bool last) {
+  const std::string indent(static_cast<std::size_t>(depth), ' ');
+  out.add(indent + nlohmann::json(key).dump() + ": [");
+  bool first = true;
+  for (const auto& item : items) {
+    out.add(first ? "\n" : ",\n");
+    out.add(indent);
+    out.add(" ");
+    out.add(toJson(item).dump());
+    first = false;
+  }
+  out.add(first ? "]" : "\n" + indent + "]");
+  out.add(last ? "\n" : ",\n");
+}
+
+}  // namespace
+
+nlohmann::json paintingToJson(const Painting& painting, const std::string& folder) {
+  const auto proxyFile = [&](const ScriptProxy& p) { return relativeTo(p.path, folder); };
+  const auto tipFile = [&](const std::string& path) { return tipFileIn(path, folder); };
+  const nlohmann::json input = inputScriptToJson(painting.input, proxyFile, tipFile);
+  nlohmann::json sculpts = nlohmann::json::array();
+  for (const PaintingSculpt& s : painting.sculpts) sculpts.push_back(sculptToJson(s));
+  nlohmann::json strokes = nlohmann::json::array();
+  for (const PaintingStroke& s : painting.strokes) strokes.push_back(strokeToJson(s, folder));
   return {{"format", "overcoat-painting"},
           {"version", kPaintingVersion},
           {"embedding", painting.embedding},
@@ -179,74 +247,221 @@ nlohmann::json paintingToJson(const Painting& painting, const std::string& folde
           {"cameras", input["cameras"]},
           {"sculpts", sculpts},
           {"strokes", strokes},
-          {"brushes", brushes},
+          {"brushes", brushesToJson(painting, folder)},
           {"settings", settingsToJson(painting.settings, folder)}};
+}
+
+void writePainting(const Painting& painting, const std::string& folder, DurableFile& file) {
+  // What the strokes need comes first, so that a reader can take each stroke as it comes
+  // (loadPainting); each action, sculpt and stroke is one line.
+  ChunkedWriter out(file);
+  const nlohmann::json input = inputHeaderToJson(painting, folder);
+  out.add("{\n");
+  addMember(out, 1, "format", "overcoat-painting");
+  addMember(out, 1, "version", kPaintingVersion);
+  addMember(out, 1, "embedding", painting.embedding);
+  addMember(out, 1, "brushes", brushesToJson(painting, folder));
+  addMember(out, 1, "settings", settingsToJson(painting.settings, folder));
+  addMember(out, 1, "proxies", input["proxies"]);
+  addMember(out, 1, "cameras", input["cameras"]);
+  out.add(" \"input\": {\n");
+  for (const char* key : {"format", "version", "seed", "proxies", "cameras"})
+    if (input.contains(key)) addMember(out, 2, key, input[key]);
+  const auto tipFile = [&](const std::string& path) { return tipFileIn(path, folder); };
+  addArrayMember(out, 2, "actions", painting.input.actions,
+                 [&](const ScriptAction& a) { return scriptActionToJson(a, tipFile); }, true);
+  out.add(" },\n");
+  addArrayMember(out, 1, "sculpts", painting.sculpts, sculptToJson, false);
+  addArrayMember(out, 1, "strokes", painting.strokes,
+                 [&](const PaintingStroke& s) { return strokeToJson(s, folder); }, true);
+  out.add("}\n");
+  out.flush();
 }
 
 void savePainting(const Painting& painting, const std::string& path) {
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  writeFileDurably(path, paintingToJson(painting, folder.empty() ? "." : folder).dump(1) + "\n");
+  DurableFile file(path);
+  writePainting(painting, folder.empty() ? "." : folder, file);
+  file.commit();
 }
 
-Painting parsePainting(const nlohmann::json& json, const std::string& file, const std::string& folder) {
-  const JsonReader root(json, file, "");
-  const JsonReader format = root.member("format");
-  if (format.string() != "overcoat-painting")
-    format.fail("expected \"overcoat-painting\", found \"" + format.string() + "\"");
-  const JsonReader versionField = root.member("version");
-  const long long version = versionField.integer(0, 1LL << 40);
-  const std::string reads = "this build reads versions " + std::to_string(kOldestPaintingVersion) + " to " +
-                            std::to_string(kPaintingVersion);
-  if (version > kPaintingVersion)
-    versionField.fail("version " + std::to_string(version) + " was written by a newer OverCoat-VDB (" + reads + ")");
-  if (version < kOldestPaintingVersion)
-    versionField.fail("unsupported version " + std::to_string(version) + " (" + reads + ")");
-  if (version == 1)
-    root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes"});
-  else
-    root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes", "brushes",
-                    "settings"});
+namespace {
 
-  Painting painting;
-  painting.loadedVersion = static_cast<int>(version);
-  painting.embedding = root.member("embedding").choice({"exact", "cached"});
-  InputScriptLimits limits;
-  limits.minProxies = 0;  // a new document has no proxy and no view yet
-  limits.minCameras = 0;
-  painting.input = parseInputScript(root.member("input").value(), file, folder, false, "input", limits);
-  // The proxies and cameras repeat the input's: validated the same way, and must agree.
-  const nlohmann::json scene = {{"format", "overcoat-input"},
-                                {"version", 1},
-                                {"proxies", root.member("proxies").value()},
-                                {"cameras", root.member("cameras").value()},
-                                {"actions", nlohmann::json::array()}};
-  const InputScript sceneScript = parseInputScript(scene, file, folder, false, "", limits);
-  if (sceneScript.proxies.size() != painting.input.proxies.size())
-    root.member("proxies").fail("does not match input.proxies");
-  for (std::size_t i = 0; i < sceneScript.proxies.size(); ++i)
-    if (sceneScript.proxies[i].name != painting.input.proxies[i].name)
-      root.member("proxies").element(i).fail("does not match input.proxies[" + std::to_string(i) + "]");
-  if (sceneScript.cameras.size() != painting.input.cameras.size())
-    root.member("cameras").fail("does not match input.cameras");
-  for (std::size_t i = 0; i < sceneScript.cameras.size(); ++i)
-    if (sceneScript.cameras[i].name != painting.input.cameras[i].name)
-      root.member("cameras").element(i).fail("does not match input.cameras[" + std::to_string(i) + "]");
+// Paintings are documents of any size: their input may hold far more actions than a script
+// written by hand (paint/input_script.h keeps 100,000 for those).
+constexpr std::size_t kMaxPaintingActions = 10'000'000;
 
-  const std::size_t actions = painting.input.actions.size();
-  const auto readAction = [&](const JsonReader& r) {
+// Which arrays loadPainting streams, in readJsonFileStreamed's list.
+enum StreamedArray : std::size_t { kActions, kSculpts, kStrokes };
+
+// Reads a painting from its document, or element by element as the document is read: an
+// action, sculpt or stroke is taken as soon as what it is checked against has been read
+// (the format and version, the input's proxies and cameras, for strokes the whole input).
+// A file written in another key order (nlohmann sorts keys) leaves its elements in the
+// document, and they are read at the end.
+class PaintingReader {
+ public:
+  PaintingReader(std::string file, std::string folder) : file_(std::move(file)), folder_(std::move(folder)) {
+    limits_.minProxies = 0;  // a new document has no proxy and no view yet
+    limits_.minCameras = 0;
+    limits_.maxActions = kMaxPaintingActions;
+  }
+
+  bool take(std::size_t array, std::size_t index, const nlohmann::json& element, const nlohmann::json& partial) {
+    if (!partial.is_object() || !readRoot(partial, false)) return false;
+    if (array == kActions) return takeAction(index, element, partial);
+    const auto input = partial.find("input");
+    if (input == partial.end()) return false;
+    if (!inputDone_) finishInput(*input);
+    if (array == kSculpts) {
+      const JsonReader r(element, file_, "sculpts[" + std::to_string(index) + "]");
+      if (index == 0 && sculptsTaken_) r.fail("a second 'sculpts' array");
+      sculptsTaken_ = true;
+      painting_.sculpts.push_back(readSculpt(r));
+    } else {
+      const JsonReader r(element, file_, "strokes[" + std::to_string(index) + "]");
+      if (index == 0 && strokesTaken_) r.fail("a second 'strokes' array");
+      strokesTaken_ = true;
+      painting_.strokes.push_back(readStroke(r));
+    }
+    return true;
+  }
+
+  // The document as read, less the elements taken.
+  Painting finish(const nlohmann::json& document) {
+    readRoot(document, true);
+    const JsonReader root(document, file_, "");
+    if (!inputDone_) finishInput(root.member("input").value());
+    // The proxies and cameras repeat the input's: validated the same way, and must agree.
+    const nlohmann::json scene = {{"format", "overcoat-input"},
+                                  {"version", 1},
+                                  {"proxies", root.member("proxies").value()},
+                                  {"cameras", root.member("cameras").value()}};
+    const InputScript sceneScript = parseInputScriptHeader(JsonReader(scene, file_, ""), folder_, false, limits_);
+    if (sceneScript.proxies.size() != painting_.input.proxies.size())
+      root.member("proxies").fail("does not match input.proxies");
+    for (std::size_t i = 0; i < sceneScript.proxies.size(); ++i)
+      if (sceneScript.proxies[i].name != painting_.input.proxies[i].name)
+        root.member("proxies").element(i).fail("does not match input.proxies[" + std::to_string(i) + "]");
+    if (sceneScript.cameras.size() != painting_.input.cameras.size())
+      root.member("cameras").fail("does not match input.cameras");
+    for (std::size_t i = 0; i < sceneScript.cameras.size(); ++i)
+      if (sceneScript.cameras[i].name != painting_.input.cameras[i].name)
+        root.member("cameras").element(i).fail("does not match input.cameras[" + std::to_string(i) + "]");
+
+    // Elements not taken are in the document (all of an array's or none).
+    const JsonReader sculpts = root.member("sculpts");
+    for (std::size_t i = 0, n = sculpts.arraySize(); i < n; ++i) painting_.sculpts.push_back(readSculpt(sculpts.element(i)));
+    const JsonReader strokes = root.member("strokes");
+    for (std::size_t i = 0, n = strokes.arraySize(); i < n; ++i) painting_.strokes.push_back(readStroke(strokes.element(i)));
+
+    if (version_ >= 2) {
+      const JsonReader brushes = root.member("brushes");
+      for (std::size_t i = 0, n = brushes.arraySize(0, 10000); i < n; ++i) {
+        const JsonReader r = brushes.element(i);
+        NamedBrush b;
+        b.brush = version_ == 2 ? readBrush(r, {"name", "color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"}, folder_)
+                                : readBrush(r, {"name", "color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"}, folder_);
+        const JsonReader name = r.member("name");
+        b.name = name.string();
+        if (b.name.empty()) name.fail("a brush name must not be empty");
+        for (const NamedBrush& other : painting_.brushes)
+          if (other.name == b.name) name.fail("duplicate brush name '" + b.name + "'");
+        painting_.brushes.push_back(std::move(b));
+      }
+      painting_.settings = readSettings(root.member("settings"), folder_, version_);
+    }
+    return std::move(painting_);
+  }
+
+ private:
+  // The format and the version; at the end, also the keys and the embedding. False while
+  // the document read so far has not got them.
+  bool readRoot(const nlohmann::json& document, bool complete) {
+    if (versionRead_ && !complete) return true;
+    const JsonReader root(document, file_, "");
+    if (!complete && (!document.contains("format") || !document.contains("version"))) return false;
+    const JsonReader format = root.member("format");
+    if (format.string() != "overcoat-painting")
+      format.fail("expected \"overcoat-painting\", found \"" + format.string() + "\"");
+    const JsonReader versionField = root.member("version");
+    const long long version = versionField.integer(0, 1LL << 40);
+    const std::string reads = "this build reads versions " + std::to_string(kOldestPaintingVersion) + " to " +
+                              std::to_string(kPaintingVersion);
+    if (version > kPaintingVersion)
+      versionField.fail("version " + std::to_string(version) + " was written by a newer OverCoat-VDB (" + reads + ")");
+    if (version < kOldestPaintingVersion)
+      versionField.fail("unsupported version " + std::to_string(version) + " (" + reads + ")");
+    version_ = version;
+    painting_.loadedVersion = static_cast<int>(version);
+    versionRead_ = true;
+    if (!complete) return true;
+    if (version == 1)
+      root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes"});
+    else
+      root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes", "brushes",
+                      "settings"});
+    painting_.embedding = root.member("embedding").choice({"exact", "cached"});
+    return true;
+  }
+
+  bool takeAction(std::size_t index, const nlohmann::json& element, const nlohmann::json& partial) {
+    if (!inputHeaderRead_) {
+      const auto input = partial.find("input");
+      if (input == partial.end() || !input->is_object()) return false;
+      for (const char* key : {"format", "version", "proxies", "cameras"})
+        if (!input->contains(key)) return false;
+      painting_.input = parseInputScriptHeader(JsonReader(*input, file_, "input"), folder_, false, limits_);
+      inputHeaderRead_ = true;
+    }
+    const JsonReader r(element, file_, "input.actions[" + std::to_string(index) + "]");
+    if (index == 0 && actionsTaken_) r.fail("a second 'actions' array");
+    if (index >= limits_.maxActions)
+      r.fail("a painting holds at most " + std::to_string(limits_.maxActions) + " actions");
+    actionsTaken_ = true;
+    bool seedGiven = false;
+    painting_.input.actions.push_back(parseScriptAction(r, painting_.input, folder_, false, limits_, seedGiven));
+    seedGiven_.push_back(seedGiven);
+    return true;
+  }
+
+  // The input, once it is complete: its header if not yet read, the seed (which may come
+  // after the actions), the actions not taken, and the derived stroke seeds.
+  void finishInput(const nlohmann::json& inputJson) {
+    const JsonReader input(inputJson, file_, "input");
+    input.allowOnly({"format", "version", "seed", "proxies", "cameras", "actions"});
+    if (!inputHeaderRead_) {
+      painting_.input = parseInputScriptHeader(input, folder_, false, limits_);
+      inputHeaderRead_ = true;
+    }
+    painting_.input.file = file_;
+    if (auto seed = input.optionalMember("seed")) painting_.input.seed = parseScriptSeed(*seed);
+    const JsonReader actions = input.member("actions");
+    const std::size_t n = actions.arraySize(0, limits_.maxActions - painting_.input.actions.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      bool seedGiven = false;
+      painting_.input.actions.push_back(
+          parseScriptAction(actions.element(i), painting_.input, folder_, false, limits_, seedGiven));
+      seedGiven_.push_back(seedGiven);
+    }
+    deriveStrokeSeeds(painting_.input, seedGiven_);
+    inputDone_ = true;
+  }
+
+  std::size_t readAction(const JsonReader& r) const {
+    const std::size_t actions = painting_.input.actions.size();
     const auto a = static_cast<std::size_t>(r.integer(0, 1LL << 40));
     if (a >= actions) r.fail("no such input action (the input has " + std::to_string(actions) + ")");
     return a;
-  };
-  const auto readProxy = [&](const JsonReader& r) {
-    const std::string name = r.string();
-    if (!painting.input.findProxy(name)) r.fail("unknown proxy '" + name + "'");
-    return name;
-  };
+  }
 
-  const JsonReader sculpts = root.member("sculpts");
-  for (std::size_t i = 0, n = sculpts.arraySize(); i < n; ++i) {
-    const JsonReader r = sculpts.element(i);
+  std::string readProxy(const JsonReader& r) const {
+    const std::string name = r.string();
+    if (!painting_.input.findProxy(name)) r.fail("unknown proxy '" + name + "'");
+    return name;
+  }
+
+  PaintingSculpt readSculpt(const JsonReader& r) const {
     r.allowOnly({"action", "proxy", "points", "radius", "amplitude", "height", "level"});
     PaintingSculpt s;
     s.action = readAction(r.member("action"));
@@ -257,12 +472,10 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
     s.amplitude = r.member("amplitude").number();
     s.height = r.member("height").number();
     s.level = r.member("level").number();
-    painting.sculpts.push_back(std::move(s));
+    return s;
   }
 
-  const JsonReader strokes = root.member("strokes");
-  for (std::size_t i = 0, n = strokes.arraySize(); i < n; ++i) {
-    const JsonReader r = strokes.element(i);
+  PaintingStroke readStroke(const JsonReader& r) const {
     r.allowOnly({"action", "seq", "piece", "pieces", "proxy", "camera", "tool", "level", "levels", "jitter", "brush",
                  "color", "opacity", "points", "rays", "width", "pressure", "screen_points"});
     PaintingStroke s;
@@ -273,7 +486,7 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
     s.proxy = readProxy(r.member("proxy"));
     const JsonReader camera = r.member("camera");
     s.camera = camera.string();
-    if (!painting.input.findCamera(s.camera)) camera.fail("unknown camera '" + s.camera + "'");
+    if (!painting_.input.findCamera(s.camera)) camera.fail("unknown camera '" + s.camera + "'");
     s.tool.tool = *parseTool(r.member("tool").choice({"level_set", "hair", "feather"}));
     if (s.tool.tool == EmbedTool::LevelSet) {
       s.tool.level = r.member("level").number();
@@ -284,9 +497,9 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
       s.tool.endLevel = l[1];
     }
     s.tool.jitter = readJitter(r.member("jitter"));
-    s.brush = version == 1 ? readBrush(r.member("brush"), {"color", "width_px", "shape"}, folder)
-              : version == 2 ? readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"}, folder)
-                             : readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"}, folder);
+    s.brush = version_ == 1 ? readBrush(r.member("brush"), {"color", "width_px", "shape"}, folder_)
+              : version_ == 2 ? readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"}, folder_)
+                              : readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"}, folder_);
     const std::vector<double> topColor = readNumberArray(r.member("color"), 4, 0.0, 1.0);
     for (std::size_t k = 0; k < 4; ++k)
       if (topColor[k] != s.brush.color[k]) r.member("color").fail("does not match brush.color");
@@ -303,36 +516,39 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
     s.pressure = readNumberArray(r.member("pressure"), count, 0.0, 1.0);
     const JsonReader screen = r.member("screen_points");
     screen.arraySize(count, count);
+    s.sPixels.reserve(count);
     for (std::size_t k = 0; k < count; ++k) {
       const std::vector<double> xy = screen.element(k).numbers(2);
       s.sPixels.emplace_back(xy[0], xy[1]);
     }
-    painting.strokes.push_back(std::move(s));
+    return s;
   }
 
-  if (version >= 2) {
-    const JsonReader brushes = root.member("brushes");
-    for (std::size_t i = 0, n = brushes.arraySize(0, 10000); i < n; ++i) {
-      const JsonReader r = brushes.element(i);
-      NamedBrush b;
-      b.brush = version == 2 ? readBrush(r, {"name", "color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"}, folder)
-                             : readBrush(r, {"name", "color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"}, folder);
-      const JsonReader name = r.member("name");
-      b.name = name.string();
-      if (b.name.empty()) name.fail("a brush name must not be empty");
-      for (const NamedBrush& other : painting.brushes)
-        if (other.name == b.name) name.fail("duplicate brush name '" + b.name + "'");
-      painting.brushes.push_back(std::move(b));
-    }
-    painting.settings = readSettings(root.member("settings"), folder, version);
-  }
-  return painting;
+  std::string file_, folder_;
+  InputScriptLimits limits_;
+  Painting painting_;
+  long long version_ = kPaintingVersion;
+  bool versionRead_ = false, inputHeaderRead_ = false, inputDone_ = false;
+  bool actionsTaken_ = false, sculptsTaken_ = false, strokesTaken_ = false;
+  std::vector<bool> seedGiven_;  // per input action
+};
+
+}  // namespace
+
+Painting parsePainting(const nlohmann::json& json, const std::string& file, const std::string& folder) {
+  PaintingReader reader(file, folder);
+  return reader.finish(json);
 }
 
 Painting loadPainting(const std::string& path) {
-  const nlohmann::json json = readJsonFile(path);
   const std::string folder = std::filesystem::path(path).parent_path().string();
-  return parsePainting(json, path, folder.empty() ? "." : folder);
+  PaintingReader reader(path, folder.empty() ? "." : folder);
+  const nlohmann::json document = readJsonFileStreamed(
+      path, {{"input", "actions"}, {"sculpts"}, {"strokes"}},
+      [&](std::size_t array, std::size_t index, nlohmann::json& element, const nlohmann::json& partial) {
+        return reader.take(array, index, element, partial);
+      });
+  return reader.finish(document);
 }
 
 }  // namespace overcoat

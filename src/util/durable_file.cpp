@@ -34,30 +34,33 @@ DurableFile::DurableFile(std::string path, bool keepExtension) : path_(std::move
 }
 
 DurableFile::~DurableFile() {
+  if (fd_ >= 0) ::close(fd_);
   if (committed_) return;
   std::error_code ec;
   std::filesystem::remove(temp_, ec);
 }
 
-void DurableFile::write(const std::string& content) {
-  const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw IoError(path_, "", "cannot be written (is its folder writable?)");
+void DurableFile::write(std::string_view content) {
+  if (committed_) throw IoError(path_, "", "was already written");
+  if (fd_ < 0) fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw IoError(path_, "", "cannot be written (is its folder writable?)");
   std::size_t done = 0;
   while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    const ssize_t n = ::write(fd_, content.data() + done, content.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      ::close(fd);
-      throw IoError(path_, "", "writing failed (disk full?)");
-    }
+    if (n <= 0) throw IoError(path_, "", "writing failed (disk full?)");
     done += static_cast<std::size_t>(n);
   }
-  if (::close(fd) != 0) throw IoError(path_, "", "writing failed (disk full?)");
 }
 
 void DurableFile::commit() {
   namespace fs = std::filesystem;
   std::error_code ec;
+  if (fd_ >= 0) {
+    const bool closed = ::close(fd_) == 0;
+    fd_ = -1;
+    if (!closed) throw IoError(path_, "", "writing failed (disk full?)");
+  }
   if (committed_ || !fs::is_regular_file(temp_, ec)) throw IoError(path_, "", "nothing was written");
   // On disk before the rename, so a power cut cannot leave the new name on empty blocks.
   if (!syncPath(temp_, false)) throw IoError(path_, "", "writing failed (disk full?)");

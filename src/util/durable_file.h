@@ -6,6 +6,7 @@
 // either the previous file or the new one, complete; never a torn one.
 
 #include <string>
+#include <string_view>
 
 namespace overcoat {
 
@@ -24,14 +25,16 @@ class DurableFile {
   // Where a writer that needs a file name (stb, OpenVDB, ffmpeg) writes the content.
   const std::string& tempPath() const { return temp_; }
 
-  // Writes `content` into the temporary file. Throws IoError (unwritable folder, disk full).
-  void write(const std::string& content);
+  // Appends `content` to the temporary file (the first call creates it), so a large output
+  // can be written in pieces. Throws IoError (unwritable folder, disk full).
+  void write(std::string_view content);
   // Flushes the temporary file, renames it over the target, flushes the folder. Throws
   // IoError when nothing was written or a step fails; the target is then as it was.
   void commit();
 
  private:
   std::string path_, temp_;
+  int fd_ = -1;  // the temporary file while it is being written
   bool committed_ = false;
 };
 

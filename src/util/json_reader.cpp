@@ -7,51 +7,27 @@
 #include <sstream>
 
 #include "util/error.h"
+#include "util/streamed_json.h"
 
 namespace overcoat {
 
-nlohmann::json readJsonFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path, "", "is a directory, not a file");
-  // A device or a pipe (/dev/zero, /dev/stdin) would be read forever: only regular files.
-  const auto status = std::filesystem::status(path, ec);
-  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-    throw IoError(path, "", "is not a regular file (a device, pipe or socket)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path, "", "cannot be opened (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw IoError(path, "", "cannot be read");
-  const std::string content = text.str();
-  try {
-    return nlohmann::json::parse(content);
-  } catch (const nlohmann::json::out_of_range& e) {
-    // A number beyond double's range (fuzz finding: "1e999"); nlohmann gives no position,
-    // so find the number's first appearance.
-    const std::string message = e.what();
-    const auto quote = message.find('\'');
-    const std::string number = quote == std::string::npos ? "" : message.substr(quote + 1, message.rfind('\'') - quote - 1);
-    const auto at = number.empty() ? std::string::npos : content.find(number);
-    std::string where;
-    if (at != std::string::npos) {
-      const auto lineStart = content.rfind('\n', at);
-      where = "line " + std::to_string(1 + std::count(content.begin(), content.begin() + static_cast<std::ptrdiff_t>(at), '\n')) +
-              ", column " + std::to_string(at - (lineStart == std::string::npos ? 0 : lineStart + 1) + 1);
-    }
-    throw FormatError(path, where, "not valid JSON: the number " + number + " is beyond double precision's range");
-  } catch (const nlohmann::json::exception& e) {
-    // e.what() reads "[json.exception.parse_error.101] parse error at line L, column C: ..."
-    std::string message = e.what();
-    const auto at = message.find("] ");
-    throw FormatError(path, "", "not valid JSON: " + (at == std::string::npos ? message : message.substr(at + 2)));
-  }
-}
+nlohmann::json readJsonFile(const std::string& path) { return readJsonFileStreamed(path, {}, {}); }
 
 JsonReader::JsonReader(const nlohmann::json& value, std::string file, std::string path)
     : value_(value), file_(std::move(file)), path_(std::move(path)) {}
 
+const std::string& JsonReader::file() const { return parent_ ? parent_->file() : file_; }
+
+std::string JsonReader::path() const {
+  if (!parent_) return path_;
+  std::string path = parent_->path();
+  if (!key_) return path + "[" + std::to_string(index_) + "]";
+  return path.empty() ? *key_ : path + "." + *key_;
+}
+
 void JsonReader::fail(const std::string& problem) const {
-  throw FormatError(file_, path_.empty() ? "(document)" : path_, problem);
+  const std::string where = path();
+  throw FormatError(file(), where.empty() ? "(document)" : where, problem);
 }
 
 namespace {
@@ -73,14 +49,14 @@ JsonReader JsonReader::member(const std::string& key) const {
   requireObject();
   const auto it = value_.find(key);
   if (it == value_.end()) fail("missing key '" + key + "'");
-  return {*it, file_, path_.empty() ? key : path_ + "." + key};
+  return {*it, this, &it.key(), 0};
 }
 
 std::optional<JsonReader> JsonReader::optionalMember(const std::string& key) const {
   requireObject();
   const auto it = value_.find(key);
   if (it == value_.end()) return std::nullopt;
-  return JsonReader(*it, file_, path_.empty() ? key : path_ + "." + key);
+  return JsonReader(*it, this, &it.key(), 0);
 }
 
 bool JsonReader::has(const std::string& key) const {
@@ -96,7 +72,7 @@ void JsonReader::allowOnly(std::initializer_list<const char*> allowed) const {
     if (!known) {
       std::string list;
       for (const char* k : allowed) list += std::string(list.empty() ? "" : ", ") + k;
-      JsonReader(*it, file_, path_.empty() ? it.key() : path_ + "." + it.key())
+      JsonReader(*it, this, &it.key(), 0)
           .fail("unknown key '" + it.key() + "' (expected one of: " + list + ")");
     }
   }
@@ -121,7 +97,7 @@ std::size_t JsonReader::arraySize(std::size_t minSize, std::size_t maxSize) cons
 }
 
 JsonReader JsonReader::element(std::size_t i) const {
-  return {value_.at(i), file_, path_ + "[" + std::to_string(i) + "]"};
+  return {value_.at(i), this, nullptr, i};
 }
 
 double JsonReader::number() const {

@@ -16,14 +16,17 @@ namespace overcoat {
 // (malformed: the message gives line and column), naming the file.
 nlohmann::json readJsonFile(const std::string& path);
 
+// A reader of a value inside the document points at the reader it came from, so that its
+// path is spelled only when a problem is reported: a reader must not outlive its parent
+// (declare it in the parent's scope, as every caller does).
 class JsonReader {
  public:
   // value must outlive the reader; path is its JSON path ("" for the document itself).
   JsonReader(const nlohmann::json& value, std::string file, std::string path);
 
   const nlohmann::json& value() const { return value_; }
-  const std::string& path() const { return path_; }
-  const std::string& file() const { return file_; }
+  std::string path() const;
+  const std::string& file() const;
 
   // Throws FormatError(file, path, problem).
   [[noreturn]] void fail(const std::string& problem) const;
@@ -54,10 +57,15 @@ class JsonReader {
   std::vector<double> numbers(std::size_t n) const;
 
  private:
+  // A member (key points at the key the parent's object holds) or an element.
+  JsonReader(const nlohmann::json& value, const JsonReader* parent, const std::string* key, std::size_t index)
+      : value_(value), parent_(parent), key_(key), index_(index) {}
   void requireObject() const;
   const nlohmann::json& value_;
-  std::string file_;
-  std::string path_;
+  const JsonReader* parent_ = nullptr;  // null for the document's own reader
+  const std::string* key_ = nullptr;    // a member's key; null for an array element
+  std::size_t index_ = 0;               // an element's index
+  std::string file_, path_;             // the document's reader only
 };
 
 }  // namespace overcoat
