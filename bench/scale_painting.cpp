@@ -78,7 +78,7 @@ Painting makeScalePainting(std::size_t strokeCount, const std::string& folder, s
              onSphere.normalized().dot(toEye) < 0.45);
     const Vec2 start = camera.project(onSphere.normalized());
     const int count = 12 + static_cast<int>(rng() % 19);
-    const double length = uniform(25.0, 45.0), angle = uniform(0.0, 2.0 * M_PI), bend = uniform(-0.8, 0.8);
+    const double length = uniform(16.0, 30.0), angle = uniform(0.0, 2.0 * M_PI), bend = uniform(-0.8, 0.8);
 
     ScriptAction action;
     action.type = ActionType::Stroke;

@@ -1,6 +1,6 @@
 #pragma once
 // A generated painting of any size for scale.million_strokes: a unit-sphere proxy painted from
-// six orbit cameras with strokes shaped as an artist's (12-30 input points, 25-45 pixels long,
+// six orbit cameras with strokes shaped as an artist's (12-30 input points, 16-30 pixels long,
 // 4-12 pixels wide, so about 30 splats each; 60% level set on levels up to 0.1, 25% hair and
 // 15% feathers rising to 0.07-0.17). The strokes are placed where they would embed: each
 // input point's view ray meets the sphere of radius 1 + level, so the painting renders and

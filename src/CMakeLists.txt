@@ -4,7 +4,7 @@
 
 # util: errors, checks, and the I/O every layer shares: the durable file writer every output
 # goes through and the strict JSON reader every input goes through.
-add_library(overcoat_util STATIC util/durable_file.cpp util/json_reader.cpp util/streamed_json.cpp)
+add_library(overcoat_util STATIC util/durable_file.cpp util/json_reader.cpp util/streamed_json.cpp util/document_writer.cpp)
 target_link_libraries(overcoat_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # geometry: vectors, boxes, closest points, cameras and rays.

@@ -29,6 +29,7 @@ add_test(NAME layers.includes
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layers/check_layers.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers.includes PROPERTIES LABELS layers)
 
+add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(mesh)
 add_subdirectory(field)

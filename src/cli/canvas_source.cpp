@@ -48,7 +48,7 @@ std::unique_ptr<CanvasSource> loadCanvasSource(const std::string& path, const st
   const std::filesystem::path p(path);
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".json") return loadPaintingCanvas(path, proxyName);
+  if (ext == ".json" || ext == ".cbor") return loadPaintingCanvas(path, proxyName);
   CanvasScene scene;
   const Proxy& proxy = scene.addProxy(proxyNameOfMeshFile(path), path);
   if (!proxyName.empty() && proxyName != proxy.name)

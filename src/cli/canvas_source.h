@@ -16,7 +16,7 @@ struct CanvasSource {
 };
 
 // Loads `path` and picks the proxy named `proxyName` (empty: the only one). A mesh file
-// becomes a one-proxy scene whose proxy is named after the file's stem; a painting (.json)
+// becomes a one-proxy scene whose proxy is named after the file's stem; a painting (.json, or .cbor)
 // gives the chosen proxy with the painting's sculpt strokes on it. Throws the loaders'
 // IoError/FormatError, and ArgumentError for a proxy name the source does not hold (or
 // none given for a painting of several proxies).

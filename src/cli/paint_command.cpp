@@ -57,7 +57,7 @@ CommandRegistration registerPaintCommand(CLI::App& parent) {
             DurableFile painting(opt->output);
             std::optional<DurableFile> report;
             const std::string folder = std::filesystem::path(opt->output).parent_path().string();
-            writePainting(result.painting, folder.empty() ? "." : folder, painting);
+            writePainting(result.painting, folder.empty() ? "." : folder, painting, documentEncodingFor(opt->output));
             if (!opt->report.empty()) {
               report.emplace(opt->report);
               report->write(paintReportToJson(result.report).dump(1) + "\n");

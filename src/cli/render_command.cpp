@@ -4,6 +4,8 @@
 // one still of a painting, headless (paper 3.5). Flags are checked before any rendering,
 // and the PNG appears only when complete.
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -64,9 +66,16 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
             if (!std::filesystem::is_directory(folder))
               throw IoError(opt->output, "", "the folder " + folder.string() + " does not exist");
 
-            const Painting painting = loadPainting(opt->painting);
-            RenderScene scene = renderSceneFromPainting(painting, opt->painting);
-            if (flags.options.showProxies) attachPaintingProxies(scene, painting);
+            // The scene holds what drawing needs; the painting goes before the splats are made.
+            RenderScene scene = [&] {
+              const Painting painting = loadPainting(opt->painting);
+              RenderScene s = renderSceneFromPainting(painting, opt->painting);
+              if (flags.options.showProxies) attachPaintingProxies(s, painting);
+              return s;
+            }();
+            // The painting's many small blocks go back to the system before the splats take
+            // their place (glibc keeps freed heap otherwise).
+            malloc_trim(0);
             // Size first (chooseCamera), so an orbit frames the painting for the image's own aspect.
             Camera view = chooseCamera(scene, flags);
             if (orbitSpec) view = orbitCamera(scene, view, *orbitSpec);

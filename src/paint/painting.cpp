@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include "util/document_writer.h"
 #include "util/durable_file.h"
 #include "util/json_reader.h"
 #include "util/streamed_json.h"
@@ -182,53 +183,6 @@ nlohmann::json inputHeaderToJson(const Painting& painting, const std::string& fo
 
 std::string tipFileIn(const std::string& path, const std::string& folder) { return relativeTo(path, folder); }
 
-// Collects text and hands it to the file in large pieces.
-class ChunkedWriter {
- public:
-  explicit ChunkedWriter(DurableFile& file) : file_(file) {}
-  void add(std::string_view text) {
-    buffer_ += text;
-    if (buffer_.size() >= (4u << 20)) flush();
-  }
-  void flush() {
-    file_.write(buffer_);
-    buffer_.clear();
-  }
-
- private:
-  DurableFile& file_;
-  std::string buffer_;
-};
-
-// A member whose value is small, as dump(1) indents it, at `depth` inside the document.
-void addMember(ChunkedWriter& out, int depth, const char* key, const nlohmann::json& value, bool last = false) {
-  const std::string indent(static_cast<std::size_t>(depth), ' ');
-  std::string text = value.dump(1);
-  std::string indented;
-  for (const char c : text) {
-    indented += c;
-    if (c == '\n') indented += indent;
-  }
-  out.add(indent + nlohmann::json(key).dump() + ": " + indented + (last ? "\n" : ",\n"));
-}
-
-// A member whose value is a long array: one element per line, compact.
-template <typename Items, typename ToJson>
-void addArrayMember(ChunkedWriter& out, int depth, const char* key, const Items& items, ToJson&& toJson, bool last) {
-  const std::string indent(static_cast<std::size_t>(depth), ' ');
-  out.add(indent + nlohmann::json(key).dump() + ": [");
-  bool first = true;
-  for (const auto& item : items) {
-    out.add(first ? "\n" : ",\n");
-    out.add(indent);
-    out.add(" ");
-    out.add(toJson(item).dump());
-    first = false;
-  }
-  out.add(first ? "]" : "\n" + indent + "]");
-  out.add(last ? "\n" : ",\n");
-}
-
 }  // namespace
 
 nlohmann::json paintingToJson(const Painting& painting, const std::string& folder) {
@@ -251,37 +205,55 @@ nlohmann::json paintingToJson(const Painting& painting, const std::string& folde
           {"settings", settingsToJson(painting.settings, folder)}};
 }
 
-void writePainting(const Painting& painting, const std::string& folder, DurableFile& file) {
-  // What the strokes need comes first, so that a reader can take each stroke as it comes
-  // (loadPainting); each action, sculpt and stroke is one line.
-  ChunkedWriter out(file);
+void writePainting(const Painting& painting, const std::string& folder, DurableFile& file, DocumentEncoding encoding) {
+  // What the strokes are checked against comes first, so that a reader can take each stroke
+  // as it comes (loadPainting).
+  DocumentWriter out(file, encoding);
   const nlohmann::json input = inputHeaderToJson(painting, folder);
-  out.add("{\n");
-  addMember(out, 1, "format", "overcoat-painting");
-  addMember(out, 1, "version", kPaintingVersion);
-  addMember(out, 1, "embedding", painting.embedding);
-  addMember(out, 1, "brushes", brushesToJson(painting, folder));
-  addMember(out, 1, "settings", settingsToJson(painting.settings, folder));
-  addMember(out, 1, "proxies", input["proxies"]);
-  addMember(out, 1, "cameras", input["cameras"]);
-  out.add(" \"input\": {\n");
+  out.beginObject(10);
+  out.key("format");
+  out.value("overcoat-painting");
+  out.key("version");
+  out.value(kPaintingVersion);
+  out.key("embedding");
+  out.value(painting.embedding);
+  out.key("brushes");
+  out.value(brushesToJson(painting, folder));
+  out.key("settings");
+  out.value(settingsToJson(painting.settings, folder));
+  out.key("proxies");
+  out.value(input["proxies"]);
+  out.key("cameras");
+  out.value(input["cameras"]);
+  out.key("input");
+  out.beginObject(input.size() + 1);
   for (const char* key : {"format", "version", "seed", "proxies", "cameras"})
-    if (input.contains(key)) addMember(out, 2, key, input[key]);
+    if (input.contains(key)) {
+      out.key(key);
+      out.value(input[key]);
+    }
   const auto tipFile = [&](const std::string& path) { return tipFileIn(path, folder); };
-  addArrayMember(out, 2, "actions", painting.input.actions,
-                 [&](const ScriptAction& a) { return scriptActionToJson(a, tipFile); }, true);
-  out.add(" },\n");
-  addArrayMember(out, 1, "sculpts", painting.sculpts, sculptToJson, false);
-  addArrayMember(out, 1, "strokes", painting.strokes,
-                 [&](const PaintingStroke& s) { return strokeToJson(s, folder); }, true);
-  out.add("}\n");
-  out.flush();
+  out.key("actions");
+  out.beginArray(painting.input.actions.size());
+  for (const ScriptAction& a : painting.input.actions) out.value(scriptActionToJson(a, tipFile));
+  out.end();
+  out.end();
+  out.key("sculpts");
+  out.beginArray(painting.sculpts.size());
+  for (const PaintingSculpt& s : painting.sculpts) out.value(sculptToJson(s));
+  out.end();
+  out.key("strokes");
+  out.beginArray(painting.strokes.size());
+  for (const PaintingStroke& s : painting.strokes) out.value(strokeToJson(s, folder));
+  out.end();
+  out.end();
+  out.finish();
 }
 
 void savePainting(const Painting& painting, const std::string& path) {
   const std::string folder = std::filesystem::path(path).parent_path().string();
   DurableFile file(path);
-  writePainting(painting, folder.empty() ? "." : folder, file);
+  writePainting(painting, folder.empty() ? "." : folder, file, documentEncodingFor(path));
   file.commit();
 }
 

@@ -13,6 +13,7 @@
 
 #include "paint/input_script.h"
 #include "paint/paint_settings.h"
+#include "util/document_writer.h"
 #include "util/durable_file.h"
 
 namespace overcoat {
@@ -60,12 +61,14 @@ struct Painting {
 // The painting as JSON; proxy files are written relative to paintingFolder.
 nlohmann::json paintingToJson(const Painting& painting, const std::string& paintingFolder);
 
-// Writes the painting's JSON into `file` (proxy and tip files relative to `folder`) without
-// building it whole: the format, version, settings and input's proxies and cameras first,
-// then one line per action, sculpt and stroke. The same document as paintingToJson.
-void writePainting(const Painting& painting, const std::string& folder, DurableFile& file);
+// Writes the painting into `file` (proxy and tip files relative to `folder`) without
+// building its document whole: the format, version, settings and the input's proxies and
+// cameras first, then the actions, sculpts and strokes one by one (one line each in JSON
+// text). The same document as paintingToJson, as JSON text or CBOR (util/document_writer.h).
+void writePainting(const Painting& painting, const std::string& folder, DurableFile& file, DocumentEncoding encoding);
 
-// Saves atomically (temp file, then rename; writePainting). Throws IoError.
+// Saves atomically (temp file, then rename; writePainting), as CBOR when the path ends in
+// ".cbor", else as JSON text. Throws IoError.
 void savePainting(const Painting& painting, const std::string& path);
 
 // Reads and validates a painting, as strictly as an input script: FormatError naming the
@@ -74,7 +77,7 @@ void savePainting(const Painting& painting, const std::string& path);
 // A version newer than this build's, or older than the oldest it reads, is refused with
 // the reason. Proxy files are resolved against the painting's folder but need not exist:
 // a missing one is marked (ScriptProxy::missing) and its strokes are kept.
-// loadPainting reads the file a chunk at a time and takes its actions, sculpts and strokes
+// loadPainting reads JSON text or CBOR, whatever the file's name, a chunk at a time and takes its actions, sculpts and strokes
 // one by one (util/streamed_json.h), so neither its text nor its whole JSON tree is held.
 Painting loadPainting(const std::string& path);
 Painting parsePainting(const nlohmann::json& json, const std::string& file, const std::string& folder);

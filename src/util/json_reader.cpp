@@ -7,11 +7,8 @@
 #include <sstream>
 
 #include "util/error.h"
-#include "util/streamed_json.h"
 
 namespace overcoat {
-
-nlohmann::json readJsonFile(const std::string& path) { return readJsonFileStreamed(path, {}, {}); }
 
 JsonReader::JsonReader(const nlohmann::json& value, std::string file, std::string path)
     : value_(value), file_(std::move(file)), path_(std::move(path)) {}

@@ -12,7 +12,7 @@
 
 namespace overcoat {
 
-// Reads `path` as JSON. Throws IoError (missing, a directory or device, unreadable) or FormatError
+// Reads `path` as JSON (util/streamed_json.cpp: a chunk at a time). Throws IoError (missing, a directory or device, unreadable) or FormatError
 // (malformed: the message gives line and column), naming the file.
 nlohmann::json readJsonFile(const std::string& path);
 

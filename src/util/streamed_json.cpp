@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iterator>
 #include <memory>
+#include <string_view>
 
 #include "util/error.h"
 
@@ -38,14 +40,20 @@ class ChunkedFile {
   ChunkedFile& operator=(const ChunkedFile&) = delete;
 
   bool atEnd() const { return at_ == size_; }
+  // CBOR (RFC 8949) where the first byte opens a map, as a painting's does; JSON text
+  // cannot start so.
+  bool startsAsCborMap() const { return at_ == 0 && size_ > 0 && (static_cast<unsigned char>(buffer_[0]) & 0xe0) == 0xa0; }
   char current() const { return buffer_[at_]; }
   void advance() {
     if (++at_ == size_) refill();
   }
-  // "line L, column C" of the byte at `offset` from the file's start, if it is in the chunk
-  // at hand (else the chunk's start).
-  std::string placeOf(std::size_t offset) const {
-    const std::size_t at = offset > chunkStart_ ? std::min(offset - chunkStart_, size_) : 0;
+  // "line L, column C" where `token` last starts before byte `endOffset` of the file, if
+  // that is in the chunk at hand (else the chunk's start). The parser's offset may run a
+  // few characters past the token's end.
+  std::string placeOf(std::size_t endOffset, const std::string& token) const {
+    const std::size_t end = endOffset > chunkStart_ ? std::min(endOffset - chunkStart_, size_) : 0;
+    const std::size_t found = std::string_view(buffer_.get(), end).rfind(token);
+    const std::size_t at = found != std::string_view::npos ? found : end > token.size() ? end - token.size() : 0;
     std::size_t line = linesBefore_, column = columnBefore_;
     for (std::size_t i = 0; i < at; ++i) {
       if (buffer_[i] == '\n') ++line, column = 0;
@@ -79,20 +87,30 @@ class ChunkedFile {
 
  private:
   static constexpr std::size_t kChunkBytes = 1 << 20;
+  // The next chunk; at the end of the file the last one stays (at_ == size_), so that
+  // placeOf can still find a token in it.
   void refill() {
-    for (std::size_t i = 0; i < size_; ++i) {
-      if (buffer_[i] == '\n') ++linesBefore_, columnBefore_ = 0;
-      else ++columnBefore_;
+    // Lines and the column at the chunk's end, for placeOf: memchr finds the newlines.
+    std::size_t lines = linesBefore_, column = columnBefore_;
+    const char* p = buffer_.get();
+    const char* end = p + size_;
+    const char* lastNewline = nullptr;
+    while (const void* found = std::memchr(p, '\n', static_cast<std::size_t>(end - p))) {
+      lastNewline = static_cast<const char*>(found);
+      ++lines;
+      p = lastNewline + 1;
     }
+    column = lastNewline ? static_cast<std::size_t>(end - lastNewline - 1) : column + size_;
+    ssize_t n = 0;
+    do n = ::read(fd_, buffer_.get(), kChunkBytes);
+    while (n < 0 && errno == EINTR);
+    if (n < 0) throw IoError(path_, "", "cannot be read");
+    if (n == 0) return;  // the end: the buffer is as it was
+    linesBefore_ = lines;
+    columnBefore_ = column;
     chunkStart_ += size_;
-    at_ = size_ = 0;
-    for (;;) {
-      const ssize_t n = ::read(fd_, buffer_.get(), kChunkBytes);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) throw IoError(path_, "", "cannot be read");
-      size_ = static_cast<std::size_t>(n);
-      return;
-    }
+    at_ = 0;
+    size_ = static_cast<std::size_t>(n);
   }
   std::string path_;
   int fd_ = -1;
@@ -105,16 +123,16 @@ class ChunkedFile {
 // The parser's error as FormatError. Its text loses the "[json.exception.parse_error.101] "
 // prefix; a number beyond double's range (fuzz finding: "1e999"), which nlohmann reports
 // with no place, gets the place where it starts.
-[[noreturn]] void throwParseError(const std::string& path, const ChunkedFile& file, std::size_t endOffset,
+[[noreturn]] void throwParseError(const std::string& path, const ChunkedFile& file, bool cbor, std::size_t endOffset,
                                   const std::string& token, const nlohmann::detail::exception& e) {
   if (e.id == 406) {
-    const std::size_t start = endOffset > token.size() ? endOffset - token.size() : 0;
-    throw FormatError(path, file.placeOf(start),
+    throw FormatError(path, file.placeOf(endOffset, token),
                       "not valid JSON: the number " + token + " is beyond double precision's range");
   }
   const std::string message = e.what();
   const auto at = message.find("] ");
-  throw FormatError(path, "", "not valid JSON: " + (at == std::string::npos ? message : message.substr(at + 2)));
+  throw FormatError(path, "", std::string(cbor ? "not valid CBOR: " : "not valid JSON: ") +
+                                  (at == std::string::npos ? message : message.substr(at + 2)));
 }
 
 // Builds the document from the parser's events, as nlohmann's own DOM parser does, except
@@ -122,11 +140,11 @@ class ChunkedFile {
 // handler when it closes.
 class StreamingBuilder final : public nlohmann::json_sax<Json> {
  public:
-  StreamingBuilder(const std::string& path, const ChunkedFile& file, const std::vector<JsonKeyPath>& arrays,
-                   const JsonElementHandler& onElement)
-      : path_(path), file_(file), arrays_(arrays), onElement_(onElement) {}
+  StreamingBuilder(const std::string& path, const ChunkedFile& file, bool cbor, const std::vector<JsonKeyPath>& arrays,
+                   const JsonElementHandler& onElement, Json& document)
+      : path_(path), file_(file), cbor_(cbor), arrays_(arrays), onElement_(onElement), document_(document) {}
 
-  Json& document() { return root_; }
+  void done() { document_ = std::move(root_); }
 
   bool null() override { return scalar(nullptr); }
   bool boolean(bool v) override { return scalar(v); }
@@ -144,7 +162,7 @@ class StreamingBuilder final : public nlohmann::json_sax<Json> {
   bool end_object() override { return close(); }
   bool end_array() override { return close(); }
   bool parse_error(std::size_t offset, const std::string& token, const nlohmann::detail::exception& e) override {
-    throwParseError(path_, file_, offset, token, e);
+    throwParseError(path_, file_, cbor_, offset, token, e);
   }
 
  private:
@@ -223,8 +241,10 @@ class StreamingBuilder final : public nlohmann::json_sax<Json> {
 
   const std::string& path_;
   const ChunkedFile& file_;
+  const bool cbor_;
   const std::vector<JsonKeyPath>& arrays_;
   const JsonElementHandler& onElement_;
+  Json& document_;
   Json root_, element_;
   std::vector<Frame> frames_;
   std::size_t elementDepth_ = 0;  // depth inside the element being built (0: none)
@@ -233,8 +253,9 @@ class StreamingBuilder final : public nlohmann::json_sax<Json> {
 // Reads events only until the top-level "format" member's value.
 class FormatSniffer final : public nlohmann::json_sax<Json> {
  public:
-  FormatSniffer(const std::string& path, const ChunkedFile& file) : path_(path), file_(file) {}
-  std::string format;
+  FormatSniffer(const std::string& path, const ChunkedFile& file, bool cbor, std::string& format)
+      : path_(path), file_(file), cbor_(cbor), format_(format) {}
+  void done() {}
 
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
@@ -243,7 +264,7 @@ class FormatSniffer final : public nlohmann::json_sax<Json> {
   bool number_float(number_float_t, const string_t&) override { return value(); }
   bool string(string_t& v) override {
     if (depth_ == 1 && atFormat_) {
-      format = v;
+      format_ = v;
       return false;  // found: read no further
     }
     return value();
@@ -258,7 +279,7 @@ class FormatSniffer final : public nlohmann::json_sax<Json> {
   bool end_object() override { return close(); }
   bool end_array() override { return close(); }
   bool parse_error(std::size_t offset, const std::string& token, const nlohmann::detail::exception& e) override {
-    throwParseError(path_, file_, offset, token, e);
+    throwParseError(path_, file_, cbor_, offset, token, e);
   }
 
  private:
@@ -280,25 +301,44 @@ class FormatSniffer final : public nlohmann::json_sax<Json> {
   }
   const std::string& path_;
   const ChunkedFile& file_;
+  const bool cbor_;
+  std::string& format_;
   int depth_ = 0;
   bool atFormat_ = false;
 };
+
+// Reads the file into the handler's events; CBOR too where allowCbor and it starts as one.
+template <typename Handler, typename... Args>
+void parseFile(const std::string& path, bool allowCbor, ChunkedFile& file, Args&&... args) {
+  const bool cbor = allowCbor && file.startsAsCborMap();
+  Handler handler(path, file, cbor, std::forward<Args>(args)...);
+  Json::sax_parse(ChunkedFile::Iterator(&file), ChunkedFile::Iterator(), &handler,
+                  cbor ? Json::input_format_t::cbor : Json::input_format_t::json);
+  handler.done();
+}
+
+Json readStreamed(const std::string& path, const std::vector<JsonKeyPath>& arrays, const JsonElementHandler& onElement,
+                  bool allowCbor) {
+  ChunkedFile file(path);
+  Json document;
+  parseFile<StreamingBuilder>(path, allowCbor, file, arrays, onElement, document);
+  return document;
+}
 
 }  // namespace
 
 Json readJsonFileStreamed(const std::string& path, const std::vector<JsonKeyPath>& arrays,
                           const JsonElementHandler& onElement) {
-  ChunkedFile file(path);
-  StreamingBuilder builder(path, file, arrays, onElement);
-  Json::sax_parse(ChunkedFile::Iterator(&file), ChunkedFile::Iterator(), &builder);
-  return std::move(builder.document());
+  return readStreamed(path, arrays, onElement, true);
 }
+
+Json readJsonFile(const std::string& path) { return readStreamed(path, {}, {}, false); }
 
 std::string jsonFileFormat(const std::string& path) {
   ChunkedFile file(path);
-  FormatSniffer sniffer(path, file);
-  Json::sax_parse(ChunkedFile::Iterator(&file), ChunkedFile::Iterator(), &sniffer);
-  return sniffer.format;
+  std::string format;
+  parseFile<FormatSniffer>(path, true, file, format);
+  return format;
 }
 
 }  // namespace overcoat

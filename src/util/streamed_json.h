@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "util/json_reader.h"
+
 namespace overcoat {
 
 // An array to stream, by the object keys that lead to it from the document ({"strokes"},
@@ -22,12 +24,13 @@ using JsonKeyPath = std::vector<std::string>;
 using JsonElementHandler =
     std::function<bool(std::size_t array, std::size_t index, nlohmann::json& element, const nlohmann::json& partial)>;
 
-// Reads `path` as JSON, as readJsonFile does (the same IoError and FormatError), streaming
-// the elements of `arrays` through `onElement`.
+// Reads `path` as readJsonFile does (the same IoError and FormatError), streaming the
+// elements of `arrays` through `onElement`. A file whose first byte opens a CBOR map is read
+// as CBOR (RFC 8949), the binary encoding of the same document (util/document_writer.h).
 nlohmann::json readJsonFileStreamed(const std::string& path, const std::vector<JsonKeyPath>& arrays,
                                     const JsonElementHandler& onElement);
 
-// The string value of the document's top-level "format" member, read no further than it
+// The string value of the document's (JSON or CBOR) top-level "format" member, read no further than it
 // ("" when the document is not an object or has no such string before its end). Throws
 // readJsonFile's IoError, and its FormatError for malformed JSON before the member.
 std::string jsonFileFormat(const std::string& path);

@@ -227,3 +227,110 @@ TEST_CASE("the painting's splat order round-trips; absent, it is eq. 10's", "[pa
   test::writeJson(path, j);
   CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("settings.splat_order") && Catch::Contains("view_axis"));
 }
+
+namespace {
+
+// `j` (a painting's JSON) with its keys in the order savePainting writes them, so that a
+// reader takes its actions, sculpts and strokes as they come.
+nlohmann::ordered_json inStreamedOrder(const nlohmann::json& j) {
+  nlohmann::ordered_json o;
+  for (const char* key : {"format", "version", "embedding", "brushes", "settings", "proxies", "cameras"}) o[key] = j[key];
+  nlohmann::ordered_json input;
+  for (const char* key : {"format", "version", "seed", "proxies", "cameras", "actions"})
+    if (j["input"].contains(key)) input[key] = j["input"][key];
+  o["input"] = input;
+  o["sculpts"] = j["sculpts"];
+  o["strokes"] = j["strokes"];
+  for (const auto& [key, value] : j.items())
+    if (!o.contains(key)) o[key] = value;  // keys a painting does not have, last
+  return o;
+}
+
+void writeBytesTo(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+template <typename J>
+std::string cborOf(const J& j) {
+  const std::vector<std::uint8_t> bytes = J::to_cbor(j);
+  return {bytes.begin(), bytes.end()};
+}
+
+}  // namespace
+
+TEST_CASE("a painting reads the same streamed or whole, as JSON text or CBOR", "[paint][painting]") {
+  const test::TempFolder folder("streamed-painting");
+  const Painting painting = replayInputScript(scriptIn(folder, test::validScript())).painting;
+  const nlohmann::json expected = paintingToJson(painting, folder.file(""));
+
+  // What savePainting writes is paintingToJson's document, as text and as CBOR.
+  savePainting(painting, folder.file("streamed.json"));
+  savePainting(painting, folder.file("streamed.cbor"));
+  CHECK(nlohmann::json::parse(readBytes(folder.file("streamed.json"))) == expected);
+  const std::string cbor = readBytes(folder.file("streamed.cbor"));
+  CHECK(nlohmann::json::from_cbor(cbor) == expected);
+  CHECK(cbor.size() < readBytes(folder.file("streamed.json")).size());
+  // nlohmann's own files (keys sorted: the version after the strokes) are read whole.
+  test::writeJson(folder.file("sorted.json"), expected);
+  writeBytesTo(folder.file("sorted.cbor"), cborOf(expected));
+  // A CBOR painting is read whatever its name.
+  writeBytesTo(folder.file("named.json"), cbor);
+  for (const char* name : {"streamed.json", "streamed.cbor", "sorted.json", "sorted.cbor", "named.json"}) {
+    INFO(name);
+    const Painting back = loadPainting(folder.file(name));
+    CHECK(paintingToJson(back, folder.file("")) == expected);
+    CHECK(back.input.actions.size() == painting.input.actions.size());
+    for (std::size_t i = 0; i < back.input.actions.size(); ++i)
+      CHECK(back.input.actions[i].tool.jitter.seed == painting.input.actions[i].tool.jitter.seed);
+  }
+  // Saving what was read gives the same bytes.
+  savePainting(loadPainting(folder.file("streamed.cbor")), folder.file("again.json"));
+  CHECK(readBytes(folder.file("again.json")) == readBytes(folder.file("streamed.json")));
+}
+
+TEST_CASE("a streamed painting's errors name the element and the place", "[paint][painting]") {
+  const test::TempFolder folder("streamed-painting-errors");
+  const Painting painting = replayInputScript(scriptIn(folder, test::validScript())).painting;
+  const nlohmann::json good = paintingToJson(painting, folder.file(""));
+  const std::string path = folder.file("bad.json"), cborPath = folder.file("bad.cbor");
+  const auto refused = [&](const nlohmann::json& j, const std::string& where, const std::string& problem) {
+    writeBytesTo(path, inStreamedOrder(j).dump(1));
+    CHECK_THROWS_WITH(loadPainting(path), Catch::Contains(path) && Catch::Contains(where) && Catch::Contains(problem));
+    writeBytesTo(cborPath, cborOf(inStreamedOrder(j)));
+    CHECK_THROWS_WITH(loadPainting(cborPath), Catch::Contains(cborPath) && Catch::Contains(where) && Catch::Contains(problem));
+  };
+  nlohmann::json j = good;
+  j["strokes"][1]["rays"].erase(j["strokes"][1]["rays"].begin());
+  refused(j, "strokes[1].rays", "expected an array of");
+  j = good;
+  j["strokes"][1]["rays"][0] = {0.0, 0.0, 2.0};
+  refused(j, "strokes[1].rays[0]", "unit length");
+  j = good;
+  j["strokes"][0]["action"] = 99;
+  refused(j, "strokes[0].action", "no such input action (the input has 3)");
+  j = good;
+  j["input"]["actions"][2]["proxy"] = "teapot";
+  refused(j, "input.actions[2].proxy", "unknown proxy 'teapot'");
+  j = good;
+  j["sculpts"][0]["radius"] = -1.0;
+  refused(j, "sculpts[0].radius", "expected a number in");
+  j = good;
+  j["version"] = 9;
+  refused(j, "version", "version 9 was written by a newer");
+  j = good;
+  j["format"] = "overcoat-input";
+  refused(j, "format", "expected \"overcoat-painting\"");
+  j = good;
+  j["colour"] = 1;
+  refused(j, "colour", "unknown key 'colour'");
+  // Two "strokes" arrays: the reader does not add them up.
+  std::string text = inStreamedOrder(good).dump(1);
+  text.insert(text.rfind('}'), ", \"strokes\": " + good["strokes"].dump());
+  writeBytesTo(path, text);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("strokes[0]") && Catch::Contains("a second 'strokes' array"));
+  // A painting cut short.
+  text = inStreamedOrder(good).dump(1);
+  writeBytesTo(path, text.substr(0, text.size() / 2));
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("not valid JSON"));
+  const std::string cbor = cborOf(inStreamedOrder(good));
+  writeBytesTo(cborPath, cbor.substr(0, cbor.size() / 2));
+  CHECK_THROWS_WITH(loadPainting(cborPath), Catch::Contains("not valid CBOR"));
+}
