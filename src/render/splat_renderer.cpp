@@ -348,19 +348,19 @@ void SplatRenderer::upload(std::size_t count, At&& at, int widthPixels, int heig
   endBlendedDraw(widthPixels, heightPixels, "drawing splats");
 }
 
-template <typename At>
-void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int heightPixels) {
+void SplatRenderer::composite(std::span<const SplatInstance> splats, std::span<const std::uint32_t> order,
+                              int widthPixels, int heightPixels) {
+  const std::size_t count = order.empty() ? splats.size() : order.size();
+  const auto at = [&](std::size_t i) -> const SplatInstance& { return order.empty() ? splats[i] : splats[order[i]]; };
   lastFragments_ = 0;
   lastDrawCalls_ = 0;
   lastBinSeconds_ = 0;
   if (count == 0 || widthPixels <= 0 || heightPixels <= 0) return;
-  ordered_.resize(count);
   tileRecords_.resize(count);
   TileSplatRecord* records = tileRecords_.data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1 << 13), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const SplatInstance& s = at(i);
-      ordered_[i] = s;
       const float perPixel = 1.0f / std::max(s.radiusPixels, 1e-6f);
       TileSplatRecord& c = records[i];
       std::uint32_t xBits = 0;
@@ -376,7 +376,7 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
   // Binning, timed apart: the gather above is what every primitive does (into its buffer).
   const auto binStart = std::chrono::steady_clock::now();
   bins_.tileSizePixels = kTileSizePixels;
-  binSplatsIntoTiles(ordered_, widthPixels, heightPixels, bins_);
+  binSplatsIntoTiles(splats, order, widthPixels, heightPixels, bins_);
   tileList_.clear();
   for (int ty = 0; ty < bins_.tilesDown; ++ty)
     for (int tx = 0; tx < bins_.tilesAcross; ++tx) {
@@ -396,7 +396,7 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
   const std::size_t blockLimit = static_cast<std::size_t>(std::max(maxBlockBytes, 0));
   if (std::min(maxViewport[0], maxViewport[1]) - std::max(widthPixels, heightPixels) < 2 * kTileSizePixels ||
       count * sizeof(TileSplatRecord) > blockLimit || bins_.entries.size() * sizeof(std::uint32_t) > blockLimit) {
-    upload(count, [&](std::size_t i) -> const SplatInstance& { return ordered_[i]; }, widthPixels, heightPixels);
+    upload(count, at, widthPixels, heightPixels);
     return;
   }
 
@@ -439,13 +439,13 @@ void SplatRenderer::composite(std::size_t count, At&& at, int widthPixels, int h
 
 void SplatRenderer::draw(const SplatList& splats, const std::vector<std::uint32_t>& order, int w, int h) {
   const auto at = [&](std::size_t i) -> const SplatInstance& { return splats.splats[order[i]]; };
-  if (primitive_ == SplatPrimitive::TileCompositor) composite(order.size(), at, w, h);
+  if (primitive_ == SplatPrimitive::TileCompositor) composite(splats.splats, order, w, h);
   else upload(order.size(), at, w, h);
 }
 
 void SplatRenderer::drawInstances(std::span<const SplatInstance> instances, int w, int h) {
   const auto at = [&](std::size_t i) -> const SplatInstance& { return instances[i]; };
-  if (primitive_ == SplatPrimitive::TileCompositor) composite(instances.size(), at, w, h);
+  if (primitive_ == SplatPrimitive::TileCompositor) composite(instances, {}, w, h);
   else upload(instances.size(), at, w, h);
 }
 

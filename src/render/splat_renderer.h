@@ -108,9 +108,10 @@ class SplatRenderer {
   // viewport to the image.
   void beginBlendedDraw();
   void endBlendedDraw(int widthPixels, int heightPixels, const char* what);
-  // TileCompositor: bins splat at(0), at(1), ... into tiles and composites them.
-  template <typename At>
-  void composite(std::size_t count, At&& at, int widthPixels, int heightPixels);
+  // TileCompositor: bins splats[order[0]], splats[order[1]], ... (an empty order: the splats
+  // as they are) into tiles and composites them, reading them in place.
+  void composite(std::span<const SplatInstance> splats, std::span<const std::uint32_t> order, int widthPixels,
+                 int heightPixels);
 
   // The quad and point programs of one shader variant.
   struct Programs {
@@ -146,7 +147,6 @@ class SplatRenderer {
   std::size_t capacity_ = 0;      // splats the buffer holds
   float maxPointHalfPixels_ = 0;  // the largest point's half size, pixels
   std::vector<std::uint8_t> isQuad_;
-  std::vector<SplatInstance> ordered_;   // TileCompositor: the splats in drawing order
   // One splat as splat_tile.frag reads it (std430, 16 bytes: each lane of every loop
   // iteration gathers it, so every word counts; 32 bytes with 16-bit colour measured 3-5%
   // slower). The colour is rounded to 8 bits, as each blend into the RGBA8 target rounds it

@@ -77,19 +77,25 @@ SplatReach splatReach(const SplatInstance& s) {
 }
 
 void binSplatsIntoTiles(std::span<const SplatInstance> splats, int widthPixels, int heightPixels, SplatTileBins& bins) {
+  binSplatsIntoTiles(splats, {}, widthPixels, heightPixels, bins);
+}
+
+void binSplatsIntoTiles(std::span<const SplatInstance> splats, std::span<const std::uint32_t> order, int widthPixels,
+                        int heightPixels, SplatTileBins& bins) {
+  const std::size_t count = order.empty() ? splats.size() : order.size();
   const int size = bins.tileSizePixels;
   bins.tilesAcross = (std::max(widthPixels, 0) + size - 1) / size;
   bins.tilesDown = (std::max(heightPixels, 0) + size - 1) / size;
   const std::size_t tiles = bins.tileCount();
   bins.tileStart.assign(tiles + 1, 0);
   bins.entries.clear();
-  if (tiles == 0 || splats.empty()) return;
+  if (tiles == 0 || count == 0) return;
 
   std::vector<TileFootprint>& footprints = bins.footprints;
-  footprints.assign(splats.size(), TileFootprint{});
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, splats.size(), 1 << 13), [&](const auto& r) {
+  footprints.assign(count, TileFootprint{});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1 << 13), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const SplatInstance& s = splats[i];
+      const SplatInstance& s = order.empty() ? splats[i] : splats[order[i]];
       SplatReach reach = splatReach(s);
       // The tile compositor's brush axis is half precision: a brush may come out larger by
       // a part in 2^11, and an axis component below the smallest normal half shifts its
@@ -123,7 +129,7 @@ void binSplatsIntoTiles(std::span<const SplatInstance> splats, int widthPixels, 
   {
     std::vector<std::uint32_t>& next = bins.cursor;
     next.assign(bandStart.begin(), bandStart.end() - 1);
-    for (std::size_t k = splats.size(); k-- > 0;) {
+    for (std::size_t k = count; k-- > 0;) {
       const TileFootprint& f = footprints[k];
       for (int b = f.y0 / rowsPerBand; f.x1 >= f.x0 && b <= f.y1 / rowsPerBand; ++b)
         bandFootprints[next[b]++] = f;

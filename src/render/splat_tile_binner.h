@@ -52,5 +52,9 @@ SplatReach splatReach(const SplatInstance& s);
 // widthPixels x heightPixels image, reusing bins' storage. Runs in parallel over bands of
 // tile rows; each tile's order is the same as a serial pass would give.
 void binSplatsIntoTiles(std::span<const SplatInstance> splats, int widthPixels, int heightPixels, SplatTileBins& bins);
+// The same for splats[order[0]], splats[order[1]], ... (an empty order: splats as they
+// are), without a copy of them in that order; entries index the order.
+void binSplatsIntoTiles(std::span<const SplatInstance> splats, std::span<const std::uint32_t> order, int widthPixels,
+                        int heightPixels, SplatTileBins& bins);
 
 }  // namespace overcoat

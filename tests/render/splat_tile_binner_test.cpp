@@ -137,4 +137,25 @@ TEST_CASE("No brush mask covers a pixel centre beyond the reach the splats are b
   CHECK(coveredInside > 1000);  // the reach is not vacuous: masks do cover within it
 }
 
+TEST_CASE("Binning through an order bins the splats as a copy in that order would", "[render]") {
+  const int w = 97, h = 61;
+  const std::vector<SplatInstance> splats = randomSplats(600, w, h, 11);
+  std::vector<std::uint32_t> order(400);
+  std::mt19937 rng(3);
+  for (std::uint32_t& k : order) k = static_cast<std::uint32_t>(rng() % splats.size());  // repeats, and some never
+  std::vector<SplatInstance> copy;
+  for (const std::uint32_t k : order) copy.push_back(splats[k]);
+  SplatTileBins viaOrder, viaCopy;
+  binSplatsIntoTiles(splats, order, w, h, viaOrder);
+  binSplatsIntoTiles(copy, w, h, viaCopy);
+  CHECK(viaOrder.tileStart == viaCopy.tileStart);
+  CHECK(viaOrder.entries == viaCopy.entries);
+  CHECK(!viaOrder.entries.empty());
+  // An empty order is the splats as they are.
+  SplatTileBins asTheyAre;
+  binSplatsIntoTiles(splats, {}, w, h, asTheyAre);
+  binSplatsIntoTiles(splats, w, h, viaCopy);
+  CHECK(asTheyAre.entries == viaCopy.entries);
+}
+
 }  // namespace overcoat
