@@ -66,10 +66,11 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
             if (!std::filesystem::is_directory(folder))
               throw IoError(opt->output, "", "the folder " + folder.string() + " does not exist");
 
-            // The scene holds what drawing needs; the painting goes before the splats are made.
+            // The scene takes the strokes' arrays (attaching the proxies needs the rest of the
+            // painting), and the painting goes before the splats are made.
             RenderScene scene = [&] {
-              const Painting painting = loadPainting(opt->painting);
-              RenderScene s = renderSceneFromPainting(painting, opt->painting);
+              Painting painting = loadPainting(opt->painting);
+              RenderScene s = renderSceneFromPainting(std::move(painting), opt->painting);
               if (flags.options.showProxies) attachPaintingProxies(s, painting);
               return s;
             }();
@@ -84,7 +85,9 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
             std::unique_ptr<GlContext> context = createHeadlessContext();
             PaintingRenderer renderer(*context, scene);
             FrameTimings timings;
-            const RgbaImage image = renderer.render(view, flags.options, &timings);
+            RenderOptions options = flags.options;
+            options.keepFrameMemory = false;  // one frame: each step's memory goes when it is done
+            const RgbaImage image = renderer.render(view, options, &timings);
             writePngAtomic(opt->output, image);
             if (!opt->quiet)
               std::printf("%s: %dx%d, %zu strokes, %zu splats (generate %.1f ms, sort %.1f ms, draw %.1f ms) on %s\n",

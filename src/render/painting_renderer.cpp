@@ -247,15 +247,18 @@ void PaintingRenderer::renderToTarget(const Camera& camera, const RenderOptions&
     auto t0 = std::chrono::steady_clock::now();
     generator_->generate(scene_.strokes, camera, generatorOptions, *frameSplats_);
     t.generateSeconds = secondsSince(t0);
+    if (!options.keepFrameMemory) generator_->releaseWorkingMemory();
     t0 = std::chrono::steady_clock::now();
     const std::vector<std::uint32_t> order = backToFrontOrder(frameSplats_->depthKeys, options.sort);
     t.sortSeconds = secondsSince(t0);
     t0 = std::chrono::steady_clock::now();
+    splats_->setKeepWorkingMemory(options.keepFrameMemory);
     splats_->draw(*frameSplats_, order, camera.widthPixels, camera.heightPixels);
     gl.Finish();
     t.drawSeconds = secondsSince(t0);
     t.binSeconds = splats_->lastBinSeconds();
     t.splats = frameSplats_->size();
+    if (!options.keepFrameMemory) *frameSplats_ = SplatList();
   }
 
   const auto overlayStart = std::chrono::steady_clock::now();

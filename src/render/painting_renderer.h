@@ -48,6 +48,9 @@ struct RenderOptions {
   std::optional<LevelPreview> levelPreview;
   Vec4 levelPreviewColor = Vec4(0.95, 0.55, 0.15, 0.35);  // straight RGB and opacity
   SplatSortAlgorithm sort = kDefaultSplatSort;
+  // Keep the frame's splats and working storage for the next frame (faster frames), or free
+  // each as soon as its step is done (one still of a huge painting: a lower peak).
+  bool keepFrameMemory = true;
 };
 
 struct FrameTimings {

@@ -3,6 +3,7 @@
 #include <climits>
 #include <filesystem>
 #include <map>
+#include <type_traits>
 
 #include "paint/document_canvas.h"
 #include "render/brush_shape.h"
@@ -71,30 +72,40 @@ double widthForPressureSetting(double widthStored, double pressure, double k, do
 // goes to `opacity` once, never squared. The brush's pressure settings: the width is
 // rescaled here (widthForPressureSetting), so the splat generator's pressureToWidth stays 0;
 // pressureToOpacity is the generator's own.
-RenderStroke renderStroke(const PaintingStroke& s, const Camera* camera, const std::string& file, std::size_t index) {
+// A copy of v, or v moved out where it may be changed.
+template <typename V>
+std::remove_const_t<V> moveOrCopy(V& v) {
+  if constexpr (std::is_const_v<V>) return v;
+  else return std::move(v);
+}
+
+// The stroke's per-point arrays are copied from a const stroke, and moved out of one that
+// is not.
+template <typename Stroke>
+RenderStroke renderStroke(Stroke& s, const Camera* camera, const std::string& file, std::size_t index) {
   RenderStroke r;
   if (s.seq > static_cast<std::size_t>(INT_MAX))
     throw FormatError(file, at("strokes", index) + ".seq",
                       "sequence number " + std::to_string(s.seq) + " is beyond the renderer's range (" +
                           std::to_string(INT_MAX) + ")");
   r.seq = static_cast<int>(s.seq);
-  r.pointsWorld = s.pointsWorld;
-  r.raysWorld = s.rays;
-  r.widthWorld = s.widthWorld;
-  if (s.brush.pressureToWidth != 1.0)
-    for (std::size_t i = 0; i < r.widthWorld.size() && i < s.pressure.size(); ++i) {
-      const double full = camera ? s.brush.widthPixels * camera->worldPerPixel(s.pointsWorld[i]) : 0.0;
-      r.widthWorld[i] = widthForPressureSetting(s.widthWorld[i], s.pressure[i], s.brush.pressureToWidth, full);
-    }
-  r.pressure = s.pressure;
-  r.brush.pressureToWidth = 0.0;
-  r.brush.pressureToOpacity = s.brush.pressureToOpacity;
-  r.color = Vec4(s.brush.color[0], s.brush.color[1], s.brush.color[2], 1.0);
-  r.opacity = s.brush.color[3];
   const std::optional<BrushShape> shape = parseBrushShape(s.brush.shape);
   if (!shape)
     throw FormatError(file, at("strokes", index) + ".brush.shape",
                       "the renderer has no brush shape '" + s.brush.shape + "'");
+  r.widthWorld = moveOrCopy(s.widthWorld);
+  if (s.brush.pressureToWidth != 1.0)
+    for (std::size_t i = 0; i < r.widthWorld.size() && i < s.pressure.size(); ++i) {
+      const double full = camera ? s.brush.widthPixels * camera->worldPerPixel(s.pointsWorld[i]) : 0.0;
+      r.widthWorld[i] = widthForPressureSetting(r.widthWorld[i], s.pressure[i], s.brush.pressureToWidth, full);
+    }
+  r.pointsWorld = moveOrCopy(s.pointsWorld);
+  r.raysWorld = moveOrCopy(s.rays);
+  r.pressure = moveOrCopy(s.pressure);
+  r.brush.pressureToWidth = 0.0;
+  r.brush.pressureToOpacity = s.brush.pressureToOpacity;
+  r.color = Vec4(s.brush.color[0], s.brush.color[1], s.brush.color[2], 1.0);
+  r.opacity = s.brush.color[3];
   r.brush.shape = *shape;
   return r;
 }
@@ -113,10 +124,9 @@ BrushTexture readTip(const std::string& path, std::filesystem::file_time_type ti
   return loadBrushTip(path, kBrushTipTexturePixels);
 }
 
-}  // namespace
-
-RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file, bool allowMissingTips,
-                                    const RenderScene* previous) {
+// P is Painting (its strokes' arrays are moved out) or const Painting (copied).
+template <typename P>
+RenderScene sceneOf(P& painting, const std::string& file, bool allowMissingTips, const RenderScene* previous) {
   RenderScene scene;
   scene.sourcePath = file;
   scene.cameras = painting.input.cameras;
@@ -131,7 +141,7 @@ RenderScene renderSceneFromPainting(const Painting& painting, const std::string&
   scene.strokes.reserve(painting.strokes.size());
   std::map<std::string, int> tipOfFile;  // -1: could not be read
   for (std::size_t i = 0; i < painting.strokes.size(); ++i) {
-    const PaintingStroke& stroke = painting.strokes[i];
+    auto& stroke = painting.strokes[i];
     const ScriptCamera* camera = painting.input.findCamera(stroke.camera);
     scene.strokes.push_back(renderStroke(stroke, camera ? &camera->camera : nullptr, file, i));
     if (stroke.brush.tip.empty()) continue;
@@ -159,6 +169,18 @@ RenderScene renderSceneFromPainting(const Painting& painting, const std::string&
   scene.depthOffsetWorld = painting.settings.depthOffsetWorld;
   scene.splatOrder = painting.settings.splatOrder;
   return scene;
+}
+
+}  // namespace
+
+RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file, bool allowMissingTips,
+                                    const RenderScene* previous) {
+  return sceneOf(painting, file, allowMissingTips, previous);
+}
+
+RenderScene renderSceneFromPainting(Painting&& painting, const std::string& file, bool allowMissingTips,
+                                    const RenderScene* previous) {
+  return sceneOf(painting, file, allowMissingTips, previous);
 }
 
 RenderScene loadRenderScene(const std::string& path) { return renderSceneFromPainting(loadPainting(path), path); }

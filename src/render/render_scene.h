@@ -67,6 +67,11 @@ inline constexpr int kMaxImageSidePixels = 16384;
 // unchanged files are reused (the app rebuilds its scene on every change).
 RenderScene renderSceneFromPainting(const Painting& painting, const std::string& file, bool allowMissingTips = false,
                                     const RenderScene* previous = nullptr);
+// The same, moving each stroke's points, rays, widths and pressures out of `painting`
+// instead of copying them (a painting of a million strokes is gigabytes); the rest of the
+// painting stays as it was, for attachPaintingProxies.
+RenderScene renderSceneFromPainting(Painting&& painting, const std::string& file, bool allowMissingTips = false,
+                                    const RenderScene* previous = nullptr);
 
 // Gives the scene the field of each of its visible proxies from `canvas`, which has synced
 // the same painting (canvasOfPainting, or the app's live canvas). requireAll: throws the

@@ -54,6 +54,8 @@ class SplatGenerator {
   // Fills `out` (its storage reused) with the splats of `strokes` seen by `camera`.
   void generate(const std::vector<RenderStroke>& strokes, const Camera& camera,
                 const SplatGeneratorOptions& options, SplatList& out);
+  // Frees the per-block storage the next frame would reuse.
+  void releaseWorkingMemory() { blocks_ = {}; }
 
  private:
   std::vector<SplatList> blocks_;  // per block of strokes, reused

@@ -355,6 +355,7 @@ void SplatRenderer::composite(std::span<const SplatInstance> splats, std::span<c
   lastFragments_ = 0;
   lastDrawCalls_ = 0;
   lastBinSeconds_ = 0;
+  lastTileEntries_ = 0;
   if (count == 0 || widthPixels <= 0 || heightPixels <= 0) return;
   tileRecords_.resize(count);
   TileSplatRecord* records = tileRecords_.data();
@@ -386,6 +387,12 @@ void SplatRenderer::composite(std::span<const SplatInstance> splats, std::span<c
       tileList_.insert(tileList_.end(), {static_cast<std::uint32_t>(tx), static_cast<std::uint32_t>(ty), first, n});
     }
   lastBinSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - binStart).count();
+  lastTileEntries_ = bins_.entries.size();
+  const auto release = [](auto& v) { std::remove_reference_t<decltype(v)>().swap(v); };
+  if (!keepWorkingMemory_) {
+    release(bins_.footprints);
+    release(bins_.bandFootprints);
+  }
   if (tileList_.empty()) return;
 
   // Beyond what this context can hold (a storage block over its limit, or an image so near
@@ -418,6 +425,10 @@ void SplatRenderer::composite(std::span<const SplatInstance> splats, std::span<c
   uploadBuffer(GL_ARRAY_BUFFER, tiles_, tileBufferBytes_[2], tileList_.data(), tileList_.size() * sizeof(std::uint32_t));
   gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, tileSplats_.id());
   gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileEntries_.id());
+  if (!keepWorkingMemory_) {
+    release(tileRecords_);
+    release(bins_.entries);
+  }
 
   // Points are culled by their centre, and the last tile's centre may lie past the image's
   // edge: the viewport grows by a tile on every side.

@@ -89,6 +89,10 @@ class SplatRenderer {
   // When on, each draw counts the fragments it rasterises (an occlusion query; it waits
   // for the draw to finish). For the bench's fill-rate comparison.
   void setCountFragments(bool on) { countFragments_ = on; }
+  // Whether the tile compositor keeps its working storage (bins, records) from frame to frame
+  // (the default: fresh memory costs a page fault per page) or frees each piece once the GL
+  // holds what it is for (a single still of a huge painting peaks lower).
+  void setKeepWorkingMemory(bool on) { keepWorkingMemory_ = on; }
   // Fragments the last draw rasterised; 0 unless counting is on.
   std::uint64_t lastFragmentCount() const { return lastFragments_; }
   // Draw calls the last draw took (more than one when big splats interrupt the points).
@@ -96,7 +100,7 @@ class SplatRenderer {
   // TileCompositor: wall seconds of the last draw's CPU binning (after the gather every
   // primitive does), and its (tile, splat) entries.
   double lastBinSeconds() const { return lastBinSeconds_; }
-  std::size_t lastTileEntries() const { return bins_.entries.size(); }
+  std::size_t lastTileEntries() const { return lastTileEntries_; }
 
  private:
   // Copies splat at(0), at(1), ... into the mapped instance buffer in parallel, marking
@@ -164,6 +168,8 @@ class SplatRenderer {
   std::vector<std::uint32_t> tileList_;  // TileCompositor: (x, y, first entry, count) per non-empty tile
   double lastBinSeconds_ = 0;
   bool countFragments_ = false;
+  bool keepWorkingMemory_ = true;
+  std::size_t lastTileEntries_ = 0;
   std::uint64_t lastFragments_ = 0;
   std::size_t lastDrawCalls_ = 0;
 };
