@@ -20,6 +20,6 @@ target_link_libraries(overcoat PRIVATE overcoat_cli_render overcoat_render)
 # `overcoat paint` (issue 4): input scripts to paintings.
 target_sources(overcoat PRIVATE paint_command.cpp)
 # `overcoat reembed`, `export` and `stats` (issue 5): the painting as a document.
-target_sources(overcoat PRIVATE reembed_command.cpp export_command.cpp stats_command.cpp)
+target_sources(overcoat PRIVATE reembed_command.cpp export_command.cpp stats_command.cpp convert_command.cpp)
 target_link_libraries(overcoat PRIVATE overcoat_cli_ops overcoat_paint overcoat_cache overcoat_field CLI11::CLI11
                                        nlohmann_json::nlohmann_json)

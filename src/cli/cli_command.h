@@ -27,6 +27,7 @@ CommandRegistration registerPaintCommand(CLI::App& parent);
 CommandRegistration registerReembedCommand(CLI::App& parent);
 CommandRegistration registerExportCommand(CLI::App& parent);
 CommandRegistration registerStatsCommand(CLI::App& parent);
+CommandRegistration registerConvertCommand(CLI::App& parent);
 
 // --quiet: no progress bar (there is none anyway when stderr is not a terminal).
 inline void addQuietFlag(CLI::App& app, bool& quiet) {

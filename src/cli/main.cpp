@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
       cli::registerReembedCommand(app),
       cli::registerExportCommand(app),
       cli::registerStatsCommand(app),
+      cli::registerConvertCommand(app),
   };
 
   try {

@@ -84,3 +84,33 @@ TEST_CASE("overcoat paint: a bad script fails, names the problem and writes noth
   for (const auto& entry : std::filesystem::directory_iterator(folder.file("")))
     CHECK(entry.path().filename().string().find(".tmp.") == std::string::npos);
 }
+
+TEST_CASE("overcoat paint writes CBOR for a .cbor name, and convert turns it back into the same JSON", "[paint][cli]") {
+  const test::TempFolder folder("cli-cbor");
+  const std::string json = folder.file("painting.json"), cbor = folder.file("painting.cbor"),
+                    back = folder.file("back.json"), log = folder.file("log.txt");
+  const std::string script = test::dataPath("scripts/sphere_tools.json");
+  REQUIRE(runCli(script + " -o " + json, log) == 0);
+  REQUIRE(runCli(script + " -o " + cbor, log) == 0);
+  const std::string cborBytes = readText(cbor);
+  REQUIRE(!cborBytes.empty());
+  CHECK((static_cast<unsigned char>(cborBytes[0]) & 0xe0) == 0xa0);  // a CBOR map
+  CHECK(nlohmann::json::from_cbor(cborBytes) == nlohmann::json::parse(readText(json)));
+  const auto convert = [&](const std::string& args) {
+    const std::string command = std::string(OVERCOAT_CLI) + " convert " + args + " > " + log + " 2>&1";
+    const int status = std::system(command.c_str());
+    UNSCOPED_INFO("$ " << command << "\n" << readText(log));
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  REQUIRE(convert(cbor + " -o " + back) == 0);
+  CHECK(readText(back) == readText(json));
+  // Bad input: a broken painting, the painting itself as the output, a missing file.
+  std::ofstream(folder.file("cut.cbor"), std::ios::binary) << cborBytes.substr(0, cborBytes.size() / 3);
+  CHECK(convert(folder.file("cut.cbor") + " -o " + folder.file("out.json")) == 1);
+  CHECK(readText(log).find("not valid CBOR") != std::string::npos);
+  CHECK(!std::filesystem::exists(folder.file("out.json")));
+  CHECK(convert(json + " -o " + json) != 0);
+  CHECK(readText(log).find("is the painting itself") != std::string::npos);
+  CHECK(convert(folder.file("missing.json") + " -o " + folder.file("out.json")) != 0);
+  CHECK(!std::filesystem::exists(folder.file("out.json")));
+}
