@@ -377,6 +377,7 @@ void SplatRenderer::composite(std::span<const SplatInstance> splats, std::span<c
   // Binning, timed apart: the gather above is what every primitive does (into its buffer).
   const auto binStart = std::chrono::steady_clock::now();
   bins_.tileSizePixels = kTileSizePixels;
+  bins_.keepWorkingStorage = keepWorkingMemory_;
   binSplatsIntoTiles(splats, order, widthPixels, heightPixels, bins_);
   tileList_.clear();
   for (int ty = 0; ty < bins_.tilesDown; ++ty)
@@ -389,10 +390,6 @@ void SplatRenderer::composite(std::span<const SplatInstance> splats, std::span<c
   lastBinSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - binStart).count();
   lastTileEntries_ = bins_.entries.size();
   const auto release = [](auto& v) { std::remove_reference_t<decltype(v)>().swap(v); };
-  if (!keepWorkingMemory_) {
-    release(bins_.footprints);
-    release(bins_.bandFootprints);
-  }
   if (tileList_.empty()) return;
 
   // Beyond what this context can hold (a storage block over its limit, or an image so near

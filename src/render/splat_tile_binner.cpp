@@ -135,6 +135,7 @@ void binSplatsIntoTiles(std::span<const SplatInstance> splats, std::span<const s
         bandFootprints[next[b]++] = f;
     }
   }
+  if (!bins.keepWorkingStorage) std::vector<TileFootprint>().swap(footprints);
   // Visits, nearest splat first, every (tile, splat) pair whose tile row lies in band b and
   // whose tile holds a pixel centre within the splat's reach.
   const auto forEachInBand = [&](int b, auto&& visit) {
@@ -169,6 +170,7 @@ void binSplatsIntoTiles(std::span<const SplatInstance> splats, std::span<const s
   tbb::parallel_for(0, bands, [&](int b) {
     forEachInBand(b, [&](std::size_t t, std::uint32_t k) { bins.entries[cursor[t]++] = k; });
   });
+  if (!bins.keepWorkingStorage) std::vector<TileFootprint>().swap(bandFootprints);
 }
 
 }  // namespace overcoat

@@ -37,6 +37,9 @@ struct SplatTileBins {
   };
   std::vector<Footprint> footprints, bandFootprints;  // per splat; per band of tile rows, nearest first
   std::vector<std::uint32_t> bandStart, cursor;
+  // False: each piece of working storage is freed as soon as binning is past it (a single
+  // frame of a huge painting peaks lower), instead of kept for the next frame.
+  bool keepWorkingStorage = true;
 };
 
 // Where splat s may cover pixels, image pixels from its centre: no pixel centre farther than

@@ -156,6 +156,14 @@ TEST_CASE("Binning through an order bins the splats as a copy in that order woul
   binSplatsIntoTiles(splats, {}, w, h, asTheyAre);
   binSplatsIntoTiles(splats, w, h, viaCopy);
   CHECK(asTheyAre.entries == viaCopy.entries);
+  // Freeing the working storage as it goes bins the same.
+  SplatTileBins freeing;
+  freeing.keepWorkingStorage = false;
+  binSplatsIntoTiles(splats, order, w, h, freeing);
+  CHECK(freeing.tileStart == viaOrder.tileStart);
+  CHECK(freeing.entries == viaOrder.entries);
+  CHECK(freeing.footprints.capacity() == 0);
+  CHECK(freeing.bandFootprints.capacity() == 0);
 }
 
 }  // namespace overcoat
