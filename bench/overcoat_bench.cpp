@@ -125,8 +125,8 @@ int main(int argc, char** argv) {
   app.add_option("--sculpts", session.sculpts, "--write-session: sculpt strokes")->check(CLI::Range(0, 100000));
   std::string scaleFolder;
   app.add_option("--write-scale-painting", scaleFolder,
-                 "write the scale.million_strokes painting of --strokes strokes (painting.json, scale_proxy.obj) "
-                 "into this folder and exit");
+                 "write the scale.million_strokes painting of --strokes strokes (painting.cbor, scale_proxy.obj; "
+                 "`overcoat convert` gives its JSON text) into this folder and exit");
   app.add_option("--strokes", session.strokes, "--write-session, --write-scale-painting: paint strokes")
       ->check(CLI::Range(0, 10000000));
   CLI11_PARSE(app, argc, argv);
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     try {
-      const std::string path = (std::filesystem::path(scaleFolder) / "painting.json").string();
+      const std::string path = (std::filesystem::path(scaleFolder) / "painting.cbor").string();
       overcoat::savePainting(makeScalePainting(session.strokes, scaleFolder), path);
       std::printf("%s: %zu strokes\n", path.c_str(), session.strokes);
       return 0;

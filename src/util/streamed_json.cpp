@@ -32,7 +32,10 @@ class ChunkedFile {
       throw IoError(path, "", "is not a regular file (a device, pipe or socket)");
     fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd_ < 0) throw IoError(path, "", "cannot be opened (missing or unreadable)");
-    buffer_ = std::make_unique<char[]>(kChunkBytes);
+    // No bigger than the file (uninitialised: only what read() fills is ever touched).
+    const auto bytes = std::filesystem::file_size(path, ec);
+    chunkBytes_ = ec ? kChunkBytes : std::clamp<std::size_t>(static_cast<std::size_t>(bytes) + 1, 4096, kChunkBytes);
+    buffer_.reset(new char[chunkBytes_]);
     refill();
   }
   ~ChunkedFile() { ::close(fd_); }
@@ -102,7 +105,7 @@ class ChunkedFile {
     }
     column = lastNewline ? static_cast<std::size_t>(end - lastNewline - 1) : column + size_;
     ssize_t n = 0;
-    do n = ::read(fd_, buffer_.get(), kChunkBytes);
+    do n = ::read(fd_, buffer_.get(), chunkBytes_);
     while (n < 0 && errno == EINTR);
     if (n < 0) throw IoError(path_, "", "cannot be read");
     if (n == 0) return;  // the end: the buffer is as it was
@@ -115,6 +118,7 @@ class ChunkedFile {
   std::string path_;
   int fd_ = -1;
   std::unique_ptr<char[]> buffer_;
+  std::size_t chunkBytes_ = kChunkBytes;
   std::size_t at_ = 0, size_ = 0;
   std::size_t chunkStart_ = 0;  // offset of the chunk at hand in the file
   std::size_t linesBefore_ = 0, columnBefore_ = 0;

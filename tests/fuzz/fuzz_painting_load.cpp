@@ -1,5 +1,6 @@
-// libFuzzer target: painting load (paint/painting.h) from a file, and the round trip of
-// whatever loads: written back and read again, it must load and write the same.
+// libFuzzer target: painting load (paint/painting.h) from a file, JSON text or CBOR, whole or
+// streamed, and the round trip of whatever loads: written back (as a document, and by
+// savePainting as JSON text and as CBOR) and read again, it must load and write the same.
 
 #include <cstdint>
 #include <cstdlib>
@@ -25,6 +26,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (reread.strokes.size() != painting.strokes.size() || reread.sculpts.size() != painting.sculpts.size())
       std::abort();
     if (overcoat::paintingToJson(reread, folder) != again) std::abort();
+    // savePainting's writer, read back from its temporary file (never committed: a flush
+    // to disk per run would be most of the target's time).
+    for (const auto encoding : {overcoat::DocumentEncoding::Json, overcoat::DocumentEncoding::Cbor}) {
+      overcoat::DurableFile saved((scratch.folder() / "saved").string());
+      overcoat::writePainting(painting, folder, saved, encoding);
+      if (overcoat::paintingToJson(overcoat::loadPainting(saved.tempPath()), folder) != again) std::abort();
+    }
   } catch (const overcoat::Error& e) {
     std::fprintf(stderr, "round trip refused: %s\n", e.what());
     std::abort();
