@@ -1,6 +1,7 @@
 #include "heavy_sculpt_session.h"
 
 #include "bench_meshes.h"
+#include "orbit_script_camera.h"
 
 #include <cmath>
 #include <cstdio>
@@ -82,18 +83,8 @@ InputScript makeHeavySculptSession(const SessionShape& shape, const std::string&
   proxy.file = "session_proxy.obj";
   proxy.path = meshPath;
   script.proxies.push_back(proxy);
-  for (int k = 0; k < 4; ++k) {
-    const double azimuth = M_PI / 2.0 * k + 0.3, elevation = 0.35;
-    ScriptCamera c;
-    c.name = "orbit" + std::to_string(k);
-    c.camera.eye = 4.2 * Vec3(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
-                              std::cos(elevation) * std::cos(azimuth));
-    c.camera.target = Vec3::Zero();
-    c.camera.fovYDeg = 40.0;
-    c.camera.widthPixels = 1280;
-    c.camera.heightPixels = 720;
-    script.cameras.push_back(c);
-  }
+  for (int k = 0; k < 4; ++k)
+    script.cameras.push_back(orbitScriptCamera("orbit" + std::to_string(k), M_PI / 2.0 * k + 0.3, 0.35, 4.2));
 
   std::mt19937_64 rng(shape.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);

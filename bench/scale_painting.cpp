@@ -5,6 +5,7 @@
 #include <random>
 
 #include "bench_meshes.h"
+#include "orbit_script_camera.h"
 
 namespace overcoat::bench {
 namespace {
@@ -23,18 +24,8 @@ bool hitSphere(const Ray& ray, double radius, Vec3& hitWorld) {
 
 std::vector<ScriptCamera> orbitCameras() {
   std::vector<ScriptCamera> cameras;
-  for (int k = 0; k < 6; ++k) {
-    const double azimuth = M_PI / 3.0 * k + 0.2, elevation = k % 2 == 0 ? 0.3 : -0.2;
-    ScriptCamera c;
-    c.name = "orbit" + std::to_string(k);
-    c.camera.eye = 4.0 * Vec3(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
-                              std::cos(elevation) * std::cos(azimuth));
-    c.camera.target = Vec3::Zero();
-    c.camera.fovYDeg = 40.0;
-    c.camera.widthPixels = 1280;
-    c.camera.heightPixels = 720;
-    cameras.push_back(c);
-  }
+  for (int k = 0; k < 6; ++k)
+    cameras.push_back(orbitScriptCamera("orbit" + std::to_string(k), M_PI / 3.0 * k + 0.2, k % 2 == 0 ? 0.3 : -0.2, 4.0));
   return cameras;
 }
 

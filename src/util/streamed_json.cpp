@@ -142,11 +142,25 @@ class ChunkedFile {
 // Builds the document from the parser's events, as nlohmann's own DOM parser does, except
 // for the elements of the streamed arrays: each is built on its own and offered to the
 // handler when it closes.
-class StreamingBuilder final : public nlohmann::json_sax<Json> {
+// A SAX handler over one file whose parse errors are FormatErrors naming it.
+class FileSax : public nlohmann::json_sax<Json> {
+ public:
+  FileSax(const std::string& path, const ChunkedFile& file, bool cbor) : path_(path), file_(file), cbor_(cbor) {}
+  bool parse_error(std::size_t offset, const std::string& token, const nlohmann::detail::exception& e) override {
+    throwParseError(path_, file_, cbor_, offset, token, e);
+  }
+
+ private:
+  const std::string& path_;
+  const ChunkedFile& file_;
+  const bool cbor_;
+};
+
+class StreamingBuilder final : public FileSax {
  public:
   StreamingBuilder(const std::string& path, const ChunkedFile& file, bool cbor, const std::vector<JsonKeyPath>& arrays,
                    const JsonElementHandler& onElement, Json& document)
-      : path_(path), file_(file), cbor_(cbor), arrays_(arrays), onElement_(onElement), document_(document) {}
+      : FileSax(path, file, cbor), arrays_(arrays), onElement_(onElement), document_(document) {}
 
   void done() { document_ = std::move(root_); }
 
@@ -165,9 +179,6 @@ class StreamingBuilder final : public nlohmann::json_sax<Json> {
   }
   bool end_object() override { return close(); }
   bool end_array() override { return close(); }
-  bool parse_error(std::size_t offset, const std::string& token, const nlohmann::detail::exception& e) override {
-    throwParseError(path_, file_, cbor_, offset, token, e);
-  }
 
  private:
   struct Frame {
@@ -243,9 +254,6 @@ class StreamingBuilder final : public nlohmann::json_sax<Json> {
     element_ = Json();
   }
 
-  const std::string& path_;
-  const ChunkedFile& file_;
-  const bool cbor_;
   const std::vector<JsonKeyPath>& arrays_;
   const JsonElementHandler& onElement_;
   Json& document_;
@@ -255,10 +263,10 @@ class StreamingBuilder final : public nlohmann::json_sax<Json> {
 };
 
 // Reads events only until the top-level "format" member's value.
-class FormatSniffer final : public nlohmann::json_sax<Json> {
+class FormatSniffer final : public FileSax {
  public:
   FormatSniffer(const std::string& path, const ChunkedFile& file, bool cbor, std::string& format)
-      : path_(path), file_(file), cbor_(cbor), format_(format) {}
+      : FileSax(path, file, cbor), format_(format) {}
   void done() {}
 
   bool null() override { return value(); }
@@ -282,9 +290,6 @@ class FormatSniffer final : public nlohmann::json_sax<Json> {
   }
   bool end_object() override { return close(); }
   bool end_array() override { return close(); }
-  bool parse_error(std::size_t offset, const std::string& token, const nlohmann::detail::exception& e) override {
-    throwParseError(path_, file_, cbor_, offset, token, e);
-  }
 
  private:
   bool value() {
@@ -303,9 +308,6 @@ class FormatSniffer final : public nlohmann::json_sax<Json> {
     atFormat_ = false;
     return depth_ > 0;
   }
-  const std::string& path_;
-  const ChunkedFile& file_;
-  const bool cbor_;
   std::string& format_;
   int depth_ = 0;
   bool atFormat_ = false;
