@@ -287,13 +287,9 @@ class PaintingReader {
     if (!inputDone_) finishInput(*input);
     if (array == kSculpts) {
       const JsonReader r(element, file_, "sculpts[" + std::to_string(index) + "]");
-      if (index == 0 && sculptsTaken_) r.fail("a second 'sculpts' array");
-      sculptsTaken_ = true;
       painting_.sculpts.push_back(readSculpt(r));
     } else {
       const JsonReader r(element, file_, "strokes[" + std::to_string(index) + "]");
-      if (index == 0 && strokesTaken_) r.fail("a second 'strokes' array");
-      strokesTaken_ = true;
       painting_.strokes.push_back(readStroke(r));
     }
     return true;
@@ -367,13 +363,15 @@ class PaintingReader {
     version_ = version;
     painting_.loadedVersion = static_cast<int>(version);
     versionRead_ = true;
-    if (!complete) return true;
+    // The keys read so far now, the rest at the end: a wrong key is reported before the
+    // elements after it.
     if (version == 1)
       root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes"});
     else
       root.allowOnly({"format", "version", "embedding", "input", "proxies", "cameras", "sculpts", "strokes", "brushes",
                       "settings"});
-    painting_.embedding = root.member("embedding").choice({"exact", "cached"});
+    if (complete || document.contains("embedding"))
+      painting_.embedding = root.member("embedding").choice({"exact", "cached"});
     return true;
   }
 
@@ -383,14 +381,14 @@ class PaintingReader {
       if (input == partial.end() || !input->is_object()) return false;
       for (const char* key : {"format", "version", "proxies", "cameras"})
         if (!input->contains(key)) return false;
-      painting_.input = parseInputScriptHeader(JsonReader(*input, file_, "input"), folder_, false, limits_);
+      const JsonReader header(*input, file_, "input");
+      header.allowOnly({"format", "version", "seed", "proxies", "cameras", "actions"});
+      painting_.input = parseInputScriptHeader(header, folder_, false, limits_);
       inputHeaderRead_ = true;
     }
     const JsonReader r(element, file_, "input.actions[" + std::to_string(index) + "]");
-    if (index == 0 && actionsTaken_) r.fail("a second 'actions' array");
     if (index >= limits_.maxActions)
       r.fail("a painting holds at most " + std::to_string(limits_.maxActions) + " actions");
-    actionsTaken_ = true;
     bool seedGiven = false;
     painting_.input.actions.push_back(parseScriptAction(r, painting_.input, folder_, false, limits_, seedGiven));
     seedGiven_.push_back(seedGiven);
@@ -501,7 +499,6 @@ class PaintingReader {
   Painting painting_;
   long long version_ = kPaintingVersion;
   bool versionRead_ = false, inputHeaderRead_ = false, inputDone_ = false;
-  bool actionsTaken_ = false, sculptsTaken_ = false, strokesTaken_ = false;
   std::vector<bool> seedGiven_;  // per input action
 };
 

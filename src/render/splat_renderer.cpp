@@ -390,7 +390,10 @@ void SplatRenderer::composite(std::span<const SplatInstance> splats, std::span<c
   lastBinSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - binStart).count();
   lastTileEntries_ = bins_.entries.size();
   const auto release = [](auto& v) { std::remove_reference_t<decltype(v)>().swap(v); };
-  if (tileList_.empty()) return;
+  if (tileList_.empty()) {
+    if (!keepWorkingMemory_) release(tileRecords_);
+    return;
+  }
 
   // Beyond what this context can hold (a storage block over its limit, or an image so near
   // the viewport limit that the tiles' margin does not fit): this frame as instanced quads.
@@ -400,6 +403,10 @@ void SplatRenderer::composite(std::span<const SplatInstance> splats, std::span<c
   const std::size_t blockLimit = static_cast<std::size_t>(std::max(maxBlockBytes, 0));
   if (std::min(maxViewport[0], maxViewport[1]) - std::max(widthPixels, heightPixels) < 2 * kTileSizePixels ||
       count * sizeof(TileSplatRecord) > blockLimit || bins_.entries.size() * sizeof(std::uint32_t) > blockLimit) {
+    if (!keepWorkingMemory_) {  // the quads are drawn from the splats
+      release(tileRecords_);
+      release(bins_.entries);
+    }
     upload(count, at, widthPixels, heightPixels);
     return;
   }
@@ -447,7 +454,9 @@ void SplatRenderer::composite(std::span<const SplatInstance> splats, std::span<c
 
 void SplatRenderer::draw(const SplatList& splats, const std::vector<std::uint32_t>& order, int w, int h) {
   const auto at = [&](std::size_t i) -> const SplatInstance& { return splats.splats[order[i]]; };
-  if (primitive_ == SplatPrimitive::TileCompositor) composite(splats.splats, order, w, h);
+  // An empty order draws nothing (composite reads an empty order as the splats as they are).
+  if (primitive_ == SplatPrimitive::TileCompositor)
+    composite(order.empty() ? std::span<const SplatInstance>() : std::span<const SplatInstance>(splats.splats), order, w, h);
   else upload(order.size(), at, w, h);
 }
 

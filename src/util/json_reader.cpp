@@ -34,6 +34,7 @@ const char* typeName(const nlohmann::json& v) {
   if (v.is_number()) return "a number";
   if (v.is_string()) return "a string";
   if (v.is_array()) return "an array";
+  if (v.is_binary()) return "a byte string";
   return "an object";
 }
 }  // namespace

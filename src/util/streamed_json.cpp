@@ -30,13 +30,19 @@ class ChunkedFile {
     const auto status = std::filesystem::status(path, ec);
     if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
       throw IoError(path, "", "is not a regular file (a device, pipe or socket)");
-    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd_ < 0) throw IoError(path, "", "cannot be opened (missing or unreadable)");
+    // The buffer before the descriptor, so that nothing thrown after the open leaks it.
     // No bigger than the file (uninitialised: only what read() fills is ever touched).
     const auto bytes = std::filesystem::file_size(path, ec);
     chunkBytes_ = ec ? kChunkBytes : std::clamp<std::size_t>(static_cast<std::size_t>(bytes) + 1, 4096, kChunkBytes);
     buffer_.reset(new char[chunkBytes_]);
-    refill();
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0) throw IoError(path, "", "cannot be opened (missing or unreadable)");
+    try {
+      refill();
+    } catch (...) {
+      ::close(fd_);
+      throw;
+    }
   }
   ~ChunkedFile() { ::close(fd_); }
   ChunkedFile(const ChunkedFile&) = delete;
@@ -59,6 +65,17 @@ class ChunkedFile {
     const std::size_t at = found != std::string_view::npos ? found : end > token.size() ? end - token.size() : 0;
     std::size_t line = linesBefore_, column = columnBefore_;
     for (std::size_t i = 0; i < at; ++i) {
+      if (buffer_[i] == '\n') ++line, column = 0;
+      else ++column;
+    }
+    return "line " + std::to_string(line + 1) + ", column " + std::to_string(column + 1);
+  }
+
+  // Where the reading is: "line L, column C" in JSON text, "byte N" in CBOR.
+  std::string placeHere(bool cbor) const {
+    if (cbor) return "byte " + std::to_string(chunkStart_ + at_);
+    std::size_t line = linesBefore_, column = columnBefore_;
+    for (std::size_t i = 0; i < at_ && i < size_; ++i) {
       if (buffer_[i] == '\n') ++line, column = 0;
       else ++column;
     }
@@ -135,7 +152,8 @@ class ChunkedFile {
   }
   const std::string message = e.what();
   const auto at = message.find("] ");
-  throw FormatError(path, "", std::string(cbor ? "not valid CBOR: " : "not valid JSON: ") +
+  // A file is read as CBOR by its first byte (0xa0-0xbf): say so, for a damaged JSON file.
+  throw FormatError(path, "", std::string(cbor ? "not valid CBOR (its first byte opens a CBOR map): " : "not valid JSON: ") +
                                   (at == std::string::npos ? message : message.substr(at + 2)));
 }
 
@@ -150,7 +168,20 @@ class FileSax : public nlohmann::json_sax<Json> {
     throwParseError(path_, file_, cbor_, offset, token, e);
   }
 
+ protected:
+  // nlohmann reads CBOR recursively, a call per level, so a file nested a million deep
+  // would overflow the stack; JSON text it reads without recursion. Our documents are a
+  // few levels deep.
+  void opening(std::size_t depth) const {
+    if (cbor_ && depth >= kMaxCborDepth)
+      throw FormatError(path_, "", "not valid CBOR: nested deeper than " + std::to_string(kMaxCborDepth) + " levels");
+  }
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw FormatError(path_, file_.placeHere(cbor_), std::string(cbor_ ? "not valid CBOR: " : "not valid JSON: ") + problem);
+  }
+
  private:
+  static constexpr std::size_t kMaxCborDepth = 512;
   const std::string& path_;
   const ChunkedFile& file_;
   const bool cbor_;
@@ -174,6 +205,9 @@ class StreamingBuilder final : public FileSax {
   bool start_object(std::size_t) override { return open(Json::object()); }
   bool start_array(std::size_t) override { return open(Json::array()); }
   bool key(string_t& k) override {
+    // JSON leaves a repeated key to the reader; nlohmann keeps the last, and a streamed
+    // array would add up: neither is what the writer meant.
+    if (frames_.back().value->contains(k)) fail("the key '" + k + "' appears twice in one object");
     frames_.back().key = std::move(k);
     return true;
   }
@@ -229,6 +263,7 @@ class StreamingBuilder final : public FileSax {
   }
 
   bool open(Json&& value) {
+    opening(frames_.size());
     const int streamed = value.is_array() ? streamedArrayHere() : -1;
     const bool inElement = elementDepth_ > 0 || (!frames_.empty() && frames_.back().streamed >= 0);
     Frame frame;
@@ -297,6 +332,7 @@ class FormatSniffer final : public FileSax {
     return !(depth_ == 0 || (depth_ == 1 && atFormat_));
   }
   bool open(bool object) {
+    opening(static_cast<std::size_t>(depth_));
     if (depth_ == 0 && !object) return false;
     if (depth_ == 1 && atFormat_) return false;
     ++depth_;

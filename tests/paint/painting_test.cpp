@@ -325,7 +325,18 @@ TEST_CASE("a streamed painting's errors name the element and the place", "[paint
   std::string text = inStreamedOrder(good).dump(1);
   text.insert(text.rfind('}'), ", \"strokes\": " + good["strokes"].dump());
   writeBytesTo(path, text);
-  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("strokes[0]") && Catch::Contains("a second 'strokes' array"));
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("the key 'strokes' appears twice in one object"));
+  // A wrong key before the strokes is reported before a wrong stroke.
+  j = good;
+  j["strokes"][0]["rays"] = 1;
+  nlohmann::ordered_json early = inStreamedOrder(j);
+  nlohmann::ordered_json withKey;
+  for (const auto& [key, value] : early.items()) {
+    withKey[key] = value;
+    if (key == "version") withKey["colour"] = 1;
+  }
+  writeBytesTo(path, withKey.dump());
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("colour") && Catch::Contains("unknown key"));
   // A painting cut short.
   text = inStreamedOrder(good).dump(1);
   writeBytesTo(path, text.substr(0, text.size() / 2));
@@ -333,4 +344,61 @@ TEST_CASE("a streamed painting's errors name the element and the place", "[paint
   const std::string cbor = cborOf(inStreamedOrder(good));
   writeBytesTo(cborPath, cbor.substr(0, cbor.size() / 2));
   CHECK_THROWS_WITH(loadPainting(cborPath), Catch::Contains("not valid CBOR"));
+}
+
+TEST_CASE("a painting reads the same whatever the order of its keys", "[paint][painting]") {
+  const test::TempFolder folder("painting-key-order");
+  const Painting painting = replayInputScript(scriptIn(folder, test::validScript())).painting;
+  nlohmann::json expected = paintingToJson(painting, folder.file(""));
+  expected["input"]["seed"] = 77;  // a seed of its own, so that where it comes matters
+  const Painting seeded = parsePainting(expected, folder.file("x.json"), folder.file(""));
+  const nlohmann::json want = paintingToJson(seeded, folder.file(""));
+  const nlohmann::ordered_json streamed = inStreamedOrder(expected);
+  std::vector<nlohmann::ordered_json> orders;
+  // The input's seed after its actions: the actions are taken before the seed is known.
+  nlohmann::ordered_json seedLast = streamed;
+  nlohmann::ordered_json input;
+  for (const auto& [key, value] : streamed["input"].items())
+    if (key != "seed") input[key] = value;
+  input["seed"] = 77;
+  seedLast["input"] = input;
+  orders.push_back(seedLast);
+  // The strokes before the input (read whole), the sculpts after it (taken).
+  nlohmann::ordered_json strokesFirst;
+  strokesFirst["strokes"] = streamed["strokes"];
+  for (const auto& [key, value] : streamed.items())
+    if (key != "strokes") strokesFirst[key] = value;
+  orders.push_back(strokesFirst);
+  // The version last: nothing can be taken.
+  nlohmann::ordered_json versionLast;
+  for (const auto& [key, value] : streamed.items())
+    if (key != "version") versionLast[key] = value;
+  versionLast["version"] = streamed["version"];
+  orders.push_back(versionLast);
+  for (std::size_t k = 0; k < orders.size(); ++k) {
+    INFO("order " << k);
+    const std::string path = folder.file("order.json"), cborPath = folder.file("order.cbor");
+    writeBytesTo(path, orders[k].dump(1));
+    CHECK(paintingToJson(loadPainting(path), folder.file("")) == want);
+    writeBytesTo(cborPath, cborOf(orders[k]));
+    CHECK(paintingToJson(loadPainting(cborPath), folder.file("")) == want);
+  }
+}
+
+TEST_CASE("hostile CBOR paintings are refused clearly", "[paint][painting]") {
+  const test::TempFolder folder("painting-hostile-cbor");
+  const std::string path = folder.file("deep.json");
+  // A map of one key whose value is nested a million arrays deep.
+  std::string deep = "\xa1\x61\x61";
+  deep += std::string(1000000, '\x81');
+  deep += '\x01';
+  writeBytesTo(path, deep);
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("not valid CBOR: nested deeper than 512 levels"));
+  // A byte string where a string belongs.
+  nlohmann::json j = {{"format", nlohmann::json::binary({1, 2, 3})}, {"version", 3}};
+  writeBytesTo(path, cborOf(j));
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("format") && Catch::Contains("found a byte string"));
+  // A repeated key in any object.
+  writeBytesTo(path, R"({"format": "overcoat-painting", "version": 3, "version": 2})");
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("line 1") && Catch::Contains("the key 'version' appears twice"));
 }
