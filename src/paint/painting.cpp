@@ -181,13 +181,11 @@ nlohmann::json inputHeaderToJson(const Painting& painting, const std::string& fo
   return j;
 }
 
-std::string tipFileIn(const std::string& path, const std::string& folder) { return relativeTo(path, folder); }
-
 }  // namespace
 
 nlohmann::json paintingToJson(const Painting& painting, const std::string& folder) {
   const auto proxyFile = [&](const ScriptProxy& p) { return relativeTo(p.path, folder); };
-  const auto tipFile = [&](const std::string& path) { return tipFileIn(path, folder); };
+  const auto tipFile = [&](const std::string& path) { return relativeTo(path, folder); };
   const nlohmann::json input = inputScriptToJson(painting.input, proxyFile, tipFile);
   nlohmann::json sculpts = nlohmann::json::array();
   for (const PaintingSculpt& s : painting.sculpts) sculpts.push_back(sculptToJson(s));
@@ -232,7 +230,7 @@ void writePainting(const Painting& painting, const std::string& folder, DurableF
       out.key(key);
       out.value(input[key]);
     }
-  const auto tipFile = [&](const std::string& path) { return tipFileIn(path, folder); };
+  const auto tipFile = [&](const std::string& path) { return relativeTo(path, folder); };
   out.key("actions");
   out.beginArray(painting.input.actions.size());
   for (const ScriptAction& a : painting.input.actions) out.value(scriptActionToJson(a, tipFile));
