@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -14,7 +15,10 @@
 #include "cache/eager_narrow_band.h"
 #include "cache/field_cache.h"
 #include "field/canvas_scene.h"
+#include "geometry/triangle_closest_point.h"
 #include "heavy_sculpt_session.h"
+#include "paint/document.h"
+#include "paint/document_canvas.h"
 #include "paint/paint_report.h"
 #include "paint/script_replay.h"
 
@@ -56,17 +60,31 @@ Replayed replay(const InputScript& script, FieldMode mode) {
   return r;
 }
 
-// Largest distance from a point of `a` to the polyline points of `b`, and back (world units).
-double symmetricHausdorff(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  const auto oneWay = [](const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
-    double worst = 0.0;
-    for (const Vec3& p : from) {
-      double best = std::numeric_limits<double>::infinity();
-      for (const Vec3& q : to) best = std::min(best, (p - q).squaredNorm());
-      worst = std::max(worst, best);
+// The symmetric Hausdorff distance between two strokes as polylines (world units): the
+// largest distance from a point of either curve to the other curve. Points along each
+// segment are taken at most `stepWorld` apart, so the figure is within stepWorld of the
+// exact one. (Between the vertices alone it would count two samplings of one curve as
+// different curves: refinement inserts points where depths move.)
+double polylineHausdorff(const std::vector<Vec3>& a, const std::vector<Vec3>& b, double stepWorld) {
+  const auto distanceToCurve = [](const Vec3& p, const std::vector<Vec3>& curve) {
+    if (curve.size() == 1) return (p - curve.front()).norm();
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
+      const double t = closestParameterOnSegment(p, curve[i], curve[i + 1]);
+      best = std::min(best, (p - (curve[i] + t * (curve[i + 1] - curve[i]))).norm());
     }
-    return std::sqrt(worst);
+    return best;
   };
+  const auto oneWay = [&](const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+    double worst = from.empty() ? 0.0 : distanceToCurve(from.back(), to);
+    for (std::size_t i = 0; i + 1 < from.size(); ++i) {
+      const int steps = std::max(1, static_cast<int>(std::ceil((from[i + 1] - from[i]).norm() / stepWorld)));
+      for (int k = 0; k < steps; ++k)
+        worst = std::max(worst, distanceToCurve(from[i] + (double(k) / steps) * (from[i + 1] - from[i]), to));
+    }
+    return worst;
+  };
+  if (a.empty() || b.empty()) return a.empty() && b.empty() ? 0.0 : std::numeric_limits<double>::infinity();
   return std::max(oneWay(a, b), oneWay(b, a));
 }
 
@@ -115,7 +133,42 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
       const auto found = exactPieces.find({s.action, s.piece});
       if (found == exactPieces.end() || found->second->pieces != s.pieces) continue;
       ++matched;
-      if (symmetricHausdorff(s.pointsWorld, found->second->pointsWorld) <= h) ++within;
+      if (polylineHausdorff(s.pointsWorld, found->second->pointsWorld, 0.1 * h) <= h) ++within;
+    }
+    // The sculpt strokes' own agreement: each sculpt is embedded on the field the earlier
+    // ones made, so a difference in one moves the surface under every later stroke.
+    std::map<std::size_t, std::vector<const PaintingSculpt*>> exactSculpts, cachedSculpts;  // by action
+    for (const PaintingSculpt& s : pe.sculpts) exactSculpts[s.action].push_back(&s);
+    for (const PaintingSculpt& s : pc.sculpts) cachedSculpts[s.action].push_back(&s);
+    std::size_t sculptsMatched = 0, sculptsWithin = 0;
+    for (const auto& [action, cachedPieces] : cachedSculpts) {
+      const auto found = exactSculpts.find(action);
+      if (found == exactSculpts.end() || found->second.size() != cachedPieces.size()) continue;
+      for (std::size_t k = 0; k < cachedPieces.size(); ++k) {
+        ++sculptsMatched;
+        if (polylineHausdorff(cachedPieces[k]->pointsWorld, found->second[k]->pointsWorld, 0.1 * h) <= h) ++sculptsWithin;
+      }
+    }
+    // The cache's own share: the exact painting's sculpts in both fields, so that only the
+    // cache differs, and its paint strokes embedded again on a cache of that canvas (the
+    // session paints every stroke after its last sculpt, so the exact painting's strokes
+    // are what the exact field gives there).
+    std::size_t sameSculptsMatched = 0, sameSculptsWithin = 0;
+    if (size.exact) {
+      CanvasOptions cachedOptions;
+      cachedOptions.mode = FieldMode::Cached;
+      const Document exactDocument(pe);
+      const std::unique_ptr<DocumentCanvas> canvas = canvasOfPainting(pe, cachedOptions);
+      for (const DocumentAction& action : exactDocument.state().actions) {
+        if (action.input.type != ActionType::Stroke) continue;
+        const ActionEmbedding again = embedAction(*canvas, exactDocument.state(), action.input);
+        if (again.action.pieces.size() != action.pieces.size()) continue;
+        for (std::size_t k = 0; k < action.pieces.size(); ++k) {
+          ++sameSculptsMatched;
+          if (polylineHausdorff(again.action.pieces[k].pointsWorld, action.pieces[k].pointsWorld, 0.1 * h) <= h)
+            ++sameSculptsWithin;
+        }
+      }
     }
     std::size_t polished = 0;
     for (const StrokeReport& r : cached.result.report.strokes) polished += r.polished ? 1 : 0;
@@ -172,6 +225,13 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
         {"pieces_matched", size.exact ? nlohmann::json(matched) : nlohmann::json()},
         {"pieces_within_1_voxel",
          size.exact && matched ? nlohmann::json(double(within) / double(matched)) : nlohmann::json()},
+        {"sculpts_matched", size.exact ? nlohmann::json(sculptsMatched) : nlohmann::json()},
+        {"sculpts_within_1_voxel",
+         size.exact && sculptsMatched ? nlohmann::json(double(sculptsWithin) / double(sculptsMatched)) : nlohmann::json()},
+        {"same_sculpts_pieces_matched", size.exact ? nlohmann::json(sameSculptsMatched) : nlohmann::json()},
+        {"pieces_within_1_voxel_same_sculpts",
+         size.exact && sameSculptsMatched ? nlohmann::json(double(sameSculptsWithin) / double(sameSculptsMatched))
+                                          : nlohmann::json()},
         {"band_error_voxels", toJson(err)},
         {"band_sign_flips_beyond_tolerance", flipsBeyond},
         {"band_points", probe.size()},

@@ -1,6 +1,7 @@
 #include "embed/depth_optimizer.h"
 
-#include <LBFGSB.h>
+#include <LBFGS.h>
+#include <LBFGSpp/LineSearchNocedalWright.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,21 +13,35 @@ namespace overcoat {
 namespace {
 
 // The solver's view: x = t / L, so the unknowns and E are unitless and the tolerances mean
-// the same at every scale. Remembers the best point, because LBFGS++ throws from a line
-// search that cannot make progress and its x is then a trial point, not the best one.
+// the same at every scale. The depth box [lo, hi] only keeps points in front of the camera
+// and inside the field's region; plain L-BFGS does not know it, so outside the box E is
+// continued to first order from the nearest point inside and a steep quadratic wall is
+// added: E and its gradient stay continuous, and a minimum inside the box is unchanged.
+// (LBFGS++'s bounded solver costs several times more per iteration: a hair, whose inner
+// points need no field sample, spent most of its time in its subspace minimisation.)
+// Remembers the best point inside the box, because a line search that cannot make
+// progress throws and its x is then a trial point.
 class ScaledEnergy {
  public:
-  ScaledEnergy(StrokeEnergy& energy, double lengthScale) : energy_(energy), scale_(lengthScale) {}
+  ScaledEnergy(StrokeEnergy& energy, double lengthScale, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+      : energy_(energy), scale_(lengthScale), lo_(lo), hi_(hi) {}
 
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
-    tScratch_ = x * scale_;
-    const double e = energy_.evaluate(tScratch_, &grad);
+    inside_ = x.cwiseMax(lo_).cwiseMin(hi_);
+    tScratch_ = inside_ * scale_;
+    double e = energy_.evaluate(tScratch_, &grad);
     grad *= scale_;  // dE/dx = L dE/dt
     ++evaluations_;
     if (!std::isfinite(e)) return std::numeric_limits<double>::max();
-    if (e < bestEnergy_) {
+    const bool isInside = inside_ == x;
+    if (isInside && e < bestEnergy_) {
       bestEnergy_ = e;
       bestX_ = x;
+    }
+    if (!isInside) {
+      const Eigen::VectorXd out = x - inside_;
+      e += grad.dot(out) + kWall * out.squaredNorm();
+      grad += 2.0 * kWall * out;
     }
     return e;
   }
@@ -38,28 +53,37 @@ class ScaledEnergy {
   std::size_t evaluations() const { return evaluations_; }
 
  private:
+  static constexpr double kWall = 1e4;  // per (t/L)^2 outside the box
   StrokeEnergy& energy_;
   double scale_;
-  Eigen::VectorXd tScratch_;
+  const Eigen::VectorXd& lo_;
+  const Eigen::VectorXd& hi_;
+  Eigen::VectorXd inside_, tScratch_;
   Eigen::VectorXd bestX_;
   double bestEnergy_ = std::numeric_limits<double>::infinity();
   std::size_t evaluations_ = 0;
   int iterations_ = 0;
 };
 
-// LBFGS++'s More-Thuente line search, telling the objective when each one starts: one
+// LBFGS++'s strong-Wolfe line search, telling the objective when each one starts: one
 // line search per L-BFGS iteration, so the count survives a solver that throws.
 template <typename Scalar>
 class CountingLineSearch {
  public:
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   template <typename Foo>
-  static void LineSearch(Foo& f, Scalar& fx, Vector& x, Vector& grad, Scalar& step, const Scalar& stepMax,
-                         const Vector& drt, const Vector& xp, const LBFGSpp::LBFGSBParam<Scalar>& param) {
+  static void LineSearch(Foo& f, Scalar& fx, Vector& x, Vector& grad, Scalar& step, const Vector& drt,
+                         const Vector& xp, const LBFGSpp::LBFGSParam<Scalar>& param) {
     f.beginIteration();
-    LBFGSpp::LineSearchMoreThuente<Scalar>::LineSearch(f, fx, x, grad, step, stepMax, drt, xp, param);
+    LBFGSpp::LineSearchNocedalWright<Scalar>::LineSearch(f, fx, x, grad, step, drt, xp, param);
   }
 };
+
+bool innerPointsUnweighted(const StrokeProblem& problem) {
+  for (std::size_t i = 1; i + 1 < problem.size(); ++i)
+    if (problem.levelWeights[i] != 0.0) return false;
+  return true;
+}
 
 }  // namespace
 
@@ -96,16 +120,17 @@ DepthOptimizerResult optimizeDepths(const CanvasField& field, const StrokeProble
     return result;
   }
 
-  LBFGSpp::LBFGSBParam<double> param;
+  LBFGSpp::LBFGSParam<double> param;
   param.m = options.history;
   param.epsilon = options.gradientTolerance;
   param.epsilon_rel = 0.0;
-  param.past = options.pastIterations;
+  param.past = innerPointsUnweighted(problem) ? options.chainPastIterations : options.pastIterations;
   param.delta = options.relativeDecrease;
   param.max_iterations = options.maxIterations;
   param.max_linesearch = options.maxLineSearch;
-  LBFGSpp::LBFGSBSolver<double, CountingLineSearch> solver(param);
-  ScaledEnergy objective(energy, L);
+  param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
+  LBFGSpp::LBFGSSolver<double, CountingLineSearch> solver(param);
+  ScaledEnergy objective(energy, L, lo, hi);
 
   // A line search that cannot decrease E (LBFGS++ throws) is usually the field's noise
   // floor, or a kink of a faceted proxy's distance: restart from the best point with a fresh
@@ -114,7 +139,7 @@ DepthOptimizerResult optimizeDepths(const CanvasField& field, const StrokeProble
     double fx = 0.0;
     param.max_iterations = std::max(options.maxIterations - objective.iterations(), 1);
     try {
-      solver.minimize(objective, x, fx, lo, hi);
+      solver.minimize(objective, x, fx);
       result.converged = objective.iterations() < options.maxIterations;
       result.note = result.converged ? "" : "iteration cap reached";
       break;
@@ -127,6 +152,7 @@ DepthOptimizerResult optimizeDepths(const CanvasField& field, const StrokeProble
   result.iterations = objective.iterations();
   result.evaluations = objective.evaluations();
   if (objective.bestX().size() == x.size()) x = objective.bestX();
+  x = x.cwiseMax(lo).cwiseMin(hi);
 
   Eigen::VectorXd t = x * L;
   energy.evaluate(t, nullptr, &result.final);
@@ -140,11 +166,6 @@ namespace {
 constexpr std::size_t kCoarseStride = 2;
 constexpr std::size_t kCoarseMinPoints = 16;  // below this the chain is solved directly
 
-bool innerPointsUnweighted(const StrokeProblem& problem) {
-  for (std::size_t i = 1; i + 1 < problem.size(); ++i)
-    if (problem.levelWeights[i] != 0.0) return false;
-  return true;
-}
 
 }  // namespace
 

@@ -1,7 +1,8 @@
 #pragma once
-// Minimises the stroke energy over the ray depths with L-BFGS-B (LBFGS++; paper 3.3.2 uses
-// L-BFGS, the box only keeps every depth in front of the camera and inside the field's
-// region, so a stroke can never flip behind the eye or run off to infinity).
+// Minimises the stroke energy over the ray depths with L-BFGS (LBFGS++, paper 3.3.2). A box
+// keeps every depth in front of the camera and inside the field's region, so a stroke can
+// never flip behind the eye or run off to infinity (depth_optimizer.cpp: how L-BFGS is
+// kept inside it).
 
 #include <string>
 #include <vector>
@@ -11,15 +12,20 @@
 namespace overcoat {
 
 struct DepthOptimizerOptions {
-  int maxIterations = 200;       // L-BFGS iterations (each one line search); coarse to fine: per level
+  int maxIterations = 2000;      // L-BFGS iterations (each one line search); coarse to fine: per level.
+                                 // High, so that solves converge: an unconverged one ends wherever
+                                 // the cap finds it (docs/embedding.md)
   int maxLineSearch = 20;        // energy evaluations per line search
   int history = 8;               // L-BFGS corrections kept (coarse to fine, 20 cost a hair 1.9x the time
                                  // for a 0.7% lower E; plain, 6 converged slowly: docs/embedding.md)
-  double gradientTolerance = 1e-7;  // stop when |projected dE/d(t/L)|_inf falls below this
+  double gradientTolerance = 1e-7;  // stop when |dE/d(t/L)| (2-norm) falls below this
   int restarts = 3;              // fresh starts after a line search fails
-  int pastIterations = 3;        // stop when E fell by less than relativeDecrease (relative)
-  double relativeDecrease = 1e-7;   //   over this many iterations (1e-9 tripled the time of a
-                                    //   feather for a 1% lower E: measured, docs/embedding.md)
+  int pastIterations = 3;        // stop when E fell by less than relativeDecrease (relative to
+  double relativeDecrease = 1e-7;   //   max(1, E)) over this many iterations (1e-9 tripled the
+                                    //   time of a feather for a 1% lower E: docs/embedding.md)
+  int chainPastIterations = 10;  // the same for problems whose inner points carry no level weight
+                                 // (hair, feather): near a straight chain eq. 2 is flat, and 3
+                                 // stopped them while they still moved by voxels
 };
 
 struct DepthOptimizerResult {

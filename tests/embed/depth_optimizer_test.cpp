@@ -75,3 +75,56 @@ TEST_CASE("short strokes and level-set strokes are optimised directly, bit for b
   optimizeDepthsCoarseToFine(field, shortHair, d);
   CHECK(c == d);
 }
+
+TEST_CASE("hair and feather solves converge under the default cap, to depths that do not depend on the start",
+          "[embed][optimizer]") {
+  // Unconverged solves end wherever the iteration cap finds them, so two fields that differ
+  // by a hair's breadth (the cache and the exact field) gave strokes voxels apart.
+  const ProxyField field(test::loadTestMesh("sphere.obj"));
+  for (const EmbedTool tool : {EmbedTool::Hair, EmbedTool::Feather}) {
+    const EmbeddedStroke hair = longHair(field, tool);
+    std::vector<double> a = hair.tRay, b = hair.tRay;
+    for (std::size_t i = 0; i < b.size(); ++i) b[i] += 1e-4 * std::sin(double(i));  // world units
+    const DepthOptimizerResult ra = optimizeDepthsCoarseToFine(field, hair.problem, a);
+    const DepthOptimizerResult rb = optimizeDepthsCoarseToFine(field, hair.problem, b);
+    INFO("tool " << static_cast<int>(tool) << ": " << ra.iterations << " and " << rb.iterations << " iterations, "
+                 << ra.note << " / " << rb.note);
+    CHECK(ra.converged);
+    CHECK(rb.converged);
+    double apart = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      apart = std::max(apart, (hair.problem.rays[i].at(a[i]) - hair.problem.rays[i].at(b[i])).norm());
+    // The sphere's radius is 1: 1e-3 is a quarter of a voxel of its default cache.
+    CHECK(apart < 1e-3);
+    CHECK(ra.final.total <= ra.initial.total);
+  }
+}
+
+TEST_CASE("depths stay inside their box where the energy's minimum lies beyond it", "[embed][optimizer]") {
+  const ProxyField field(test::loadTestMesh("sphere.obj"));
+  StrokeProblem problem;
+  const Camera camera = test::frontCamera();
+  // Rays through the unit sphere's middle from 5 units away: level 0 is crossed at depths
+  // of about 4 and 6, and f is lowest near 5.
+  for (int i = 0; i < 6; ++i) {
+    problem.rays.push_back(camera.rayThrough(Vec2(300.0 + 8.0 * i, 240.0)));
+    problem.targetLevels.push_back(0.0);
+    problem.levelWeights.push_back(1.0);
+  }
+  problem.weights = toolWeights(EmbedTool::LevelSet);
+  problem.lengthScaleWorld = 1.0;
+  for (const bool nearSide : {true, false}) {
+    // A box the level's crossing lies outside: the solve presses against its near or far end.
+    problem.tMinRay = nearSide ? 4.3 : 0.5;
+    problem.tMaxRay = nearSide ? 5.5 : 3.0;
+    std::vector<double> t(problem.size(), nearSide ? 4.6 : 1.0);
+    const DepthOptimizerResult r = optimizeDepths(field, problem, t);
+    for (const double ti : t) {
+      CHECK(ti >= problem.tMinRay);
+      CHECK(ti <= problem.tMaxRay);
+      // Within a hundredth of the bound the minimum presses against.
+      CHECK(std::abs(ti - (nearSide ? problem.tMinRay : problem.tMaxRay)) < 1e-2);
+    }
+    CHECK(r.final.total <= r.initial.total);
+  }
+}
