@@ -57,15 +57,20 @@ class ChunkedFile {
     if (++at_ == size_) refill();
   }
   // "line L, column C" where `token` last starts before byte `endOffset` of the file, if
-  // that is in the chunk at hand (else the chunk's start). The parser's offset may run a
-  // few characters past the token's end.
+  // that is in the chunk at hand or the tail kept of the one before (a token that straddles
+  // two chunks); else the chunk's start. The parser's offset may run a few characters past
+  // the token's end.
   std::string placeOf(std::size_t endOffset, const std::string& token) const {
     const std::size_t end = endOffset > chunkStart_ ? std::min(endOffset - chunkStart_, size_) : 0;
-    const std::size_t found = std::string_view(buffer_.get(), end).rfind(token);
-    const std::size_t at = found != std::string_view::npos ? found : end > token.size() ? end - token.size() : 0;
-    std::size_t line = linesBefore_, column = columnBefore_;
+    // The previous chunk's tail, then the chunk up to `end`.
+    std::string text(tail_);
+    text.append(buffer_.get(), end);
+    const std::size_t found = text.rfind(token);
+    const std::size_t fallback = tail_.size() + (end > token.size() ? end - token.size() : 0);
+    const std::size_t at = found != std::string::npos ? found : fallback;
+    std::size_t line = tailLine_, column = tailColumn_;
     for (std::size_t i = 0; i < at; ++i) {
-      if (buffer_[i] == '\n') ++line, column = 0;
+      if (text[i] == '\n') ++line, column = 0;
       else ++column;
     }
     return "line " + std::to_string(line + 1) + ", column " + std::to_string(column + 1);
@@ -110,35 +115,50 @@ class ChunkedFile {
   // The next chunk; at the end of the file the last one stays (at_ == size_), so that
   // placeOf can still find a token in it.
   void refill() {
-    // Lines and the column at the chunk's end, for placeOf: memchr finds the newlines.
+    // Lines and columns, for placeOf and placeHere: where the old chunk's tail starts and
+    // where the chunk ends (memchr finds the newlines).
+    const std::size_t keep = std::min(size_, kTailBytes);
     std::size_t lines = linesBefore_, column = columnBefore_;
-    const char* p = buffer_.get();
-    const char* end = p + size_;
-    const char* lastNewline = nullptr;
-    while (const void* found = std::memchr(p, '\n', static_cast<std::size_t>(end - p))) {
-      lastNewline = static_cast<const char*>(found);
-      ++lines;
-      p = lastNewline + 1;
-    }
-    column = lastNewline ? static_cast<std::size_t>(end - lastNewline - 1) : column + size_;
+    const auto advanceOver = [&](const char* from, const char* to) {
+      const char* lastNewline = nullptr;
+      while (const void* found = std::memchr(from, '\n', static_cast<std::size_t>(to - from))) {
+        lastNewline = static_cast<const char*>(found);
+        ++lines;
+        from = lastNewline + 1;
+      }
+      column = lastNewline ? static_cast<std::size_t>(to - lastNewline - 1) : column + static_cast<std::size_t>(to - from);
+    };
+    const char* chunk = buffer_.get();
+    advanceOver(chunk, chunk + (size_ - keep));
+    const std::size_t tailLine = lines, tailColumn = column;
+    std::string tail(chunk + (size_ - keep), keep);  // before read() writes over it
+    advanceOver(chunk + (size_ - keep), chunk + size_);
     ssize_t n = 0;
     do n = ::read(fd_, buffer_.get(), chunkBytes_);
     while (n < 0 && errno == EINTR);
     if (n < 0) throw IoError(path_, "", "cannot be read");
     if (n == 0) return;  // the end: the buffer is as it was
+    tail_ = std::move(tail);
+    tailLine_ = tailLine;
+    tailColumn_ = tailColumn;
     linesBefore_ = lines;
     columnBefore_ = column;
     chunkStart_ += size_;
     at_ = 0;
     size_ = static_cast<std::size_t>(n);
   }
+  // Enough for any number a painting writes; a longer token that straddles two chunks gets
+  // the place of its part in the later one.
+  static constexpr std::size_t kTailBytes = 1024;
   std::string path_;
   int fd_ = -1;
   std::unique_ptr<char[]> buffer_;
   std::size_t chunkBytes_ = kChunkBytes;
   std::size_t at_ = 0, size_ = 0;
   std::size_t chunkStart_ = 0;  // offset of the chunk at hand in the file
-  std::size_t linesBefore_ = 0, columnBefore_ = 0;
+  std::size_t linesBefore_ = 0, columnBefore_ = 0;  // at the chunk's start
+  std::string tail_;                                  // the previous chunk's last bytes
+  std::size_t tailLine_ = 0, tailColumn_ = 0;         // where they start
 };
 
 // The parser's error as FormatError. Its text loses the "[json.exception.parse_error.101] "

@@ -113,6 +113,13 @@ TEST_CASE("the streamed reader's errors name the file and the place", "[util][js
   std::string big = "[" + std::string(1500000, ' ') + "\n\n  1e999]";
   writeBytes(path, big);
   CHECK_THROWS_WITH(readJsonFile(path), Catch::Contains("line 3, column 3"));
+  // A number that straddles the first 1 MB chunk's end: "1e9" in it, "99" in the next.
+  const std::size_t chunk = std::size_t(1) << 20;
+  std::string straddling = "[\n\n" + std::string(chunk - 3 - 3, ' ') + "1e999]";
+  REQUIRE(straddling.substr(chunk - 3, 3) == "1e9");
+  writeBytes(path, straddling + std::string(1000, ' '));
+  CHECK_THROWS_WITH(readJsonFile(path), Catch::Contains("line 3, column " + std::to_string(chunk - 3 - 3 + 1)) &&
+                                            Catch::Contains("the number 1e999"));
   writeBytes(path, "{\"a\": [1, 2");
   CHECK_THROWS_WITH(readJsonFile(path), Catch::Contains("not valid JSON") && Catch::Contains("line 1, column 12"));
   writeBytes(path, "");
