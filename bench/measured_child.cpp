@@ -6,17 +6,28 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 #include "bench_timer.h"
 
 namespace overcoat::bench {
+namespace {
+
+int exitStatusOf(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+
+}  // namespace
 
 MeasuredChild runMeasuredChild(const std::vector<std::string>& argv, const std::string& stdoutPath) {
   if (argv.empty()) throw std::runtime_error("runMeasuredChild: no program");
+  const std::string resultPath = stdoutPath + ".rusage";
+  std::remove(resultPath.c_str());
+  std::vector<std::string> launcher = {"/proc/self/exe", kMeasuredLauncherFlag, resultPath};
+  launcher.insert(launcher.end(), argv.begin(), argv.end());
   std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  for (const std::string& a : launcher) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   const double t0 = nowSeconds();
   const pid_t pid = fork();
@@ -29,15 +40,41 @@ MeasuredChild runMeasuredChild(const std::vector<std::string>& argv, const std::
     _exit(127);
   }
   int status = 0;
-  rusage usage{};
-  while (wait4(pid, &status, 0, &usage) < 0)
+  while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) throw std::runtime_error("cannot wait for " + argv[0] + ": " + std::strerror(errno));
   MeasuredChild result;
   result.seconds = nowSeconds() - t0;
-  result.peakRssBytes = 1024.0 * static_cast<double>(usage.ru_maxrss);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.exitCode = exitStatusOf(status);
   if (result.exitCode == 127) throw std::runtime_error("cannot run " + argv[0]);
+  long peakKb = -1;
+  int programStatus = -1;
+  std::ifstream in(resultPath);
+  if (!(in >> peakKb >> programStatus) || peakKb < 0)
+    throw std::runtime_error("the launcher of " + argv[0] + " left no measurement in " + resultPath);
+  std::remove(resultPath.c_str());
+  result.peakRssBytes = 1024.0 * static_cast<double>(peakKb);
   return result;
+}
+
+int runAsMeasuredLauncher(int argc, char** argv) {
+  if (argc < 4) return 126;
+  const char* resultPath = argv[2];
+  const pid_t pid = fork();
+  if (pid < 0) return 126;
+  if (pid == 0) {
+    execv(argv[3], argv + 3);
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  while (wait4(pid, &status, 0, &usage) < 0)
+    if (errno != EINTR) return 126;
+  const int exitStatus = exitStatusOf(status);
+  if (FILE* f = std::fopen(resultPath, "w")) {
+    std::fprintf(f, "%ld %d\n", static_cast<long>(usage.ru_maxrss), exitStatus);
+    std::fclose(f);
+  }
+  return exitStatus;
 }
 
 }  // namespace overcoat::bench

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,7 @@
 #include "app_cases.h"
 #include "heavy_sculpt_session.h"
 #include "machine_info.h"
+#include "measured_child.h"
 #include "quality_cases.h"
 #include "render_cases.h"
 #include "render_popping_case.h"
@@ -108,6 +110,9 @@ bool writeAtomically(const std::string& path, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A launcher of a measured child (measured_child.h) does that and nothing else.
+  if (argc >= 2 && std::strcmp(argv[1], overcoat::bench::kMeasuredLauncherFlag) == 0)
+    return overcoat::bench::runAsMeasuredLauncher(argc, argv);
   CLI::App app{"overcoat-bench: the OverCoat-VDB benchmark cases, peers side by side"};
   BenchOptions options;
   std::string jsonPath, only;

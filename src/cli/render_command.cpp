@@ -87,11 +87,19 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
             FrameTimings timings;
             RenderOptions options = flags.options;
             options.keepFrameMemory = false;  // one frame: each step's memory goes when it is done
+            const std::size_t strokes = scene.strokes.size();
+            if (!options.showProxies && !options.showCenterlines && !options.levelPreview) {
+              // Nothing after the splats reads the strokes: their points go before the draw.
+              options.onSplatsMade = [&scene] {
+                std::vector<RenderStroke>().swap(scene.strokes);
+                malloc_trim(0);
+              };
+            }
             const RgbaImage image = renderer.render(view, options, &timings);
             writePngAtomic(opt->output, image);
             if (!opt->quiet)
               std::printf("%s: %dx%d, %zu strokes, %zu splats (generate %.1f ms, sort %.1f ms, draw %.1f ms) on %s\n",
-                          opt->output.c_str(), image.width, image.height, scene.strokes.size(), timings.splats,
+                          opt->output.c_str(), image.width, image.height, strokes, timings.splats,
                           1e3 * timings.generateSeconds, 1e3 * timings.sortSeconds, 1e3 * timings.drawSeconds,
                           context->describe().c_str());
             return 0;

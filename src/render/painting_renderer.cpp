@@ -248,6 +248,7 @@ void PaintingRenderer::renderToTarget(const Camera& camera, const RenderOptions&
     generator_->generate(scene_.strokes, camera, generatorOptions, *frameSplats_);
     t.generateSeconds = secondsSince(t0);
     if (!options.keepFrameMemory) generator_->releaseWorkingMemory();
+    if (options.onSplatsMade) options.onSplatsMade();
     t0 = std::chrono::steady_clock::now();
     const std::vector<std::uint32_t> order = backToFrontOrder(frameSplats_->depthKeys, options.sort);
     t.sortSeconds = secondsSince(t0);

@@ -6,6 +6,7 @@
 // renderPainting() is the one-off form. Proxy previews are built from the fields the
 // caller attached to the scene (attachProxyFields); the renderer reads no file.
 
+#include <functional>
 #include <memory>
 #include <future>
 #include <optional>
@@ -51,6 +52,10 @@ struct RenderOptions {
   // Keep the frame's splats and working storage for the next frame (faster frames), or free
   // each as soon as its step is done (one still of a huge painting: a lower peak).
   bool keepFrameMemory = true;
+  // Called once the frame's splats are made, before they are sorted and drawn. A one-frame
+  // render of a huge painting frees the scene's strokes there (the renderer reads them again
+  // only for the centerlines, the bounds of the overlays and the next frame).
+  std::function<void()> onSplatsMade;
 };
 
 struct FrameTimings {

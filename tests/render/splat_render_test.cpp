@@ -214,6 +214,33 @@ TEST_CASE("Adding a stroke changes no pixel outside its own footprint", "[render
   CHECK(changedOutside == 0);
 }
 
+TEST_CASE("A one-frame render that frees its memory and its strokes as it goes draws the same pixels",
+          "[render][gl]") {
+  auto context = test::testContext();
+  const Camera camera = testCamera(Vec3(0, 0, 5), 160, 120);
+  RenderScene scene;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(30, 130), y(20, 100);
+  for (int i = 1; i <= 30; ++i)
+    scene.strokes.push_back(paintStroke(camera, imageLine({x(rng), y(rng)}, {x(rng), y(rng)}, 6), 6.0,
+                                        Vec4(i % 3 == 0, i % 3 == 1, i % 3 == 2, 0.8), i,
+                                        sphereHit(Vec3::Zero(), 1.5, i % 4 == 0)));
+  const RgbaImage kept = renderScene(*context, scene, camera);
+  RenderOptions oneFrame;
+  oneFrame.keepFrameMemory = false;
+  bool called = false;
+  oneFrame.onSplatsMade = [&] {
+    called = true;
+    std::vector<RenderStroke>().swap(scene.strokes);
+  };
+  PaintingRenderer renderer(*context, scene);
+  const RgbaImage freed = renderer.render(camera, oneFrame);
+  CHECK(called);
+  CHECK(scene.strokes.empty());
+  REQUIRE(freed.width == kept.width);
+  CHECK(freed.pixels == kept.pixels);
+}
+
 TEST_CASE("Across surfaces the nearer one wins, from the front and from behind", "[render][gl]") {
   auto context = test::testContext();
   const Camera front = testCamera(Vec3(0, 0, 5), 160, 120);
