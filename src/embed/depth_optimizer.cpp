@@ -27,11 +27,17 @@ class ScaledEnergy {
       : energy_(energy), scale_(lengthScale), lo_(lo), hi_(hi) {}
 
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
+    ++evaluations_;
+    // A step along a direction from a degenerate update (zero curvature: repeated points)
+    // is not finite; the line search then backs off or fails, and the solve restarts.
+    if (!x.allFinite()) {
+      grad.setZero(x.size());
+      return std::numeric_limits<double>::max();
+    }
     inside_ = x.cwiseMax(lo_).cwiseMin(hi_);
     tScratch_ = inside_ * scale_;
     double e = energy_.evaluate(tScratch_, &grad);
     grad *= scale_;  // dE/dx = L dE/dt
-    ++evaluations_;
     if (!std::isfinite(e)) return std::numeric_limits<double>::max();
     const bool isInside = inside_ == x;
     if (isInside && e < bestEnergy_) {

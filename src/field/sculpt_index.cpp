@@ -94,7 +94,8 @@ Eigen::Vector3i SculptIndex::cellOf(const Vec3& p) const {
   Eigen::Vector3i c;
   for (int k = 0; k < 3; ++k) {
     const double v = std::floor(p[k] / cellSize_);
-    c[k] = static_cast<int>(std::clamp(v, -double(kCoordOffset - 1), double(kCoordOffset - 1)));
+    // A NaN point gets cell 0 (its answer is NaN anyway) rather than an undefined cast.
+    c[k] = std::isnan(v) ? 0 : static_cast<int>(std::clamp(v, -double(kCoordOffset - 1), double(kCoordOffset - 1)));
   }
   return c;
 }

@@ -8,6 +8,24 @@ using namespace overcoat;
 
 namespace {
 
+// The unit sphere's field, counting the queries at points that are not finite.
+class NonFiniteQueryCounter final : public CanvasField {
+ public:
+  explicit NonFiniteQueryCounter(const ProxyField& field) : field_(field) {}
+  FieldSample sample(const Vec3& p, FieldQueryHint* hint) const override {
+    if (!p.allFinite()) ++nonFinite;
+    return field_.sample(p, hint);
+  }
+  double levelDistanceBound(const Vec3& p, double level, const FieldSample& s) const override {
+    return field_.levelDistanceBound(p, level, s);
+  }
+  Aabb bounds() const override { return field_.bounds(); }
+  mutable int nonFinite = 0;
+
+ private:
+  const ProxyField& field_;
+};
+
 // A 100-point hair from inside the unit sphere's silhouette outwards, embedded once with a
 // plain optimisation (to get its problem and starting depths).
 EmbeddedStroke longHair(const ProxyField& field, EmbedTool tool) {
@@ -126,5 +144,29 @@ TEST_CASE("depths stay inside their box where the energy's minimum lies beyond i
       CHECK(std::abs(ti - (nearSide ? problem.tMinRay : problem.tMaxRay)) < 1e-2);
     }
     CHECK(r.final.total <= r.initial.total);
+  }
+}
+
+TEST_CASE("repeated points never send the field a point that is not finite", "[embed][optimizer]") {
+  // Equal rays give a direction of zero curvature; L-BFGS's update then divides by zero and
+  // its next step is NaN. Such a step must not reach the field (whose index would cast it).
+  const ProxyField sphere(test::loadTestMesh("sphere.obj"));
+  const NonFiniteQueryCounter field(sphere);
+  const Camera camera = test::frontCamera();
+  for (const EmbedTool tool : {EmbedTool::LevelSet, EmbedTool::Hair}) {
+    ScreenStroke stroke;
+    for (const Vec2& s : {Vec2(300, 240), Vec2(300, 240), Vec2(300, 240), Vec2(310, 244), Vec2(310, 244), Vec2(320, 248)}) {
+      stroke.sPixels.push_back(s);
+      stroke.pressure.push_back(1.0);
+    }
+    stroke.widthPixels = 4.0;
+    ToolSettings settings;
+    settings.tool = tool;
+    settings.endLevel = tool == EmbedTool::Hair ? 0.3 : 0.0;
+    const StrokeEmbedding e = StrokeEmbedder(field).embed(camera, stroke, settings);
+    INFO("tool " << static_cast<int>(tool));
+    CHECK(field.nonFinite == 0);
+    for (const EmbeddedStroke& piece : e.pieces)
+      for (const Vec3& p : piece.pointsWorld) CHECK(p.allFinite());
   }
 }
