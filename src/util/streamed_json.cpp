@@ -69,22 +69,16 @@ class ChunkedFile {
     const std::size_t fallback = tail_.size() + (end > token.size() ? end - token.size() : 0);
     const std::size_t at = found != std::string::npos ? found : fallback;
     std::size_t line = tailLine_, column = tailColumn_;
-    for (std::size_t i = 0; i < at; ++i) {
-      if (text[i] == '\n') ++line, column = 0;
-      else ++column;
-    }
-    return "line " + std::to_string(line + 1) + ", column " + std::to_string(column + 1);
+    advanceLineAndColumn(text.data(), text.data() + at, line, column);
+    return lineAndColumn(line, column);
   }
 
   // Where the reading is: "line L, column C" in JSON text, "byte N" in CBOR.
   std::string placeHere(bool cbor) const {
     if (cbor) return "byte " + std::to_string(chunkStart_ + at_);
     std::size_t line = linesBefore_, column = columnBefore_;
-    for (std::size_t i = 0; i < at_ && i < size_; ++i) {
-      if (buffer_[i] == '\n') ++line, column = 0;
-      else ++column;
-    }
-    return "line " + std::to_string(line + 1) + ", column " + std::to_string(column + 1);
+    advanceLineAndColumn(buffer_.get(), buffer_.get() + std::min(at_, size_), line, column);
+    return lineAndColumn(line, column);
   }
 
   class Iterator {
@@ -119,20 +113,11 @@ class ChunkedFile {
     // where the chunk ends (memchr finds the newlines).
     const std::size_t keep = std::min(size_, kTailBytes);
     std::size_t lines = linesBefore_, column = columnBefore_;
-    const auto advanceOver = [&](const char* from, const char* to) {
-      const char* lastNewline = nullptr;
-      while (const void* found = std::memchr(from, '\n', static_cast<std::size_t>(to - from))) {
-        lastNewline = static_cast<const char*>(found);
-        ++lines;
-        from = lastNewline + 1;
-      }
-      column = lastNewline ? static_cast<std::size_t>(to - lastNewline - 1) : column + static_cast<std::size_t>(to - from);
-    };
     const char* chunk = buffer_.get();
-    advanceOver(chunk, chunk + (size_ - keep));
+    advanceLineAndColumn(chunk, chunk + (size_ - keep), lines, column);
     const std::size_t tailLine = lines, tailColumn = column;
     std::string tail(chunk + (size_ - keep), keep);  // before read() writes over it
-    advanceOver(chunk + (size_ - keep), chunk + size_);
+    advanceLineAndColumn(chunk + (size_ - keep), chunk + size_, lines, column);
     ssize_t n = 0;
     do n = ::read(fd_, buffer_.get(), chunkBytes_);
     while (n < 0 && errno == EINTR);
@@ -150,6 +135,19 @@ class ChunkedFile {
   // Enough for any number a painting writes; a longer token that straddles two chunks gets
   // the place of its part in the later one.
   static constexpr std::size_t kTailBytes = 1024;
+  // Moves (line, column), both from 0, over the text [from, to): memchr finds the newlines.
+  static void advanceLineAndColumn(const char* from, const char* to, std::size_t& line, std::size_t& column) {
+    const char* lastNewline = nullptr;
+    while (const void* found = std::memchr(from, '\n', static_cast<std::size_t>(to - from))) {
+      lastNewline = static_cast<const char*>(found);
+      ++line;
+      from = lastNewline + 1;
+    }
+    column = lastNewline ? static_cast<std::size_t>(to - lastNewline - 1) : column + static_cast<std::size_t>(to - from);
+  }
+  static std::string lineAndColumn(std::size_t line, std::size_t column) {
+    return "line " + std::to_string(line + 1) + ", column " + std::to_string(column + 1);
+  }
   std::string path_;
   int fd_ = -1;
   std::unique_ptr<char[]> buffer_;
