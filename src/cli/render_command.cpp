@@ -88,7 +88,7 @@ CommandRegistration registerRenderCommand(CLI::App& parent) {
             RenderOptions options = flags.options;
             options.keepFrameMemory = false;  // one frame: each step's memory goes when it is done
             const std::size_t strokes = scene.strokes.size();
-            if (!options.showProxies && !options.showCenterlines && !options.levelPreview) {
+            if (!options.overlaysReadStrokes()) {
               // Nothing after the splats reads the strokes: their points go before the draw.
               options.onSplatsMade = [&scene] {
                 std::vector<RenderStroke>().swap(scene.strokes);

@@ -56,6 +56,10 @@ struct RenderOptions {
   // render of a huge painting frees the scene's strokes there (the renderer reads them again
   // only for the centerlines, the bounds of the overlays and the next frame).
   std::function<void()> onSplatsMade;
+
+  // Whether something drawn after the splats reads the scene's strokes: the overlays (their
+  // bounds) and the centerlines.
+  bool overlaysReadStrokes() const { return showProxies || showCenterlines || levelPreview.has_value(); }
 };
 
 struct FrameTimings {
