@@ -128,12 +128,16 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
     for (const PaintingStroke& s : pe.strokes) exactPieces[{s.action, s.piece}] = &s;
     const ProxyCacheReport& cacheReport = cached.result.report.caches.front();
     const double h = cacheReport.voxelSize;
+    // Two strokes agree when they lie within a voxel of each other as curves.
+    const auto withinAVoxel = [h](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+      return polylineHausdorff(a, b, 0.1 * h) <= h;
+    };
     std::size_t matched = 0, within = 0;
     for (const PaintingStroke& s : pc.strokes) {
       const auto found = exactPieces.find({s.action, s.piece});
       if (found == exactPieces.end() || found->second->pieces != s.pieces) continue;
       ++matched;
-      if (polylineHausdorff(s.pointsWorld, found->second->pointsWorld, 0.1 * h) <= h) ++within;
+      if (withinAVoxel(s.pointsWorld, found->second->pointsWorld)) ++within;
     }
     // The sculpt strokes' own agreement: each sculpt is embedded on the field the earlier
     // ones made, so a difference in one moves the surface under every later stroke.
@@ -146,7 +150,7 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
       if (found == exactSculpts.end() || found->second.size() != cachedPieces.size()) continue;
       for (std::size_t k = 0; k < cachedPieces.size(); ++k) {
         ++sculptsMatched;
-        if (polylineHausdorff(cachedPieces[k]->pointsWorld, found->second[k]->pointsWorld, 0.1 * h) <= h) ++sculptsWithin;
+        if (withinAVoxel(cachedPieces[k]->pointsWorld, found->second[k]->pointsWorld)) ++sculptsWithin;
       }
     }
     // The cache's own share: the exact painting's sculpts in both fields, so that only the
@@ -165,8 +169,7 @@ BenchResults sessionHeavySculptCase(const BenchOptions& options) {
         if (again.action.pieces.size() != action.pieces.size()) continue;
         for (std::size_t k = 0; k < action.pieces.size(); ++k) {
           ++sameSculptsMatched;
-          if (polylineHausdorff(again.action.pieces[k].pointsWorld, action.pieces[k].pointsWorld, 0.1 * h) <= h)
-            ++sameSculptsWithin;
+          if (withinAVoxel(again.action.pieces[k].pointsWorld, action.pieces[k].pointsWorld)) ++sameSculptsWithin;
         }
       }
     }

@@ -17,8 +17,8 @@ namespace {
 // and inside the field's region; plain L-BFGS does not know it, so outside the box E is
 // continued to first order from the nearest point inside and a steep quadratic wall is
 // added: E and its gradient stay continuous, and a minimum inside the box is unchanged.
-// (LBFGS++'s bounded solver costs several times more per iteration: a hair, whose inner
-// points need no field sample, spent most of its time in its subspace minimisation.)
+// (LBFGS++'s bounded solver costs more per iteration: a hair, whose inner points need no
+// field sample, spent most of its time in its subspace minimisation; docs/embedding.md.)
 // Remembers the best point inside the box, because a line search that cannot make
 // progress throws and its x is then a trial point.
 class ScaledEnergy {
@@ -171,7 +171,6 @@ namespace {
 
 constexpr std::size_t kCoarseStride = 2;
 constexpr std::size_t kCoarseMinPoints = 16;  // below this the chain is solved directly
-
 
 }  // namespace
 
