@@ -20,7 +20,9 @@ function(overcoat_add_test name)
   target_compile_definitions(${name} PRIVATE
     OVERCOAT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     OVERCOAT_CLI="$<TARGET_FILE:overcoat>")
-  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABEL}" DISCOVERY_TIMEOUT 60)
+  # --warn NoTests: a CTest entry whose name matches no test case fails instead of passing
+  # with "No tests ran" (Catch's discovery splits a name at a ';', so such a case never ran).
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${T_LABEL}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # The module graph of docs/design.md, checked against every include in src/ (stdlib Python).

@@ -14,7 +14,7 @@ if(XVFB_RUN)
   # A 24-bit screen: the default 8-bit one has no visual for an OpenGL 3.3 window.
   set_target_properties(test_app PROPERTIES CROSSCOMPILING_EMULATOR "${XVFB_RUN};-a;-s;-screen 0 1280x1024x24")
   add_dependencies(test_app overcoat-app)
-  catch_discover_tests(test_app PROPERTIES LABELS app DISCOVERY_TIMEOUT 120)
+  catch_discover_tests(test_app EXTRA_ARGS --warn NoTests PROPERTIES LABELS app DISCOVERY_TIMEOUT 120)
 else()
   # No X server to run the window in: report the app tests as skipped, not passed.
   add_test(NAME app_tests_need_xvfb COMMAND sh -c "echo 'xvfb-run not found: app tests skipped'; exit 77")

@@ -244,13 +244,13 @@ TEST_CASE("Ctrl+Z removes the stroke and Ctrl+Shift+Z restores it", "[app]") {
 // drags the first "move" field 30 px right (x + 0.3 at 0.01 per pixel), then clicks
 // "Apply + re-embed" and waits for the job.
 void moveAndReembed(json& e) {
-  drag(e, "left", 37, 404, 67, 404, 10);
+  drag(e, "left", 37, 450, 67, 450, 10);
   e.push_back(wait(2));
-  e.push_back({{"type", "move"}, {"x", 117}, {"y", 473}});
+  e.push_back({{"type", "move"}, {"x", 117}, {"y", 519}});
   e.push_back(wait(1));
-  e.push_back({{"type", "down"}, {"button", "left"}, {"x", 117}, {"y", 473}});
+  e.push_back({{"type", "down"}, {"button", "left"}, {"x", 117}, {"y", 519}});
   e.push_back(wait(1));
-  e.push_back({{"type", "up"}, {"button", "left"}, {"x", 117}, {"y", 473}});
+  e.push_back({{"type", "up"}, {"button", "left"}, {"x", 117}, {"y", 519}});
   e.push_back(wait(60));
 }
 
@@ -264,7 +264,7 @@ double ballField(const overcoat::Painting& painting, const overcoat::Vec3& p) {
   return field->sample(p).value;
 }
 
-TEST_CASE("Apply + re-embed moves the proxy and its strokes; Ctrl+Z takes both back", "[app]") {
+TEST_CASE("Apply + re-embed moves the proxy and its strokes, Ctrl+Z takes both back", "[app]") {
   AppRun app("reembed");
   REQUIRE(app.run(strokeEvents(), "--screenshot '" + app.path("stroke.png").string() + "' --save '" +
                                        app.path("stroke.json").string() + "'")

@@ -63,7 +63,7 @@ TEST_CASE("cached values agree with exact ones within the tolerance in the band"
   }
 }
 
-TEST_CASE("without the feature test, sharp edges exceed the tolerance; with it they do not", "[cache][accuracy]") {
+TEST_CASE("without the feature test, sharp edges exceed the tolerance, with it they do not", "[cache][accuracy]") {
   const auto field = test::loadTestField("star.obj");
   FieldCacheOptions plain;
   plain.exactAtFeatures = false;

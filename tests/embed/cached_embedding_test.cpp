@@ -21,7 +21,7 @@ SculptStroke frontBump() {
 
 }  // namespace
 
-TEST_CASE("exact and cached embedding agree; strokes over tolerance are polished", "[embed][cache]") {
+TEST_CASE("exact and cached embedding agree, strokes over tolerance are polished", "[embed][cache]") {
   ProxyField exact(test::loadTestMesh("sphere.obj"));
   exact.addSculpt(frontBump());
   const Camera camera = test::frontCamera();

@@ -51,7 +51,7 @@ TEST_CASE("sculpting raises the surface by about the chosen height", "[embed][sc
   CHECK_THROWS_AS(makeSculptStroke(field, {Vec3::UnitZ()}, 0.3, 0.3), ArgumentError);
 }
 
-TEST_CASE("tall sculpts: exact height where K allows it, then the bump stops rising; one sheet per level", "[embed][sculpt]") {
+TEST_CASE("tall sculpts: exact height where K allows it, then the bump stops rising, one sheet per level", "[embed][sculpt]") {
   // K = f-change / C(h, R) needs an unbounded K as h -> R (36 h at 0.9 R). The tool holds
   // |K| to 0.6 R: below about 0.39 R the surface moves by the height, above it rises no
   // further, and the kernel's slope (0.9) cannot fold the field into a second sheet.
@@ -115,6 +115,6 @@ TEST_CASE("tall sculpts: exact height where K allows it, then the bump stops ris
   }
   ProxyField field(test::loadTestMesh("sphere.obj"));
   CHECK_NOTHROW(makeSculptStroke(field, {Vec3::UnitZ()}, 0.99 * radius, radius));
-  CHECK_THROWS_WITH(makeSculptStroke(field, {Vec3::UnitZ()}, radius, radius), Catch::Contains("below the radius"));
+  CHECK_THROWS_WITH(makeSculptStroke(field, {Vec3::UnitZ()}, radius, radius), Catch::Contains("smaller than the radius"));
   CHECK_THROWS_AS(makeSculptStroke(field, {Vec3::UnitZ()}, -radius, radius), ArgumentError);
 }

@@ -40,7 +40,7 @@ double firstCrossingByBisection(const CanvasField& field, const Vec3& o, const V
 
 }  // namespace
 
-TEST_CASE("sphere tracing never steps past the level (10,000 rays, 1,000 sanitized; 300 sculpt strokes)", "[field][trace]") {
+TEST_CASE("sphere tracing never steps past the level (10,000 rays, 1,000 sanitized, 300 sculpt strokes)", "[field][trace]") {
   ProxyField field(test::loadTestMesh("sphere.obj"));
   for (const SculptStroke& s : test::randomSculpts(300, 42, 0.25)) field.addSculpt(s);
 

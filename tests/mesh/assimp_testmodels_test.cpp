@@ -77,7 +77,7 @@ const std::map<std::string, std::string> kRefusedByDesign = {
 
 }  // namespace
 
-TEST_CASE("every assimp test model that assimp reads as triangles opens; the others are refused clearly",
+TEST_CASE("every assimp test model that assimp reads as triangles opens, the others are refused clearly",
           "[mesh][import][testmodels]") {
   if (!std::filesystem::is_directory(kModels)) {
     WARN("assimp-testmodels is not installed (" << kModels << "): nothing to check");

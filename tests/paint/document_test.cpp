@@ -237,7 +237,7 @@ TEST_CASE("save, load, save is byte-identical", "[paint][document]") {
   CHECK(std::filesystem::last_write_time(a) == stamp);
 }
 
-TEST_CASE("a version 1 painting loads with default settings; newer and older versions are refused",
+TEST_CASE("a version 1 painting loads with default settings, newer and older versions are refused",
           "[paint][document]") {
   const test::TempFolder folder("doc-version");
   const std::string path = folder.file("p.json");

@@ -126,7 +126,7 @@ TEST_CASE("exact and cached replays agree", "[paint][replay][cache]") {
   }
 }
 
-TEST_CASE("the brush's pressure settings round-trip; absent keys are the defaults", "[paint][painting]") {
+TEST_CASE("the brush's pressure settings round-trip, absent keys are the defaults", "[paint][painting]") {
   const test::TempFolder folder("pressure-keys");
   nlohmann::json script = test::validScript();
   script["actions"][0]["brush"]["pressure_to_width"] = 0.25;
@@ -190,7 +190,7 @@ TEST_CASE("the brush's pressure settings round-trip; absent keys are the default
   CHECK(loadPainting(path).strokes[0].brush.pressureToWidth == 1.0);
 }
 
-TEST_CASE("the painting's depth offset C round-trips; absent, it is the default", "[paint][painting]") {
+TEST_CASE("the painting's depth offset C round-trips, absent, it is the default", "[paint][painting]") {
   const test::TempFolder folder("depth-offset");
   ReplayResult r = replayInputScript(scriptIn(folder, test::validScript()));
   CHECK(r.painting.settings.depthOffsetWorld == kDefaultDepthOffsetWorld);
@@ -209,7 +209,7 @@ TEST_CASE("the painting's depth offset C round-trips; absent, it is the default"
   CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("settings.depth_offset"));
 }
 
-TEST_CASE("the painting's splat order round-trips; absent, it is eq. 10's", "[paint][painting]") {
+TEST_CASE("the painting's splat order round-trips, absent, it is eq. 10's", "[paint][painting]") {
   const test::TempFolder folder("splat-order");
   ReplayResult r = replayInputScript(scriptIn(folder, test::validScript()));
   CHECK(r.painting.settings.splatOrder == SplatOrder::PaintingRay);

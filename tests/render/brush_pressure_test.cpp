@@ -53,7 +53,7 @@ double darknessAt(const RgbaImage& image, int x) { return (255.0 - pixel(image, 
 
 }  // namespace
 
-TEST_CASE("pressure_to_width 1 narrows the stroke where pressure is low; 0 keeps it uniform", "[render][gl]") {
+TEST_CASE("pressure_to_width 1 narrows the stroke where pressure is low, 0 keeps it uniform", "[render][gl]") {
   auto context = test::testContext();
   // Columns 35 and 125 lie symmetrically about the sphere's centre, at equal depth.
   const double lowP = rampPressure(35), highP = rampPressure(125);
@@ -75,7 +75,7 @@ TEST_CASE("pressure_to_width 1 narrows the stroke where pressure is low; 0 keeps
         Approx((1.0 + 0.5 * (lowP - 1.0)) / (1.0 + 0.5 * (highP - 1.0))).margin(0.08));
 }
 
-TEST_CASE("pressure_to_opacity 1 fades the stroke where pressure is low; 0 keeps it opaque", "[render][gl]") {
+TEST_CASE("pressure_to_opacity 1 fades the stroke where pressure is low, 0 keeps it opaque", "[render][gl]") {
   auto context = test::testContext();
   const double lowP = rampPressure(35), highP = rampPressure(125);
   const RgbaImage faded = renderRamp(*context, 0.0, 1.0);

@@ -164,7 +164,7 @@ TEST_CASE("In an orthographic view a later stroke behind an earlier one still so
   CHECK(both.splats[order.back()].rgbaPremultiplied[0] > 0);
 }
 
-TEST_CASE("Opacity is reached on the centre line whatever the spacing; pressure is a brush setting", "[render][splats]") {
+TEST_CASE("Opacity is reached on the centre line whatever the spacing, pressure is a brush setting", "[render][splats]") {
   const Camera camera = testCamera(Vec3(0, 0, 5), 200, 100);
   RenderStroke s = paintStroke(camera, imageLine({40, 50}, {160, 50}, 4), 10.0, Vec4(0, 1, 0, 1), 1,
                                atViewDepth(camera, 5.0));
@@ -201,7 +201,7 @@ TEST_CASE("Strokes thinner than a pixel are drawn one pixel wide, proportionally
   CHECK(1.0 - std::pow(1.0 - alphaOf(splats.splats[3]), 1.0 / 0.15) == Approx(0.25).margin(2e-3));
 }
 
-TEST_CASE("Parts behind a perspective camera are clipped; off-image strokes are culled", "[render][splats]") {
+TEST_CASE("Parts behind a perspective camera are clipped, off-image strokes are culled", "[render][splats]") {
   const Camera camera = testCamera(Vec3(0, 0, 5), 160, 120);
   RenderStroke s;
   s.pointsWorld = {Vec3(0.0, 0.0, 0.0), Vec3(0.1, 0.0, 4.0), Vec3(0.2, 0.0, 8.0), Vec3(0.3, 0.1, 0.0)};

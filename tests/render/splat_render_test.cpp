@@ -336,7 +336,7 @@ TEST_CASE("Premultiplied over gives the expected colour for two known splats", "
   }
 }
 
-TEST_CASE("Proxies and centerlines draw over the painting; an unreadable proxy is a clear error", "[render][gl]") {
+TEST_CASE("Proxies and centerlines draw over the painting, an unreadable proxy is a clear error", "[render][gl]") {
   auto context = test::testContext();
   const Camera camera = testCamera(Vec3(0, 0, 5), 120, 90);
   RenderScene scene;
