@@ -256,7 +256,19 @@ BenchResults cacheSculptUpdateCase(const BenchOptions& options) {
   for (const SculptStroke& s : strokes) seeds.insert(seeds.end(), s.pointsWorld.begin(), s.pointsWorld.end());
   const std::size_t leafCap = options.quick ? 1500 : 12000;
   const double fillStart = nowSeconds();
-  const std::size_t leaves = cache.fillBands(seeds, [&](std::size_t n) { return n < leafCap; });
+  // Filled until leafCap leaves are resident: a bound on the case's time.
+  struct LeafCap : Interrupter {
+    const FieldCache* cache = nullptr;
+    std::size_t cap = 0;
+    bool wasInterrupted(int) override { return cache->stats().leavesResident >= cap; }
+  } stopAtCap;
+  stopAtCap.cache = &cache;
+  stopAtCap.cap = leafCap;
+  try {
+    cache.fillBands(seeds, &stopAtCap);
+  } catch (const InterruptedError&) {
+  }
+  const std::size_t leaves = cache.stats().leavesResident;
   const double fillSeconds = nowSeconds() - fillStart;
 
   // Each stroke added and undone three times, its fastest of each kept: the VM's noise

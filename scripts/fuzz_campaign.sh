@@ -10,16 +10,18 @@ cd "$(dirname "$0")/.."
 runs="${1:-1000000}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_input_script fuzz_painting_load fuzz_mesh_import fuzz_paint_replay fuzz_event_script)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_input_script fuzz_painting_load fuzz_mesh_import fuzz_paint_replay fuzz_event_script
+                                   fuzz_brush_tip fuzz_gltf_export)
 declare -A corpus=([fuzz_mesh_import]=mesh [fuzz_input_script]=input_script [fuzz_painting_load]=painting
-                   [fuzz_paint_replay]=paint_replay [fuzz_event_script]=event_script)
+                   [fuzz_paint_replay]=paint_replay [fuzz_event_script]=event_script
+                   [fuzz_brush_tip]=brush_tip [fuzz_gltf_export]=gltf_export)
 status=0
 for t in "${targets[@]}"; do
   dir="build-fuzz/campaign/$t"
   mkdir -p "$dir/corpus" "$dir/artifacts"
   cp -n "tests/fuzz/corpus/${corpus[$t]}/"* "$dir/corpus/" 2>/dev/null || true
   dict=()
-  [ "$t" = fuzz_mesh_import ] || dict=(-dict=tests/fuzz/json.dict)
+  [ "$t" = fuzz_mesh_import ] || [ "$t" = fuzz_brush_tip ] || dict=(-dict=tests/fuzz/json.dict)
   echo "=== $t: $runs runs, log in $dir/log.txt"
   start=$SECONDS
   ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp" \

@@ -147,8 +147,18 @@ void App::drawMenuBar() {
     ImGui::EndMenu();
   }
   if (session_.busy()) {
-    ImGui::SameLine(ImGui::GetWindowWidth() - 260.0f);
+    // Long jobs the artist may stop get their progress and a Cancel button at the right.
+    const bool cancellable = session_.jobCancellable();
+    ImGui::SameLine(ImGui::GetWindowWidth() - (cancellable ? 400.0f : 260.0f));
     ImGui::TextDisabled("%s...", session_.jobLabel().empty() ? "working" : session_.jobLabel().c_str());
+    if (cancellable) {
+      ImGui::SameLine(ImGui::GetWindowWidth() - 140.0f);
+      const int percent = session_.jobPercent();
+      if (percent >= 0)
+        ImGui::TextDisabled("%3d%%", percent);
+      ImGui::SameLine(ImGui::GetWindowWidth() - 80.0f);
+      if (ImGui::SmallButton("Cancel")) session_.cancelJob();
+    }
   }
   ImGui::EndMainMenuBar();
 }

@@ -14,15 +14,21 @@ BackgroundJob::~BackgroundJob() {
   thread_.join();
 }
 
-bool BackgroundJob::start(std::function<void()> work) {
+bool BackgroundJob::start(std::function<void(Interrupter&)> work) {
   {
     std::lock_guard lock(mutex_);
     if (running_ || done_) return false;
+    interrupter_.reset();
     work_ = std::move(work);
     running_ = true;
   }
   changed_.notify_all();
   return true;
+}
+
+void BackgroundJob::cancel() {
+  std::lock_guard lock(mutex_);
+  if (running_) interrupter_.requestCancel();
 }
 
 bool BackgroundJob::finished() const {
@@ -50,10 +56,10 @@ void BackgroundJob::loop() {
   for (;;) {
     changed_.wait(lock, [this] { return stop_ || (running_ && work_); });
     if (stop_) return;
-    std::function<void()> work = std::move(work_);
+    std::function<void(Interrupter&)> work = std::move(work_);
     work_ = nullptr;
     lock.unlock();
-    work();
+    work(interrupter_);
     lock.lock();
     running_ = false;
     done_ = true;

@@ -43,17 +43,24 @@ void DocumentFiles::open(const std::string& path) {
   session_.enqueue([this, path] {
     auto loaded = std::make_shared<std::optional<LoadedDocument>>();
     auto error = std::make_shared<std::string>();
+    auto cancelled = std::make_shared<bool>(false);
     const CanvasOptions options = session_.canvas().options();
-    session_.startJob(
+    session_.startCancellableJob(
         "opening " + path,
-        [path, loaded, error, options] {
+        [path, loaded, error, cancelled, options](Interrupter& interrupter) {
           try {
-            *loaded = loadAnyDocument(path, options);
+            *loaded = loadAnyDocument(path, options, &interrupter);
+          } catch (const InterruptedError&) {
+            *cancelled = true;
           } catch (const std::exception& e) {
             *error = e.what();
           }
         },
-        [this, path, loaded, error] {
+        [this, path, loaded, error, cancelled] {
+          if (*cancelled) {
+            session_.post(MessageLevel::Info, "opening " + path + " cancelled; the painting open before stays open");
+            return;
+          }
           if (!loaded->has_value()) {
             // The document open before stays open.
             session_.post(MessageLevel::Error, "cannot open " + path + ": " + *error);
@@ -101,18 +108,23 @@ void DocumentFiles::exportTo(DocumentExport what, const std::string& path) {
         // may not (the app destroys them first).
         const std::string proxy = session_.selectedProxy();
         auto error = std::make_shared<std::string>();
+        auto cancelled = std::make_shared<bool>(false);
         DocumentSession& session = session_;
-        session_.startJob(
+        session_.startCancellableJob(
             "filling the band and writing " + path,
-            [&session, proxy, path, error] {
+            [&session, proxy, path, error, cancelled](Interrupter& interrupter) {
               try {
-                exportFieldVdb(session.canvas(), proxy, path);
+                exportFieldVdb(session.canvas(), proxy, path, &interrupter);
+              } catch (const InterruptedError&) {
+                *cancelled = true;
               } catch (const std::exception& e) {
                 *error = e.what();
               }
             },
-            [this, path, error] {
-              if (error->empty())
+            [this, path, error, cancelled] {
+              if (*cancelled)
+                session_.post(MessageLevel::Info, "field export cancelled; nothing was written to " + path);
+              else if (error->empty())
                 session_.post(MessageLevel::Info, "exported the canvas surface to " + path);
               else
                 session_.post(MessageLevel::Error, "field export failed: " + *error);

@@ -18,6 +18,7 @@ struct LoadedDocument {
 // Throws IoError (unreadable) and FormatError (file, JSON path, problem) as the painting and
 // script loaders do, and FormatError for JSON that is neither; a script whose proxy or
 // action cannot be replayed throws as replayInputScript.
-LoadedDocument loadAnyDocument(const std::string& path, const CanvasOptions& options);
+// `interrupter` (may be null) may stop the reading or the replay (InterruptedError).
+LoadedDocument loadAnyDocument(const std::string& path, const CanvasOptions& options, Interrupter* interrupter = nullptr);
 
 }  // namespace overcoat::app

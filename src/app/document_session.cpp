@@ -79,9 +79,20 @@ void DocumentSession::enqueue(std::function<void()> task) {
 }
 
 void DocumentSession::startJob(std::string label, std::function<void()> work, std::function<void()> done) {
+  startCancellableJob(std::move(label), [work = std::move(work)](Interrupter&) { work(); }, std::move(done));
+  jobCancellable_ = false;
+}
+
+void DocumentSession::startCancellableJob(std::string label, std::function<void(Interrupter&)> work,
+                                          std::function<void()> done) {
   jobLabel_ = std::move(label);
   jobDone_ = std::move(done);
+  jobCancellable_ = true;
   job_.start(std::move(work));
+}
+
+void DocumentSession::cancelJob() {
+  if (jobCancellable()) job_.cancel();
 }
 
 void DocumentSession::pump() {
@@ -90,6 +101,7 @@ void DocumentSession::pump() {
     std::function<void()> done = std::move(jobDone_);
     jobDone_ = nullptr;
     jobLabel_.clear();
+    jobCancellable_ = false;
     if (done) done();
   }
   // Run tasks in order until one starts a job (the rest wait for it).
@@ -223,17 +235,25 @@ void DocumentSession::carryStrokes() {
   for (std::size_t a : reached) view.actions[a] = state.actions[a];
   auto carried = std::make_shared<std::vector<CarriedStroke>>();
   auto error = std::make_shared<std::string>();
+  auto cancelled = std::make_shared<bool>(false);
   const std::uint64_t sculpted = document_.revision();
-  startJob(
+  startCancellableJob(
       "moving " + std::to_string(reached.size()) + (reached.size() == 1 ? " stroke" : " strokes") + " with the sculpt",
-      [this, view = std::move(view), reached = std::move(reached), carried, error] {
+      [this, view = std::move(view), reached = std::move(reached), carried, error, cancelled](Interrupter& interrupter) {
         try {
-          *carried = overcoat::carryStrokes(*canvas_, view, reached);
+          *carried = overcoat::carryStrokes(*canvas_, view, reached, &interrupter);
+        } catch (const InterruptedError&) {
+          *cancelled = true;
         } catch (const std::exception& e) {
           *error = e.what();
         }
       },
-      [this, carried, error, sculpted] {
+      [this, carried, error, cancelled, sculpted] {
+        if (*cancelled) {
+          post(MessageLevel::Warning,
+               "cancelled: the sculpt stays, the strokes under it were not moved (Ctrl+Z takes the sculpt back)");
+          return;
+        }
         if (!error->empty()) {
           post(MessageLevel::Error, "the strokes under the sculpt were not moved: " + *error);
           return;
@@ -344,18 +364,25 @@ void DocumentSession::reembedWithProxies(std::vector<ScriptProxy> proxies, const
     state.proxies = proxies;
     auto actions = std::make_shared<std::vector<DocumentAction>>();
     auto error = std::make_shared<std::string>();
+    auto cancelled = std::make_shared<bool>(false);
     const CanvasOptions options = canvas_->options();
     const std::string file = document_.path().empty() ? "untitled" : document_.path();
-    startJob(
+    startCancellableJob(
         "re-embedding every stroke",
-        [state = std::move(state), actions, error, options, file] {
+        [state = std::move(state), actions, error, cancelled, options, file](Interrupter& interrupter) {
           try {
-            *actions = reembedActions(state, file, options);
+            *actions = reembedActions(state, file, options, &interrupter);
+          } catch (const InterruptedError&) {
+            *cancelled = true;
           } catch (const std::exception& e) {
             *error = e.what();
           }
         },
-        [this, proxies, actions, error, name] {
+        [this, proxies, actions, error, cancelled, name] {
+          if (*cancelled) {
+            post(MessageLevel::Info, name + ": cancelled, nothing changed");
+            return;
+          }
           if (!error->empty()) {
             post(MessageLevel::Error, "re-embedding failed, nothing changed: " + *error);
             return;

@@ -48,6 +48,13 @@ class DocumentSession {
   // From a task: runs `work` on the worker, then `done` in a later pump(). `label` says
   // what it is doing ("embedding the stroke").
   void startJob(std::string label, std::function<void()> work, std::function<void()> done);
+  // The same for long work the artist may stop (the Cancel button, cancelJob()): `work`
+  // passes the interrupter on and, when it stops, lets `done` know (InterruptedError).
+  void startCancellableJob(std::string label, std::function<void(Interrupter&)> work, std::function<void()> done);
+  // Whether the running job can be cancelled; asks it to stop; its progress 0..100 or -1.
+  bool jobCancellable() const { return jobCancellable_ && !job_.idle(); }
+  void cancelJob();
+  int jobPercent() const { return job_.percent(); }
   // Takes a finished job's result, then runs queued tasks until one starts a job. Call it
   // every frame.
   void pump();
@@ -111,6 +118,7 @@ class DocumentSession {
   BackgroundJob job_;
   std::function<void()> jobDone_;
   std::string jobLabel_;
+  bool jobCancellable_ = false;
 };
 
 }  // namespace overcoat::app

@@ -18,7 +18,8 @@ void exportCurvesJson(const Painting& painting, const std::string& source, const
   writeFileDurably(path, strokesToCurvesJson(painting, source).dump(2) + "\n");
 }
 
-void exportFieldVdb(const DocumentCanvas& canvas, const std::string& proxy, const std::string& path) {
+void exportFieldVdb(const DocumentCanvas& canvas, const std::string& proxy, const std::string& path,
+                    Interrupter* interrupter) {
   const ProxyField* field = canvas.exactField(proxy);
   if (!field) throw ArgumentError("proxy '" + proxy + "'", "has no field to export: " + canvas.error(proxy));
   FieldCacheOptions options;
@@ -28,7 +29,7 @@ void exportFieldVdb(const DocumentCanvas& canvas, const std::string& proxy, cons
   // Seeds on every part of the zero level: the proxy's vertices and the sculpt centerlines.
   std::vector<Vec3> seeds = field->meshDistance().mesh().vertices;
   for (const SculptStroke& s : field->sculpts()) seeds.insert(seeds.end(), s.pointsWorld.begin(), s.pointsWorld.end());
-  cache.fillBands(seeds, [](std::size_t) { return true; });
+  cache.fillBands(seeds, interrupter);
   writeLevelSetVdb(cache, path);
 }
 

@@ -7,6 +7,7 @@
 
 #include "paint/document_canvas.h"
 #include "paint/painting.h"
+#include "util/interrupter.h"
 
 namespace overcoat::app {
 
@@ -15,7 +16,9 @@ void exportCurvesJson(const Painting& painting, const std::string& source, const
 
 // The zero level set of `proxy`'s field (sculpts included), filled through a fresh sparse
 // cache with the export-field defaults. Reads the canvas only (safe on the worker thread).
-// Throws ArgumentError when the proxy has no field.
-void exportFieldVdb(const DocumentCanvas& canvas, const std::string& proxy, const std::string& path);
+// Throws ArgumentError when the proxy has no field, and InterruptedError, writing nothing,
+// when `interrupter` (may be null) stops the fill.
+void exportFieldVdb(const DocumentCanvas& canvas, const std::string& proxy, const std::string& path,
+                    Interrupter* interrupter = nullptr);
 
 }  // namespace overcoat::app

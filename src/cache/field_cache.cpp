@@ -489,8 +489,9 @@ std::vector<double> FieldCache::crossCheck(const std::vector<Vec3>& points) cons
   return error;
 }
 
-std::size_t FieldCache::fillBands(const std::vector<Vec3>& seeds, const std::function<bool(std::size_t)>& keepGoing) {
+std::size_t FieldCache::fillBands(const std::vector<Vec3>& seeds, Interrupter* interrupter) {
   Impl& m = *impl_;
+  const InterruptScope interrupt(interrupter, "filling the band");
   m.ensureFresh();
   std::unordered_set<std::uint64_t> visited;
   std::vector<std::uint64_t> frontier;
@@ -539,7 +540,7 @@ std::size_t FieldCache::fillBands(const std::vector<Vec3>& seeds, const std::fun
       });
     });
     total += kept.size();
-    if (keepGoing && !keepGoing(total)) break;
+    interrupt.check();
     std::vector<std::uint64_t> next;
     {
       ShardedSharedLock lock(m.mutex);

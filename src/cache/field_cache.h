@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "field/proxy_field.h"
+#include "util/interrupter.h"
 
 namespace overcoat {
 
@@ -125,10 +126,11 @@ class FieldCache final : public CanvasField {
 
   // Fills every voxel of the leaves of the active bands reachable, leaf by neighbouring leaf,
   // from the leaves holding seedsWorld (for export, and to compare with an eager build).
-  // Returns the number of leaves completed. Stops growing when the memory cap is reached, or
-  // when `keepGoing` (called after each wave with the leaves completed so far) returns false.
-  std::size_t fillBands(const std::vector<Vec3>& seedsWorld,
-                        const std::function<bool(std::size_t leavesFilled)>& keepGoing = {});
+  // Returns the number of leaves completed. Stops growing when the memory cap is reached.
+  // After each wave asks `interrupter` (may be null; no percent: the band's size is not known
+  // until it is filled) and throws InterruptedError when it says stop; the leaves filled by
+  // then stay, each whole.
+  std::size_t fillBands(const std::vector<Vec3>& seedsWorld, Interrupter* interrupter = nullptr);
 
   // Starts filling the active bands ahead of need on a low-priority thread of its own: a flood
   // over the band's leaves from seeds on the proxy at each active level, taken up again when

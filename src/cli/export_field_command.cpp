@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <unistd.h>
 #include <sstream>
 
 #include "cache/field_cache.h"
@@ -56,20 +55,7 @@ int runExportField(const ExportFieldOptions& o, bool voxelGiven) {
   // Seeds on every part of the zero level: the proxy's vertices and the sculpt centerlines.
   std::vector<Vec3> seeds = field.meshDistance().mesh().vertices;
   for (const SculptStroke& s : field.sculpts()) seeds.insert(seeds.end(), s.pointsWorld.begin(), s.pointsWorld.end());
-  // Progress on a terminal only, so that logs and pipes stay clean; none with --quiet. The
-  // band's size is not known until it is filled, so this counts leaves instead of a bar.
-  const bool terminal = !o.quiet && ::isatty(2);
-  bool interrupted = false;
-  {
-    const InterruptScope interrupt(&interrupter, "filling the band");
-    cache.fillBands(seeds, [&](std::size_t leaves) {
-      if (terminal) std::fprintf(stderr, "\rfilling the band: %zu leaves", leaves);
-      interrupted = interrupter.wasInterrupted(-1);  // the band's size is not known: no percent
-      return !interrupted;
-    });
-  }
-  if (terminal) std::fprintf(stderr, "\n");
-  if (interrupted) throw InterruptedError("filling the band");
+  cache.fillBands(seeds, &interrupter);  // Ctrl+C throws InterruptedError: nothing written
   const LevelSetExportReport report = writeLevelSetVdb(cache, o.output);
   std::printf("wrote %s: level set grid 'surface', voxel %g, band %g voxels, %llu active voxels in %zu leaves, %zu bytes\n",
               o.output.c_str(), cache.voxelSize(), o.band, static_cast<unsigned long long>(report.activeVoxels),

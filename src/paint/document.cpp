@@ -117,8 +117,8 @@ std::vector<std::string> Document::redoNames() const {
   return names;
 }
 
-Document loadDocument(const std::string& path) {
-  Document document(loadPainting(path));
+Document loadDocument(const std::string& path, Interrupter* interrupter) {
+  Document document(loadPainting(path, interrupter));
   document.setPath(path);
   return document;
 }

@@ -107,7 +107,7 @@ class Document {
 Painting paintingOf(const DocumentState& state);
 
 // Loads a painting file into a document (path set, unmodified). Throws as loadPainting().
-Document loadDocument(const std::string& path);
+Document loadDocument(const std::string& path, Interrupter* interrupter = nullptr);
 // Saves atomically and marks the document saved at that path. Throws IoError.
 void saveDocument(Document& document, const std::string& path);
 

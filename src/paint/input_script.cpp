@@ -11,7 +11,6 @@
 namespace overcoat {
 namespace {
 
-constexpr double kMaxCoordinate = 1e7;  // pixels or world units: anything larger is a typo
 
 std::string nameOf(const JsonReader& r) {
   const std::string s = r.string();

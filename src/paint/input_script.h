@@ -16,6 +16,11 @@
 
 namespace overcoat {
 
+// The largest coordinate, level, height or radius a script or painting holds, pixels or
+// world units: anything larger is a typo, and beyond what the renderer's floats and the
+// cache's voxels keep.
+inline constexpr double kMaxCoordinate = 1e7;
+
 struct ScriptProxy {
   std::string name;
   std::string file;                       // as written in the script

@@ -20,10 +20,15 @@ nlohmann::json vec3Array(const std::vector<Vec3>& v) {
   return a;
 }
 
+// n points of at most kMaxCoordinate a coordinate (world units).
 std::vector<Vec3> readVec3Array(const JsonReader& r, std::size_t n) {
   r.arraySize(n, n);
   std::vector<Vec3> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = r.element(i).vec3();
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonReader p = r.element(i);
+    p.arraySize(3, 3);
+    for (int k = 0; k < 3; ++k) out[i][k] = p.element(k).numberIn(-kMaxCoordinate, kMaxCoordinate);
+  }
   return out;
 }
 
@@ -108,12 +113,12 @@ PaintSettings readSettings(const JsonReader& r, const std::string& folder, long 
   const JsonReader tool = r.member("tool");
   parsePaintTool(tool.choice({"level_set", "hair", "feather", "sculpt", "erase", "pin"}), s.tool);
   if (s.tool == PaintTool::Pin && version < 3) tool.fail("the pin tool came with version 3");
-  s.level = r.member("level").number();
-  s.endLevel = r.member("end_level").number();
+  s.level = r.member("level").numberIn(-kMaxCoordinate, kMaxCoordinate);
+  s.endLevel = r.member("end_level").numberIn(-kMaxCoordinate, kMaxCoordinate);
   s.jitter = readJitter(r.member("jitter"));
-  s.sculptRadiusWorld = r.member("sculpt_radius").numberIn(1e-12, 1e12);
+  s.sculptRadiusWorld = r.member("sculpt_radius").numberIn(1e-12, kMaxCoordinate);
   const JsonReader height = r.member("sculpt_height");
-  s.sculptHeightWorld = height.number();
+  s.sculptHeightWorld = height.numberIn(-kMaxCoordinate, kMaxCoordinate);
   if (!(std::abs(s.sculptHeightWorld) < s.sculptRadiusWorld))
     height.fail("the sculpt height must be below the sculpt radius in magnitude");
   s.brush = version == 2 ? readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"}, folder)
@@ -436,10 +441,10 @@ class PaintingReader {
     s.proxy = readProxy(r.member("proxy"));
     const JsonReader points = r.member("points");
     s.pointsWorld = readVec3Array(points, points.arraySize(1));
-    s.radius = r.member("radius").numberIn(1e-12, 1e12);
-    s.amplitude = r.member("amplitude").number();
-    s.height = r.member("height").number();
-    s.level = r.member("level").number();
+    s.radius = r.member("radius").numberIn(1e-12, kMaxCoordinate);
+    s.amplitude = r.member("amplitude").numberIn(-kMaxCoordinate, kMaxCoordinate);
+    s.height = r.member("height").numberIn(-kMaxCoordinate, kMaxCoordinate);
+    s.level = r.member("level").numberIn(-kMaxCoordinate, kMaxCoordinate);
     return s;
   }
 
@@ -457,12 +462,12 @@ class PaintingReader {
     if (!painting_.input.findCamera(s.camera)) camera.fail("unknown camera '" + s.camera + "'");
     s.tool.tool = *parseTool(r.member("tool").choice({"level_set", "hair", "feather"}));
     if (s.tool.tool == EmbedTool::LevelSet) {
-      s.tool.level = r.member("level").number();
+      s.tool.level = r.member("level").numberIn(-kMaxCoordinate, kMaxCoordinate);
     } else {
       const JsonReader levels = r.member("levels");
-      const std::vector<double> l = levels.numbers(2);
-      s.tool.level = l[0];
-      s.tool.endLevel = l[1];
+      levels.arraySize(2, 2);
+      s.tool.level = levels.element(0).numberIn(-kMaxCoordinate, kMaxCoordinate);
+      s.tool.endLevel = levels.element(1).numberIn(-kMaxCoordinate, kMaxCoordinate);
     }
     s.tool.jitter = readJitter(r.member("jitter"));
     s.brush = version_ == 1 ? readBrush(r.member("brush"), {"color", "width_px", "shape"}, folder_)
@@ -480,7 +485,7 @@ class PaintingReader {
     s.rays = readVec3Array(rays, count);
     for (std::size_t k = 0; k < count; ++k)
       if (std::abs(s.rays[k].norm() - 1.0) > 1e-6) rays.element(k).fail("a ray direction must have unit length");
-    s.widthWorld = readNumberArray(r.member("width"), count, 0.0, 1e12);
+    s.widthWorld = readNumberArray(r.member("width"), count, 0.0, kMaxCoordinate);
     s.pressure = readNumberArray(r.member("pressure"), count, 0.0, 1.0);
     const JsonReader screen = r.member("screen_points");
     screen.arraySize(count, count);
@@ -507,14 +512,15 @@ Painting parsePainting(const nlohmann::json& json, const std::string& file, cons
   return reader.finish(json);
 }
 
-Painting loadPainting(const std::string& path) {
+Painting loadPainting(const std::string& path, Interrupter* interrupter) {
   const std::string folder = std::filesystem::path(path).parent_path().string();
   PaintingReader reader(path, folder.empty() ? "." : folder);
   const nlohmann::json document = readJsonFileStreamed(
       path, {{"input", "actions"}, {"sculpts"}, {"strokes"}},
       [&](std::size_t array, std::size_t index, nlohmann::json& element, const nlohmann::json& partial) {
         return reader.take(array, index, element, partial);
-      });
+      },
+      interrupter);
   return reader.finish(document);
 }
 

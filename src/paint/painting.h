@@ -14,6 +14,7 @@
 #include "paint/input_script.h"
 #include "paint/paint_settings.h"
 #include "util/document_writer.h"
+#include "util/interrupter.h"
 #include "util/durable_file.h"
 
 namespace overcoat {
@@ -79,7 +80,9 @@ void savePainting(const Painting& painting, const std::string& path);
 // a missing one is marked (ScriptProxy::missing) and its strokes are kept.
 // loadPainting reads JSON text or CBOR, whatever the file's name, a chunk at a time and takes its actions, sculpts and strokes
 // one by one (util/streamed_json.h), so neither its text nor its whole JSON tree is held.
-Painting loadPainting(const std::string& path);
+// `interrupter` (may be null) hears the share of the file read and may stop the reading
+// (InterruptedError).
+Painting loadPainting(const std::string& path, Interrupter* interrupter = nullptr);
 Painting parsePainting(const nlohmann::json& json, const std::string& file, const std::string& folder);
 
 }  // namespace overcoat

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <mutex>
 #include <tbb/parallel_for.h>
 
 #include "geometry/segment_distance.h"
@@ -80,7 +81,7 @@ std::vector<std::size_t> strokesReachedBySculpt(const DocumentState& state, std:
 }
 
 std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const DocumentState& state,
-                                        const std::vector<std::size_t>& strokeActions) {
+                                        const std::vector<std::size_t>& strokeActions, Interrupter* interrupter) {
   for (std::size_t a : strokeActions)
     if (a >= state.actions.size() || state.actions[a].input.type != ActionType::Stroke)
       throw ArgumentError("stroke action " + std::to_string(a), "not a stroke of the painting");
@@ -88,8 +89,15 @@ std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const Docu
   // give what one after another would (the cache answers alike whatever it has filled).
   std::vector<CarriedStroke> carried(strokeActions.size());
   std::vector<std::exception_ptr> failures(strokeActions.size());
+  const InterruptScope interrupt(interrupter, "moving the strokes");
+  std::mutex asking;  // the interrupter is asked from one thread at a time
+  std::size_t done = 0;
   tbb::parallel_for(std::size_t{0}, strokeActions.size(), [&](std::size_t k) {
     try {
+      {
+        std::lock_guard lock(asking);
+        interrupt.step(done++, strokeActions.size());
+      }
       const DocumentAction& before = state.actions[strokeActions[k]];
       ActionEmbedding again = embedAction(canvas, state, before.input);
       CarriedStroke& c = carried[k];

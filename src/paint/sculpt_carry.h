@@ -10,6 +10,7 @@
 
 #include "paint/document_canvas.h"
 #include "paint/stroke_displacement.h"
+#include "util/interrupter.h"
 
 namespace overcoat {
 
@@ -34,8 +35,10 @@ struct CarriedStroke {
 
 // Embeds those strokes again on `canvas`, which must already hold the sculpt, in parallel.
 // Only reads the canvas and the state (it may run on a worker, as embedAction). Throws
-// ArgumentError naming the first stroke action that is not a stroke or cannot be embedded.
+// ArgumentError naming the first stroke action that is not a stroke or cannot be embedded,
+// and InterruptedError when `interrupter` (may be null; asked from one thread at a time,
+// after each stroke) says stop.
 std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const DocumentState& state,
-                                        const std::vector<std::size_t>& strokeActions);
+                                        const std::vector<std::size_t>& strokeActions, Interrupter* interrupter = nullptr);
 
 }  // namespace overcoat

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "util/error.h"
@@ -31,18 +33,54 @@ struct Coverage {
   }
 };
 
-Coverage readCoverage(const std::string& path) {
+// The largest tip file read, bytes: a 4096-pixel square RGBA image stored uncompressed.
+constexpr std::uintmax_t kMaxTipFileBytes = 4096ull * 4096ull * 4ull + (1u << 20);
+
+std::string readTipFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw IoError(path, "", "the brush tip image cannot be opened (missing, a directory or unreadable)");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw IoError(path, "", "the brush tip image cannot be read");
+  if (size > kMaxTipFileBytes)
+    throw FormatError(path, "", "the brush tip file is " + std::to_string(size) + " bytes; a tip image of at most " +
+                                    std::to_string(kMaxBrushTipPixels) + " pixels a side is smaller");
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) throw IoError(path, "", "the brush tip image cannot be read");
+  return bytes;
+}
+
+// stb_image grows its buffer to what a chunk's length field claims before it reads the
+// chunk (up to 2 GB for a few bytes of file): every chunk must end inside the file first.
+void checkPngChunks(const std::string& path, const std::string& bytes) {
+  static const char kSignature[] = "\x89PNG\r\n\x1a\n";
+  if (bytes.size() < 8 || bytes.compare(0, 8, kSignature, 8) != 0) return;  // stb_image says what it is not
+  const auto byteAt = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])); };
+  for (std::size_t at = 8; at + 8 <= bytes.size();) {
+    const std::uint32_t length = byteAt(at) << 24 | byteAt(at + 1) << 16 | byteAt(at + 2) << 8 | byteAt(at + 3);
+    const std::string type = bytes.substr(at + 4, 4);
+    if (12ull + length > bytes.size() - at)
+      throw FormatError(path, "byte " + std::to_string(at),
+                        "the PNG chunk '" + type + "' claims " + std::to_string(length) + " bytes, beyond the file's end");
+    if (type == "IEND") return;
+    at += 12 + length;
+  }
+}
+
+Coverage readCoverage(const std::string& path) {
+  const std::string file = readTipFile(path);
+  checkPngChunks(path, file);
+  const auto* data = reinterpret_cast<const stbi_uc*>(file.data());
+  const int size = static_cast<int>(file.size());
   int w = 0, h = 0, channels = 0;
-  if (!stbi_info(path.c_str(), &w, &h, &channels))
+  if (!stbi_info_from_memory(data, size, &w, &h, &channels))
     throw FormatError(path, "", std::string("not a PNG image stb_image can read (") + stbi_failure_reason() + ")");
   if (w > kMaxBrushTipPixels || h > kMaxBrushTipPixels)
     throw FormatError(path, "", "the brush tip is " + std::to_string(w) + "x" + std::to_string(h) +
                                     " pixels; at most " + std::to_string(kMaxBrushTipPixels) + " a side is read");
   // Read as grey + alpha (RGB becomes its luminance). An alpha that is not opaque
   // everywhere is the coverage; otherwise the grey is (a grey image saved with alpha).
-  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(path.c_str(), &w, &h, &channels, 2), stbi_image_free);
+  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(data, size, &w, &h, &channels, 2), stbi_image_free);
   if (!pixels) throw FormatError(path, "", std::string("the brush tip image cannot be decoded (") + stbi_failure_reason() + ")");
   const std::size_t count = static_cast<std::size_t>(w) * h;
   bool alphaCovers = false;

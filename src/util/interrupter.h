@@ -15,7 +15,8 @@ class Interrupter {
   virtual ~Interrupter() = default;
   // `name` says what the work is ("painting", "rendering frames").
   virtual void start(const char* name) { (void)name; }
-  // How far the work is, in percent (0..100), and whether it should stop. The work stops
+  // How far the work is, in percent (0..100; -1 when the work's size is not known), and
+  // whether it should stop. The work stops
   // at its next step boundary and throws InterruptedError, keeping nothing half-made.
   virtual bool wasInterrupted(int percent) {
     (void)percent;
@@ -43,6 +44,11 @@ class InterruptScope {
   InterruptScope(const InterruptScope&) = delete;
   InterruptScope& operator=(const InterruptScope&) = delete;
 
+  // Between steps of work whose size is not known: throws InterruptedError if the
+  // interrupter asks to stop (no percent: -1).
+  void check() const {
+    if (interrupter_ && interrupter_->wasInterrupted(-1)) throw InterruptedError(name_);
+  }
   // After step `done` of `total`: throws InterruptedError if the interrupter asks to stop.
   void step(std::size_t done, std::size_t total) const {
     if (!interrupter_) return;

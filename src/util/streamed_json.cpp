@@ -23,7 +23,9 @@ using Json = nlohmann::json;
 // character it is at on demand.
 class ChunkedFile {
  public:
-  explicit ChunkedFile(const std::string& path) : path_(path) {
+  // `progress` (may be null) is stepped after each chunk read, by bytes of the file.
+  explicit ChunkedFile(const std::string& path, const InterruptScope* progress = nullptr)
+      : path_(path), progress_(progress) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw IoError(path, "", "is a directory, not a file");
     // A device or a pipe (/dev/zero, /dev/stdin) would be read forever: only regular files.
@@ -34,6 +36,7 @@ class ChunkedFile {
     // No bigger than the file (uninitialised: only what read() fills is ever touched).
     const auto bytes = std::filesystem::file_size(path, ec);
     chunkBytes_ = ec ? kChunkBytes : std::clamp<std::size_t>(static_cast<std::size_t>(bytes) + 1, 4096, kChunkBytes);
+    fileBytes_ = ec ? 0 : static_cast<std::size_t>(bytes);
     buffer_.reset(new char[chunkBytes_]);
     fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd_ < 0) throw IoError(path, "", "cannot be opened (missing or unreadable)");
@@ -131,6 +134,7 @@ class ChunkedFile {
     chunkStart_ += size_;
     at_ = 0;
     size_ = static_cast<std::size_t>(n);
+    if (progress_) progress_->step(std::min(chunkStart_ + size_, fileBytes_), fileBytes_);
   }
   // Enough for any number a painting writes; a longer token that straddles two chunks gets
   // the place of its part in the later one.
@@ -149,6 +153,8 @@ class ChunkedFile {
     return "line " + std::to_string(line + 1) + ", column " + std::to_string(column + 1);
   }
   std::string path_;
+  const InterruptScope* progress_ = nullptr;
+  std::size_t fileBytes_ = 0;
   int fd_ = -1;
   std::unique_ptr<char[]> buffer_;
   std::size_t chunkBytes_ = kChunkBytes;
@@ -178,6 +184,39 @@ class ChunkedFile {
 // Builds the document from the parser's events, as nlohmann's own DOM parser does, except
 // for the elements of the streamed arrays: each is built on its own and offered to the
 // handler when it closes.
+// Whether `text` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most
+// U+10FFFF).
+bool isUtf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = s[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xbf;  // the second byte's range
+    if (c >= 0xc2 && c <= 0xdf) length = 2;
+    else if (c >= 0xe0 && c <= 0xef) {
+      length = 3;
+      if (c == 0xe0) low = 0xa0;   // overlong
+      if (c == 0xed) high = 0x9f;  // surrogates
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      length = 4;
+      if (c == 0xf0) low = 0x90;   // overlong
+      if (c == 0xf4) high = 0x8f;  // beyond U+10FFFF
+    } else {
+      return false;
+    }
+    if (i + length > n || s[i + 1] < low || s[i + 1] > high) return false;
+    for (std::size_t k = 2; k < length; ++k)
+      if (s[i + k] < 0x80 || s[i + k] > 0xbf) return false;
+    i += length;
+  }
+  return true;
+}
+
 // A SAX handler over one file whose parse errors are FormatErrors naming it.
 class FileSax : public nlohmann::json_sax<Json> {
  public:
@@ -196,6 +235,11 @@ class FileSax : public nlohmann::json_sax<Json> {
   }
   [[noreturn]] void fail(const std::string& problem) const {
     throw FormatError(path_, file_.placeHere(cbor_), std::string(cbor_ ? "not valid CBOR: " : "not valid JSON: ") + problem);
+  }
+  // JSON text's reader refuses a string that is not UTF-8; CBOR's does not check its text
+  // strings, which JSON text could then not write (a painting converted or saved again).
+  void checkText(const std::string& text) const {
+    if (cbor_ && !isUtf8(text)) fail("a text string that is not UTF-8");
   }
 
  private:
@@ -218,11 +262,15 @@ class StreamingBuilder final : public FileSax {
   bool number_integer(number_integer_t v) override { return scalar(v); }
   bool number_unsigned(number_unsigned_t v) override { return scalar(v); }
   bool number_float(number_float_t v, const string_t&) override { return scalar(v); }
-  bool string(string_t& v) override { return scalar(std::move(v)); }
+  bool string(string_t& v) override {
+    checkText(v);
+    return scalar(std::move(v));
+  }
   bool binary(binary_t& v) override { return scalar(Json::binary(std::move(v))); }
   bool start_object(std::size_t) override { return open(Json::object()); }
   bool start_array(std::size_t) override { return open(Json::array()); }
   bool key(string_t& k) override {
+    checkText(k);
     // JSON leaves a repeated key to the reader; nlohmann keeps the last, and a streamed
     // array would add up: neither is what the writer meant.
     if (frames_.back().value->contains(k)) fail("the key '" + k + "' appears twice in one object");
@@ -378,8 +426,9 @@ void parseFile(const std::string& path, bool allowCbor, ChunkedFile& file, Args&
 }
 
 Json readStreamed(const std::string& path, const std::vector<JsonKeyPath>& arrays, const JsonElementHandler& onElement,
-                  bool allowCbor) {
-  ChunkedFile file(path);
+                  bool allowCbor, Interrupter* interrupter = nullptr) {
+  const InterruptScope progress(interrupter, "reading");
+  ChunkedFile file(path, interrupter ? &progress : nullptr);
   Json document;
   parseFile<StreamingBuilder>(path, allowCbor, file, arrays, onElement, document);
   return document;
@@ -388,8 +437,8 @@ Json readStreamed(const std::string& path, const std::vector<JsonKeyPath>& array
 }  // namespace
 
 Json readJsonFileStreamed(const std::string& path, const std::vector<JsonKeyPath>& arrays,
-                          const JsonElementHandler& onElement) {
-  return readStreamed(path, arrays, onElement, true);
+                          const JsonElementHandler& onElement, Interrupter* interrupter) {
+  return readStreamed(path, arrays, onElement, true, interrupter);
 }
 
 Json readJsonFile(const std::string& path) { return readStreamed(path, {}, {}, false); }

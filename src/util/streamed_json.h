@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "util/interrupter.h"
 #include "util/json_reader.h"
 
 namespace overcoat {
@@ -27,8 +28,10 @@ using JsonElementHandler =
 // Reads `path` as readJsonFile does (the same IoError and FormatError), streaming the
 // elements of `arrays` through `onElement`. A file whose first byte opens a CBOR map is read
 // as CBOR (RFC 8949), the binary encoding of the same document (util/document_writer.h).
+// `interrupter` (may be null) is asked after each chunk, with the share of the file read,
+// and stops the reading with InterruptedError.
 nlohmann::json readJsonFileStreamed(const std::string& path, const std::vector<JsonKeyPath>& arrays,
-                                    const JsonElementHandler& onElement);
+                                    const JsonElementHandler& onElement, Interrupter* interrupter = nullptr);
 
 // The string value of the document's (JSON or CBOR) top-level "format" member, read no further than it
 // ("" when the document is not an object or has no such string before its end). Throws

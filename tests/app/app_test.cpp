@@ -319,6 +319,58 @@ TEST_CASE("Apply + re-embed moves the proxy and its strokes, Ctrl+Z takes both b
   CHECK(differingPixels(stroke, undoPng, 300, 100, 700, 500) < 20);
 }
 
+TEST_CASE("Cancel in the menu bar stops a re-embed: the proxy and its strokes stay where they were", "[app]") {
+  AppRun app("cancel");
+  // The sphere scene with 120 overlapping sculpts and 250 strokes across its front, replayed
+  // as the app opens it: their re-embed takes about a second in release (each stroke
+  // sees the kernels), so Cancel, a few frames after Apply, lands in it.
+  json script = json::parse(std::ifstream(app.path("scene.json")));
+  for (int i = 0; i < 120; ++i) {
+    const double x = 260.0 + 10.0 * (i % 12), y = 180.0 + 12.0 * (i / 12);
+    script["actions"].push_back({{"type", "sculpt"}, {"camera", "front"}, {"proxy", "ball"}, {"level", 0.0}, {"height", 0.02},
+                                 {"radius", 0.3}, {"points", {{x, y, 1.0}, {x + 10.0, y + 4.0, 1.0}}}});
+  }
+  for (int i = 0; i < 250; ++i) {
+    json points = json::array();
+    for (int k = 0; k < 30; ++k) points.push_back({270.0 + 3.5 * k, 180.0 + 0.4 * i, 1.0});
+    script["actions"].push_back({{"type", "stroke"}, {"camera", "front"}, {"proxy", "ball"}, {"tool", "level_set"}, {"level", 0.0},
+                                 {"brush", {{"color", {0.8, 0.2, 0.1, 1.0}}, {"width_px", 4}, {"shape", "round"}}},
+                                 {"points", points}});
+  }
+  std::ofstream(app.path("many.json")) << script.dump();
+  json e = json::array({wait(2)});
+  moveAndReembed(e);
+  e.erase(e.end() - 1);  // not the wait for the job: Cancel instead
+  e.push_back(wait(2));
+  // Cancel: at the menu bar's right end, 80 px from the window's edge (app_panels.cpp).
+  e.push_back({{"type", "move"}, {"x", kWidth - 60}, {"y", 9}});
+  e.push_back(wait(1));
+  e.push_back({{"type", "down"}, {"button", "left"}, {"x", kWidth - 60}, {"y", 9}});
+  e.push_back(wait(1));
+  e.push_back({{"type", "up"}, {"button", "left"}, {"x", kWidth - 60}, {"y", 9}});
+  e.push_back(wait(2));
+  const CommandResult r = app.run(e, "--save '" + app.path("cancelled.json").string() + "'", app.path("many.json").string());
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.err.find("re-embed: cancelled, nothing changed") != std::string::npos);
+  CHECK(r.err.find("re-embed: done") == std::string::npos);
+  const overcoat::Painting saved = loadSaved(app.path("cancelled.json"));
+  REQUIRE(saved.strokes.size() >= 250);
+  REQUIRE(saved.input.proxies.size() == 1);
+  CHECK(saved.input.proxies[0].worldFromMesh == overcoat::Mat4::Identity());
+  // On the sculpted sphere where it was: within what the depth smoothness allows on its bumps
+  // (6.5e-3 here), not on the sphere moved by 0.3 (beyond 0.05: the Apply + re-embed test).
+  overcoat::Document document(saved);
+  overcoat::DocumentCanvas canvas;
+  canvas.sync(document.state());
+  const overcoat::ProxyField* field = canvas.exactField("ball");
+  REQUIRE(field != nullptr);
+  double worst = 0.0;
+  for (const overcoat::PaintingStroke& stroke : saved.strokes)
+    for (const overcoat::Vec3& p : stroke.pointsWorld) worst = std::max(worst, std::abs(field->sample(p).value));
+  CHECK(worst < 0.02);
+}
+
 TEST_CASE("a sculpt stroke raises the proxy preview and the field", "[app]") {
   AppRun app("sculpt");
   REQUIRE(app.run(json::array({wait(2)}), "--screenshot '" + app.path("base.png").string() + "' --quit-after-play").exitCode == 0);

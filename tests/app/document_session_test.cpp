@@ -3,6 +3,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <future>
+#include <thread>
+
 #include "app/document_session.h"
 #include "paint/sculpt_carry.h"
 #include "embed/embed_fixtures.h"
@@ -155,4 +159,114 @@ TEST_CASE("A sculpt in the session moves the strokes under it, and one undo take
   s.session.finish();
   CHECK(s.session.document().state().actions.size() == 3);
   CHECK(s.session.document().state().actions[0].pieces[0].pointsWorld != under);
+}
+
+namespace {
+
+// Waits for the worker to start the job queued behind the one running (a sculpt's carry).
+void pumpUntilCancellable(DocumentSession& session) {
+  for (;;) {
+    session.pump();
+    if (!session.busy() || session.jobCancellable()) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+// A stroke of `points` points across the sphere's front at y (pixels).
+ScriptAction longStrokeAcross(double yPixels, int points) {
+  ScriptAction a;
+  a.type = ActionType::Stroke;
+  for (int i = 0; i < points; ++i) {
+    a.sPixels.push_back(Vec2(262.0 + 116.0 * i / (points - 1), yPixels));
+    a.pressure.push_back(1.0);
+  }
+  a.brush.widthPixels = 6.0;
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("Cancel stops a re-embed and a sculpt's carry on the worker, and changes nothing half-way", "[app][session]") {
+  Session s;
+  s.session.importProxy(kSphere);
+  s.session.finish();
+  PaintSettings settings;
+  // 24 strokes of 60 points: Cancel, asked as the job starts, lands long before its end.
+  for (int i = 0; i < 24; ++i) {
+    s.session.paint(longStrokeAcross(185.0 + 5.0 * i, 60), frontCamera(), settings);
+    CHECK_FALSE(s.session.jobCancellable());  // one stroke is not a long job
+  }
+  s.session.finish();
+  REQUIRE(s.session.document().state().actions.size() == 24);
+  const std::string painted = paintingToJson(s.session.document().painting(), "/tmp").dump();
+  const std::size_t history = s.session.document().undoNames().size();
+
+  std::vector<ScriptProxy> moved = s.session.document().state().proxies;
+  moved[0].worldFromMesh(0, 3) = 0.2;
+  s.session.reembedWithProxies(moved, "Move proxy 'sphere' and re-embed");
+  REQUIRE(s.session.jobCancellable());
+  s.session.cancelJob();
+  s.session.finish();
+  CHECK(s.hasMessage("re-embed: cancelled, nothing changed"));
+  CHECK(paintingToJson(s.session.document().painting(), "/tmp").dump() == painted);
+  CHECK(s.session.document().undoNames().size() == history);
+
+  // A sculpt across all of them: its carry is cancelled; the sculpt stays, the strokes do not move.
+  ScriptAction sculpt;
+  sculpt.type = ActionType::Sculpt;
+  for (int i = 0; i < 5; ++i) {
+    sculpt.sPixels.push_back(Vec2(270.0 + 25.0 * i, 240.0));
+    sculpt.pressure.push_back(1.0);
+  }
+  sculpt.heightWorld = 0.1;
+  sculpt.radiusWorld = 0.8;
+  s.session.paint(sculpt, frontCamera(), settings);
+  pumpUntilCancellable(s.session);
+  REQUIRE(s.session.jobCancellable());
+  const auto asked = std::chrono::steady_clock::now();
+  s.session.cancelJob();
+  s.session.finish();
+  using Milliseconds = std::chrono::duration<double, std::milli>;
+  const double afterCancelMs = Milliseconds(std::chrono::steady_clock::now() - asked).count();
+  WARN("the carry ended " << afterCancelMs << " ms after Cancel");
+  CHECK(s.hasMessage("the strokes under it were not moved"));
+  const DocumentState& state = s.session.document().state();
+  REQUIRE(state.actions.size() == 25);
+  CHECK(state.actions.back().input.type == ActionType::Sculpt);
+  const Painting before = parsePainting(nlohmann::json::parse(painted), "painted", "/tmp");
+  for (std::size_t a = 0; a < 24; ++a) CHECK(state.actions[a].pieces.at(0).pointsWorld == before.strokes.at(a).pointsWorld);
+
+  // Control: not cancelled, the same re-embed moves the proxy.
+  s.session.reembedWithProxies(moved, "Move proxy 'sphere' and re-embed");
+  s.session.finish();
+  CHECK(s.hasMessage("re-embed: done"));
+  CHECK(s.session.document().state().proxies[0].worldFromMesh(0, 3) == 0.2);
+}
+
+TEST_CASE("The worker's interrupter carries Cancel to the job and its progress back, reset for the next job", "[app][session]") {
+  BackgroundJob job;
+  std::promise<void> go;
+  std::shared_future<void> ready = go.get_future().share();
+  bool stopped = false;
+  REQUIRE(job.start([&](Interrupter& interrupter) {
+    ready.wait();  // Cancel is asked before the job's first step
+    stopped = interrupter.wasInterrupted(40);
+  }));
+  CHECK(job.percent() == -1);
+  job.cancel();
+  go.set_value();
+  job.wait();
+  REQUIRE(job.finished());
+  CHECK(stopped);
+  CHECK(job.percent() == 40);
+  job.take();
+  bool again = true;
+  REQUIRE(job.start([&](Interrupter& interrupter) { again = interrupter.wasInterrupted(10); }));
+  job.wait();
+  CHECK_FALSE(again);  // the next job starts uncancelled
+  job.take();
+  job.cancel();  // nothing runs: nothing to cancel, and the next job is not stopped by it
+  REQUIRE(job.start([&](Interrupter& interrupter) { again = interrupter.wasInterrupted(10); }));
+  job.wait();
+  CHECK_FALSE(again);
 }

@@ -34,12 +34,31 @@ inline bool leafHoldsCornerOf(const FieldCache& cache, const CachedLeaf& leaf, c
   return false;
 }
 
+// Stops work after its first `steps` asks.
+class StopAfterSteps : public Interrupter {
+ public:
+  explicit StopAfterSteps(std::size_t steps) : left_(steps) {}
+  bool wasInterrupted(int) override { return left_ == 0 || --left_ == 0; }
+
+ private:
+  std::size_t left_;
+};
+
+// fillBands from `seeds`, stopped after `maxWaves` waves; returns the leaves resident then.
+inline std::size_t fillBandsForWaves(FieldCache& cache, const std::vector<Vec3>& seeds, std::size_t maxWaves) {
+  StopAfterSteps stop(maxWaves);
+  try {
+    cache.fillBands(seeds, &stop);
+  } catch (const InterruptedError&) {
+  }
+  return cache.stats().leavesResident;
+}
+
 // fillBands from the proxy's vertices, stopped after `maxWaves` waves (the bands of the test
 // meshes are complete after a few): a bound on what fillBands may cost in the tests that only
-// need the band filled. Returns the leaves completed.
+// need the band filled. Returns the leaves resident then.
 inline std::size_t fillBandsFromVertices(FieldCache& cache, std::size_t maxWaves = 6) {
-  std::size_t waves = 0;
-  return cache.fillBands(cache.exact().meshDistance().mesh().vertices, [&](std::size_t) { return ++waves < maxWaves; });
+  return fillBandsForWaves(cache, cache.exact().meshDistance().mesh().vertices, maxWaves);
 }
 
 // A point on the proxy surface: the centroid of triangle t (world units).

@@ -173,7 +173,7 @@ TEST_CASE("filled voxels hold the exact field at their centres", "[cache][fill]"
       const BandPoints band = sampleBandPoints(*field, 0.0, 2.0 * h, 200, 3);
       std::vector<FieldSample> out;
       cache.sampleBatch(band.pointsWorld, out);
-      cache.fillBands({test::surfacePoint(*field, 0)}, [](std::size_t n) { return n < 40; });
+      test::fillBandsForWaves(cache, {test::surfacePoint(*field, 0)}, 3);
       std::size_t checked = 0;
       double worst = 0.0;
       forEachFilledVoxel(cache, cache.residentLeaves(true), [&](const std::array<int, 3>& index, const Vec3& centre, float v) {
@@ -308,17 +308,25 @@ TEST_CASE("fillBands fills whole leaves of the band, and stops when asked to", "
   const auto field = test::loadTestField("torus.obj");
   FieldCache whole(*field, test::optionsAcross(*field, 64));
   const double h = whole.voxelSize();
-  std::vector<std::size_t> progress;
+  // The leaves resident after each wave, as the interrupter is asked.
+  struct WaveRecorder : Interrupter {
+    const FieldCache* cache = nullptr;
+    std::vector<std::size_t> resident;
+    bool wasInterrupted(int percent) override {
+      CHECK(percent == -1);  // the band's size is not known ahead
+      resident.push_back(cache->stats().leavesResident);
+      return false;
+    }
+  } waves;
+  waves.cache = &whole;
+  const std::vector<std::size_t>& progress = waves.resident;
   // The band is a few waves from the mesh's vertices; 12 waves would be far past it (each
   // wave reaches one leaf further, up to 8 sqrt 3 voxels).
-  const std::size_t n = whole.fillBands(field->meshDistance().mesh().vertices, [&](std::size_t done) {
-    progress.push_back(done);
-    return progress.size() < 12;
-  });
+  const std::size_t n = whole.fillBands(field->meshDistance().mesh().vertices, &waves);
   INFO(progress.size() << " waves, " << n << " leaves completed, " << whole.stats().leavesResident << " resident");
   REQUIRE(progress.size() > 1);
   CHECK(progress.size() < 12);  // it stopped by itself: no band leaf left to reach
-  CHECK(progress.back() == n);
+  CHECK(progress.back() >= n);
   CHECK(std::is_sorted(progress.begin(), progress.end()));
   // n leaves are complete, each within the band test's reach of the level: |f| at its
   // region's centre (its voxel box's centre plus half a voxel) at most (band + sqrt 3) voxels
@@ -346,17 +354,17 @@ TEST_CASE("fillBands fills whole leaves of the band, and stops when asked to", "
   CHECK(s.exactFallbacks == 0);
   CHECK(s.hits + s.featureFallbacks == band.pointsWorld.size());
 
-  // Stopped after the first wave, and after the third.
+  // Stopped after the first wave, and after the third: InterruptedError, the leaves of the
+  // waves done kept.
   FieldCache cancelled(*field, test::optionsAcross(*field, 64));
-  int calls = 0;
-  const std::size_t first = cancelled.fillBands(field->meshDistance().mesh().vertices, [&](std::size_t) { return ++calls < 1; });
-  CHECK(calls == 1);
-  CHECK(first == progress[0]);
-  CHECK(first < n);
+  test::StopAfterSteps once(1);
+  CHECK_THROWS_AS(cancelled.fillBands(field->meshDistance().mesh().vertices, &once), InterruptedError);
+  CHECK(cancelled.stats().leavesResident == progress[0]);
+  CHECK(cancelled.stats().leavesResident < whole.stats().leavesResident);
   FieldCache three(*field, test::optionsAcross(*field, 64));
-  calls = 0;
-  CHECK(three.fillBands(field->meshDistance().mesh().vertices, [&](std::size_t) { return ++calls < 3; }) == progress[2]);
-  CHECK(calls == 3);
+  test::StopAfterSteps thrice(3);
+  CHECK_THROWS_AS(three.fillBands(field->meshDistance().mesh().vertices, &thrice), InterruptedError);
+  CHECK(three.stats().leavesResident == progress[2]);
   // Seeds outside every band fill nothing.
   FieldCache none(*field, test::optionsAcross(*field, 64));
   CHECK(none.fillBands({field->bounds().center() + Vec3(0.0, 0.0, 5.0)}) == 0);

@@ -235,7 +235,7 @@ TEST_CASE("a voxel filled after a sculpt holds the same integers as one filled b
 
   // early: part of the band before the strokes (whole leaves and single query cells), the
   // rest after, with an extra stroke added and undone in between.
-  early.fillBands(seeds, [](std::size_t n) { return n < 300; });
+  test::fillBandsForWaves(early, seeds, 2);
   const BandPoints probes = sampleBandPoints(*fieldA, 0.0, 3.0 * h, 300, 61);
   std::vector<FieldSample> out;
   early.sampleBatch(probes.pointsWorld, out);

@@ -47,3 +47,16 @@ overcoat_add_fuzzer(fuzz_paint_replay SOURCES fuzz_paint_replay.cpp LIBS overcoa
 # library needs GL, which the fuzz build leaves out; it uses GLFW's key names from its header.
 overcoat_add_fuzzer(fuzz_event_script SOURCES fuzz_event_script.cpp ${PROJECT_SOURCE_DIR}/src/app/event_script.cpp
                     LIBS overcoat_paint DICT json.dict CORPUS event_script RUNS 30000)
+# Brush tip images (render/brush_tip_image.h) and the glTF export: their sources alone, since
+# the render library needs GL, which the fuzz build leaves out.
+find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
+set(render_dir ${PROJECT_SOURCE_DIR}/src/render)
+overcoat_add_fuzzer(fuzz_brush_tip SOURCES fuzz_brush_tip.cpp ${render_dir}/brush_tip_image.cpp
+                    LIBS overcoat_util CORPUS brush_tip RUNS 30000)
+overcoat_add_fuzzer(fuzz_gltf_export SOURCES fuzz_gltf_export.cpp ${render_dir}/gltf_export.cpp ${render_dir}/render_scene.cpp
+                    ${render_dir}/brush_tip_image.cpp ${render_dir}/brush_textures.cpp ${render_dir}/brush_shape.cpp
+                    ${render_dir}/stroke_ribbons.cpp ${render_dir}/sculpted_proxy_mesh.cpp
+                    LIBS overcoat_paint TinyGLTF::TinyGLTF DICT json.dict CORPUS gltf_export RUNS 10000)
+foreach(target fuzz_brush_tip fuzz_gltf_export)
+  target_include_directories(${target} PRIVATE ${STB_INCLUDE_DIR})
+endforeach()

@@ -401,4 +401,53 @@ TEST_CASE("hostile CBOR paintings are refused clearly", "[paint][painting]") {
   // A repeated key in any object.
   writeBytesTo(path, R"({"format": "overcoat-painting", "version": 3, "version": 2})");
   CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("line 1") && Catch::Contains("the key 'version' appears twice"));
+  // A text string that is not UTF-8 (CBOR's reader does not check; JSON text could not
+  // write it back), as a value and as a key: fuzz finding 10.
+  const Painting painting = replayInputScript(scriptIn(folder, test::validScript())).painting;
+  nlohmann::json named = paintingToJson(painting, folder.file(""));
+  named["input"]["cameras"][0]["name"] = std::string("fr\x8a\xc3nt");
+  writeBytesTo(path, cborOf(inStreamedOrder(named)));
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains(path) && Catch::Contains("byte ") &&
+                                            Catch::Contains("not valid CBOR: a text string that is not UTF-8"));
+  nlohmann::json keyed = paintingToJson(painting, folder.file(""));
+  keyed["\xed\xa0\x80"] = 1;  // an encoded surrogate
+  writeBytesTo(path, cborOf(keyed));
+  CHECK_THROWS_WITH(loadPainting(path), Catch::Contains("not valid CBOR: a text string that is not UTF-8"));
+  // Well-formed UTF-8 of every length loads.
+  nlohmann::json accented = paintingToJson(painting, folder.file(""));
+  const std::string camera = accented["input"]["cameras"][0]["name"];
+  const std::string name = "vue \xc3\xa9\xe2\x82\xac\xf0\x9f\x8e\xa8";  // é € 🎨
+  accented["input"]["cameras"][0]["name"] = name;
+  accented["cameras"][0]["name"] = name;
+  for (auto& a : accented["input"]["actions"]) a["camera"] = name;
+  for (auto& s : accented["strokes"]) s["camera"] = name;
+  writeBytesTo(path, cborOf(inStreamedOrder(accented)));
+  CHECK(loadPainting(path).input.cameras[0].name == name);
+}
+
+TEST_CASE("a painting's coordinates, levels and sizes beyond 1e7 world units are refused", "[paint][painting]") {
+  // Beyond what the renderer's floats and the cache's voxels keep: fuzz finding 11, a
+  // point at z = 4.4e82 exported as a glTF position of infinity.
+  const test::TempFolder folder("painting-huge");
+  const Painting painting = replayInputScript(scriptIn(folder, test::validScript())).painting;
+  const nlohmann::json good = paintingToJson(painting, folder.file(""));
+  REQUIRE(!good["strokes"].empty());
+  const std::string path = folder.file("huge.json");
+  const auto refused = [&](const nlohmann::json& j, const std::string& where) {
+    test::writeJson(path, j);
+    CHECK_THROWS_WITH(loadPainting(path), Catch::Contains(path) && Catch::Contains(where) && Catch::Contains("1e+07"));
+  };
+  nlohmann::json j = good;
+  j["strokes"][0]["points"][1][2] = 4.373e82;
+  refused(j, "strokes[0].points[1][2]");
+  j = good;
+  j["strokes"][0]["width"][0] = 2e7;
+  refused(j, "strokes[0].width[0]");
+  j = good;
+  j["settings"]["level"] = -3e7;
+  refused(j, "settings.level");
+  j = good;
+  j["strokes"][0]["points"][1][2] = 9.9e6;  // large, but within
+  test::writeJson(path, j);
+  CHECK(loadPainting(path).strokes[0].pointsWorld[1].z() == 9.9e6);
 }

@@ -89,6 +89,25 @@ TEST_CASE("a brush tip that cannot be read is a clear error naming its file", "[
   writePngAtomic(folder.file("wide.png"), wide);
   CHECK_THROWS_WITH(loadBrushTip(folder.file("wide.png"), 128), Catch::Contains("at most"));
   CHECK_THROWS_AS(loadBrushTip(writeTip(folder, "ok.png", 16, false), 4), ArgumentError);
+
+  // A chunk whose length runs past the file's end (stb_image would first grow its buffer to
+  // the 2 GB it claims: fuzz finding 12), and a file cut short, are refused by place.
+  std::string png;
+  {
+    std::ifstream in(writeTip(folder, "whole.png", 16, false), std::ios::binary);
+    png.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t idat = png.find("IDAT");
+  REQUIRE(idat != std::string::npos);
+  std::string claims = png;
+  claims.replace(idat - 4, 4, std::string("\x7f\xff\xff\xf0", 4));
+  std::ofstream(folder.file("claims.png"), std::ios::binary) << claims;
+  CHECK_THROWS_WITH(loadBrushTip(folder.file("claims.png"), 128),
+                    Catch::Contains("claims.png") && Catch::Contains("byte " + std::to_string(idat - 4)) &&
+                        Catch::Contains("the PNG chunk 'IDAT' claims 2147483632 bytes, beyond the file's end"));
+  std::ofstream(folder.file("cut.png"), std::ios::binary) << png.substr(0, idat + 10);
+  CHECK_THROWS_WITH(loadBrushTip(folder.file("cut.png"), 128), Catch::Contains("cut.png") && Catch::Contains("beyond the file's end"));
+  CHECK(loadBrushTip(folder.file("whole.png"), 16).sizePixels == 16);
 }
 
 TEST_CASE("the render scene indexes each painting's tips once and names a missing one", "[render][tip]") {

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 
@@ -158,4 +159,45 @@ TEST_CASE("the format is read without reading further", "[util][json]") {
   CHECK(jsonFileFormat(path).empty());
   writeBytes(path, R"({"x": [1, )");
   CHECK_THROWS_WITH(jsonFileFormat(path), Catch::Contains("not valid JSON"));
+}
+
+TEST_CASE("a streamed read tells its interrupter the share of the file read, and stops when asked", "[util][json]") {
+  const test::TempFolder folder("streamed-interrupted");
+  // About 3 MB: three 1 MB chunks, each a step.
+  Json doc = {{"format", "test"}, {"items", Json::array()}};
+  for (int i = 0; i < 20000; ++i) doc["items"].push_back({{"i", i}, {"values", std::vector<double>(12, i * 0.1)}});
+  const std::string path = folder.file("big.json");
+  writeBytes(path, doc.dump());
+  struct Recorder : Interrupter {
+    std::vector<int> percents;
+    std::size_t stopAt = 0;  // stop when asked this many times (0: never)
+    int starts = 0, ends = 0;
+    void start(const char*) override { ++starts; }
+    bool wasInterrupted(int percent) override {
+      percents.push_back(percent);
+      return stopAt != 0 && percents.size() >= stopAt;
+    }
+    void end() override { ++ends; }
+  };
+  std::size_t taken = 0;
+  const auto take = [&](std::size_t, std::size_t, Json&, const Json&) { return ++taken > 0; };
+
+  Recorder whole;
+  readJsonFileStreamed(path, {{"items"}}, take, &whole);
+  INFO(whole.percents.size() << " steps");
+  REQUIRE(whole.percents.size() >= 3);
+  CHECK(std::is_sorted(whole.percents.begin(), whole.percents.end()));
+  CHECK(whole.percents.front() < 50);
+  CHECK(whole.percents.back() == 100);
+  CHECK(taken == 20000);
+  CHECK((whole.starts == 1 && whole.ends == 1));
+
+  Recorder stopped;
+  stopped.stopAt = 2;
+  taken = 0;
+  CHECK_THROWS_AS(readJsonFileStreamed(path, {{"items"}}, take, &stopped), InterruptedError);
+  CHECK(stopped.percents.size() == 2);
+  CHECK(taken > 0);
+  CHECK(taken < 20000);  // it stopped in the middle of the file
+  CHECK((stopped.starts == 1 && stopped.ends == 1));
 }
