@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/cli_command.h"
+#include "cli/command_interrupter.h"
 #include "util/durable_file.h"
 #include "paint/curve_export.h"
 #include "render/gltf_export.h"
@@ -32,14 +33,15 @@ CommandRegistration registerExportCommand(CLI::App& parent) {
   return {app, [opt]() {
             if (opt->withProxies && opt->format != "gltf")
               throw ArgumentError("--with-proxies", "only the gltf format carries proxies");
-            const Painting painting = loadPainting(opt->painting);
+            CommandInterrupter interrupter(opt->quiet);  // Ctrl+C: exit 130, nothing written
+            const Painting painting = loadPainting(opt->painting, &interrupter);
             if (opt->format == "gltf") {
               // The ribbons lie on the canvas: the proxies' fields give their orientation.
               RenderScene scene = renderSceneFromPainting(painting, opt->painting, /*allowMissingTips=*/true);
               attachPaintingProxies(scene, painting);
               GltfExportOptions options;
               options.withProxies = opt->withProxies;
-              const GltfExport glb = paintingToGlb(painting, scene, opt->painting, options);
+              const GltfExport glb = paintingToGlb(painting, scene, opt->painting, options, &interrupter);
               writeFileDurably(opt->output, glb.glb);
               if (!opt->quiet)
                 std::cout << opt->output << ": " << glb.strokes << " strokes as " << glb.triangles << " triangles in "

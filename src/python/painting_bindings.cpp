@@ -15,6 +15,7 @@
 #include "python/module_parts.h"
 #include "python/numpy_arrays.h"
 #include "python/python_errors.h"
+#include "python/python_interrupter.h"
 
 namespace py = pybind11;
 
@@ -81,22 +82,26 @@ py::list paintingList(const PaintingObject& p, Member member, Convert convert) {
 
 PaintingPtr loadPaintingObject(const std::filesystem::path& path) {
   auto out = std::make_shared<PaintingObject>();
-  py::gil_scoped_release release;
-  out->document = std::make_unique<Document>(loadDocument(path.string()));
-  out->folder = folderOf(path.string());
+  PythonInterrupter interrupter;  // Ctrl+C stops the reading
+  interrupter.run([&] {
+    out->document = std::make_unique<Document>(loadDocument(path.string(), &interrupter));
+    out->folder = folderOf(path.string());
+  });
   return out;
 }
 
 PaintingPtr paint(const std::filesystem::path& input, const std::string& mode) {
   if (mode != "exact" && mode != "cached") throwValueError("mode", "must be 'exact' or 'cached', got '" + mode + "'");
   auto out = std::make_shared<PaintingObject>();
-  py::gil_scoped_release release;
-  const InputScript script = cli::loadScriptOrPaintingInput(input.string());
-  ReplayOptions options;
-  options.mode = mode == "cached" ? FieldMode::Cached : FieldMode::Exact;
-  const ReplayResult result = replayInputScript(script, options);
-  out->document = std::make_unique<Document>(result.painting);
-  out->report = paintReportToJson(result.report);
+  PythonInterrupter interrupter;  // Ctrl+C stops the replay after the action at hand
+  interrupter.run([&] {
+    const InputScript script = cli::loadScriptOrPaintingInput(input.string());
+    ReplayOptions options;
+    options.mode = mode == "cached" ? FieldMode::Cached : FieldMode::Exact;
+    const ReplayResult result = replayInputScript(script, options, &interrupter);
+    out->document = std::make_unique<Document>(result.painting);
+    out->report = paintReportToJson(result.report);
+  });
   return out;
 }
 
@@ -117,12 +122,12 @@ py::dict reembed(PaintingObject& p, std::optional<std::string> proxy, std::optio
   change.removeSculpts = removeSculpts;
   change.cached = cached;
   nlohmann::json outcome;
-  {
-    py::gil_scoped_release release;
+  PythonInterrupter interrupter;  // Ctrl+C stops the re-embed; the painting stays as it was
+  interrupter.run([&] {
     std::lock_guard lock(p.mutex);
     const std::string name = p.document->path().empty() ? "painting" : p.document->path();
-    outcome = cli::reembedOutcomeJson(cli::reembedPainting(*p.document, change, name), p.document->path());
-  }
+    outcome = cli::reembedOutcomeJson(cli::reembedPainting(*p.document, change, name, &interrupter), p.document->path());
+  });
   py::dict d = toPython(outcome).cast<py::dict>();
   d.attr("pop")("output");  // nothing was written: save() writes
   return d;

@@ -115,7 +115,8 @@ int addMaterial(tinygltf::Model& model, const std::string& name, const std::vect
 }  // namespace
 
 GltfExport paintingToGlb(const Painting& painting, const RenderScene& scene, const std::string& source,
-                         const GltfExportOptions& options) {
+                         const GltfExportOptions& options, Interrupter* interrupter) {
+  const InterruptScope interrupt(interrupter, "exporting");
   if (painting.strokes.empty()) throw ArgumentError(source, "the painting has no strokes: there is nothing to export");
   if (scene.strokes.size() != painting.strokes.size())
     throw ArgumentError(source, "the render view does not match the painting");
@@ -144,6 +145,7 @@ GltfExport paintingToGlb(const Painting& painting, const RenderScene& scene, con
       for (const Vec3& p : stroke.pointsWorld) gradients.push_back(proxy->field->sample(p).gradient);
     appendStrokeRibbon(scene.strokes[i], gradients, ribbons[stroke.proxy]);
     ++counts[stroke.proxy];
+    if (i % 256 == 255) interrupt.step(i + 1, painting.strokes.size());
   }
   for (const std::string& proxy : order) {
     const RibbonMesh& mesh = ribbons[proxy];

@@ -13,6 +13,7 @@
 
 #include "paint/painting.h"
 #include "render/render_scene.h"
+#include "util/interrupter.h"
 
 namespace overcoat {
 
@@ -28,8 +29,9 @@ struct GltfExport {
 // `scene` is `painting`'s render view with its proxy fields attached (attachPaintingProxies):
 // their gradients orient the ribbons, and with withProxies their meshes come along. A
 // stroke on a proxy with no field faces its painting view. Throws ArgumentError naming
-// `source` when the painting has no strokes.
+// `source` when the painting has no strokes, and InterruptedError when `interrupter` (may be
+// null; asked after every 256 strokes) says stop.
 GltfExport paintingToGlb(const Painting& painting, const RenderScene& scene, const std::string& source,
-                         const GltfExportOptions& options = {});
+                         const GltfExportOptions& options = {}, Interrupter* interrupter = nullptr);
 
 }  // namespace overcoat

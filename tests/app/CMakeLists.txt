@@ -30,3 +30,10 @@ target_include_directories(test_app_recovery PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The document session (document, canvas, worker, undo) without a window.
 overcoat_add_test(test_app_session SOURCES document_session_test.cpp document_files_test.cpp script_player_test.cpp
                   LIBS overcoat_app_session LABEL app)
+
+# The worker's tests again under ThreadSanitizer (tests/CMakeLists.txt), the session and
+# everything it runs instrumented: jobs, Cancel, the canvas the worker reads.
+if(NOT OVERCOAT_SANITIZE)
+  overcoat_add_tsan_objects(overcoat_tsan_app LIBS overcoat_embed overcoat_paint overcoat_app_session DEPENDS overcoat_tsan_core)
+  overcoat_add_tsan_test(app_tsan_test app.worker.tsan "app;tsan" SOURCES document_session_test.cpp OBJECTS overcoat_tsan_app overcoat_tsan_core)
+endif()

@@ -7,6 +7,8 @@
 #include <future>
 #include <thread>
 
+#include <tbb/global_control.h>
+
 #include "app/document_session.h"
 #include "paint/sculpt_carry.h"
 #include "embed/embed_fixtures.h"
@@ -16,6 +18,14 @@ using namespace overcoat;
 using namespace overcoat::app;
 
 namespace {
+
+#ifdef OVERCOAT_TSAN_BUILD
+// TBB's workers are not instrumented: TSan cannot see a parallel_for's join, so what its
+// tasks read looks unordered with what the job frees after it (a false report in the first
+// runs, a carry's copy of the state). One TBB thread, as in the cache's TSan tests; the UI
+// thread and the worker, what this test is about, stay two.
+const tbb::global_control serialTbbUnderTsan(tbb::global_control::max_allowed_parallelism, 1);
+#endif
 
 const std::string kSphere = std::string(OVERCOAT_DATA_DIR) + "/meshes/sphere.obj";
 
@@ -172,6 +182,12 @@ void pumpUntilCancellable(DocumentSession& session) {
   }
 }
 
+// Waits for the running job to say how far it is: it is past its first step, so a Cancel
+// now reaches it while it works (and TSan sees the two threads at once).
+void waitForProgress(const DocumentSession& session) {
+  while (session.jobCancellable() && session.jobPercent() < 0) std::this_thread::yield();
+}
+
 // A stroke of `points` points across the sphere's front at y (pixels).
 ScriptAction longStrokeAcross(double yPixels, int points) {
   ScriptAction a;
@@ -205,6 +221,9 @@ TEST_CASE("Cancel stops a re-embed and a sculpt's carry on the worker, and chang
   moved[0].worldFromMesh(0, 3) = 0.2;
   s.session.reembedWithProxies(moved, "Move proxy 'sphere' and re-embed");
   REQUIRE(s.session.jobCancellable());
+  waitForProgress(s.session);
+  CHECK(s.session.jobPercent() >= 0);
+  CHECK(s.session.jobPercent() < 100);
   s.session.cancelJob();
   s.session.finish();
   CHECK(s.hasMessage("re-embed: cancelled, nothing changed"));
@@ -223,6 +242,7 @@ TEST_CASE("Cancel stops a re-embed and a sculpt's carry on the worker, and chang
   s.session.paint(sculpt, frontCamera(), settings);
   pumpUntilCancellable(s.session);
   REQUIRE(s.session.jobCancellable());
+  waitForProgress(s.session);
   const auto asked = std::chrono::steady_clock::now();
   s.session.cancelJob();
   s.session.finish();

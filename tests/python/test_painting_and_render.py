@@ -1,5 +1,8 @@
 """overcoat.paint, Painting and render against `overcoat paint`, `reembed` and `render`."""
 import json
+import os
+import signal
+import threading
 
 import numpy as np
 import pytest
@@ -117,3 +120,49 @@ def test_bad_paintings_and_scripts(cli, data_dir, tmp_path):
     assert not (tmp_path / "out.json").exists()
     with pytest.raises(ValueError, match="^mode: must be 'exact' or 'cached', got 'fast'"):
         overcoat.paint(data_dir / "scripts" / "sphere_tools.json", mode="fast")
+
+
+def sculpted_sphere_script(data_dir, path):
+    """The sphere with 120 overlapping sculpts and 250 strokes across its front: about a
+    second to paint or re-embed in release (each stroke sees the kernels)."""
+    actions = []
+    for i in range(120):
+        x, y = 260.0 + 10.0 * (i % 12), 180.0 + 12.0 * (i // 12)
+        actions.append({"type": "sculpt", "camera": "front", "proxy": "ball", "level": 0.0, "height": 0.02,
+                        "radius": 0.3, "points": [[x, y, 1.0], [x + 10.0, y + 4.0, 1.0]]})
+    for i in range(250):
+        actions.append({"type": "stroke", "camera": "front", "proxy": "ball", "tool": "level_set", "level": 0.0,
+                        "brush": {"color": [0.8, 0.2, 0.1, 1.0], "width_px": 4, "shape": "round"},
+                        "points": [[270.0 + 3.5 * k, 180.0 + 0.4 * i, 1.0] for k in range(30)]})
+    path.write_text(json.dumps({
+        "format": "overcoat-input", "version": 1,
+        "proxies": [{"name": "ball", "file": str(data_dir / "meshes" / "sphere.obj")}],
+        "cameras": [{"name": "front", "eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0],
+                     "projection": "perspective", "fov_y_deg": 40, "width": 640, "height": 480}],
+        "actions": actions}))
+    return path
+
+
+def test_ctrl_c_stops_paint_and_reembed_in_the_middle(data_dir, tmp_path):
+    """SIGINT during a long call raises KeyboardInterrupt from inside it, between two of its
+    strokes: an interrupted re-embed leaves the painting as it was. (Python would otherwise
+    run the handler only once the call had returned, the re-embed applied.)"""
+    script = sculpted_sphere_script(data_dir, tmp_path / "sculpted.json")
+
+    def interrupted(call):
+        timer = threading.Timer(0.2, os.kill, (os.getpid(), signal.SIGINT))
+        timer.start()
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                call()
+        finally:
+            timer.cancel()
+
+    interrupted(lambda: overcoat.paint(script))
+    painting = overcoat.paint(script)
+    before = painting.to_json()
+    interrupted(lambda: painting.reembed(translate=[0.3, 0.0, 0.0]))
+    assert painting.to_json() == before
+    # Not interrupted, the same re-embed moves the strokes.
+    assert painting.reembed(translate=[0.3, 0.0, 0.0])["moved"] > 0
+    assert painting.to_json() != before
