@@ -17,7 +17,7 @@ add_executable(overcoat-bench
   heavy_sculpt_session.cpp
   session_cases.cpp
   app_cases.cpp
-  scale_cases.cpp scale_painting.cpp measured_child.cpp
+  scale_cases.cpp scale_proxy_case.cpp scale_painting.cpp measured_child.cpp
   naive_surface_placement.cpp)
 target_link_libraries(overcoat-bench PRIVATE
   overcoat_field overcoat_cache overcoat_embed overcoat_paint overcoat_render overcoat_cgal_peer

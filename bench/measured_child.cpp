@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "bench_timer.h"
@@ -75,6 +76,20 @@ int runAsMeasuredLauncher(int argc, char** argv) {
     std::fclose(f);
   }
   return exitStatus;
+}
+
+MeasuredChild runMeasuredCli(const std::vector<std::string>& args, const std::string& stdoutPath, const std::string& what) {
+  std::vector<std::string> argv = {OVERCOAT_CLI};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const MeasuredChild child = runMeasuredChild(argv, stdoutPath);
+  if (child.exitCode != 0)
+    throw std::runtime_error(what + " exited " + std::to_string(child.exitCode) + " (" + readTextFile(stdoutPath) + ")");
+  return child;
+}
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace overcoat::bench

@@ -22,6 +22,13 @@ struct MeasuredChild {
 // std::runtime_error when the child cannot be started or measured.
 MeasuredChild runMeasuredChild(const std::vector<std::string>& argv, const std::string& stdoutPath);
 
+// `overcoat ARGS...` (the CLI built beside the bench) as runMeasuredChild runs it; throws
+// std::runtime_error naming `what` when it exits non-zero.
+MeasuredChild runMeasuredCli(const std::vector<std::string>& args, const std::string& stdoutPath, const std::string& what);
+
+// The whole text of a file ("" when it cannot be read).
+std::string readTextFile(const std::string& path);
+
 // The first argument that makes an overcoat-bench process the launcher:
 // `overcoat-bench --measured-child-launcher RESULT PROGRAM ARGS...` runs PROGRAM, writes
 // "PEAK_KB EXIT_STATUS" to RESULT and exits with PROGRAM's status. main() hands such a

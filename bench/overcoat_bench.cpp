@@ -32,6 +32,7 @@
 #include "render_cases.h"
 #include "render_popping_case.h"
 #include "scale_cases.h"
+#include "scale_proxy_case.h"
 #include "scale_painting.h"
 #include "session_cases.h"
 
@@ -61,6 +62,7 @@ std::vector<CaseEntry> allCases() {
       {{"session.heavy_sculpt"}, sessionHeavySculptCase},
       {{"app.dense_painting"}, appDensePaintingCase},
       {{"scale.million_strokes"}, scaleMillionStrokesCase},
+      {{"scale.two_million_triangles"}, scaleTwoMillionTrianglesCase},
   };
 }
 

@@ -36,20 +36,6 @@ double timedLoad(const std::string& path, std::size_t strokes) {
   return seconds;
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-MeasuredChild runCli(const std::vector<std::string>& args, const std::string& stdoutPath, const std::string& what) {
-  std::vector<std::string> argv = {OVERCOAT_CLI};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const MeasuredChild child = runMeasuredChild(argv, stdoutPath);
-  if (child.exitCode != 0)
-    throw std::runtime_error(what + " exited " + std::to_string(child.exitCode) + " (" + readText(stdoutPath) + ")");
-  return child;
-}
-
 ScaleRun measure(std::size_t strokes, const fs::path& folder) {
   ScaleRun run;
   run.strokes = strokes;
@@ -72,11 +58,11 @@ ScaleRun measure(std::size_t strokes, const fs::path& folder) {
   run.cborLoadSeconds = timedLoad(cbor, strokes);
   // As a user runs them, each in its own process: peak memory is the command's own.
   const std::string statsOut = (folder / "stats.json").string();
-  run.stats = runCli({"stats", cbor, "--json", "--size", "1280x720"}, statsOut, "overcoat stats");
-  const nlohmann::json stats = nlohmann::json::parse(readText(statsOut));
+  run.stats = runMeasuredCli({"stats", cbor, "--json", "--size", "1280x720"}, statsOut, "overcoat stats");
+  const nlohmann::json stats = nlohmann::json::parse(readTextFile(statsOut));
   run.splats = stats.at("splats").get<double>();
   run.points = stats.at("points").get<double>();
-  run.render = runCli({"render", cbor, "-o", (folder / "render.png").string(), "--size", "1280x720", "-q"},
+  run.render = runMeasuredCli({"render", cbor, "-o", (folder / "render.png").string(), "--size", "1280x720", "-q"},
                       (folder / "render.txt").string(), "overcoat render");
   fs::remove(cbor);
   return run;

@@ -50,26 +50,31 @@ std::string readTipFile(const std::string& path) {
   return bytes;
 }
 
-// stb_image grows its buffer to what a chunk's length field claims before it reads the
-// chunk (up to 2 GB for a few bytes of file): every chunk must end inside the file first.
-void checkPngChunks(const std::string& path, const std::string& bytes) {
+// The PNG as stb_image may read it. stb_image grows its buffer to what a chunk's length
+// field claims before it reads the chunk (up to 2 GB for a few bytes of file), so every
+// chunk must end inside the file first; and an empty IDAT chunk, which carries no data, is
+// left out (stb_image would copy its zero bytes to a buffer it has not allocated yet).
+std::string checkedPng(const std::string& path, const std::string& bytes) {
   static const char kSignature[] = "\x89PNG\r\n\x1a\n";
-  if (bytes.size() < 8 || bytes.compare(0, 8, kSignature, 8) != 0) return;  // stb_image says what it is not
+  if (bytes.size() < 8 || bytes.compare(0, 8, kSignature, 8) != 0) return bytes;  // stb_image says what it is not
   const auto byteAt = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])); };
-  for (std::size_t at = 8; at + 8 <= bytes.size();) {
+  std::string kept = bytes.substr(0, 8);
+  std::size_t at = 8;
+  while (at + 8 <= bytes.size()) {
     const std::uint32_t length = byteAt(at) << 24 | byteAt(at + 1) << 16 | byteAt(at + 2) << 8 | byteAt(at + 3);
     const std::string type = bytes.substr(at + 4, 4);
     if (12ull + length > bytes.size() - at)
       throw FormatError(path, "byte " + std::to_string(at),
                         "the PNG chunk '" + type + "' claims " + std::to_string(length) + " bytes, beyond the file's end");
-    if (type == "IEND") return;
+    if (type == "IEND") return kept + bytes.substr(at);
+    if (!(type == "IDAT" && length == 0)) kept += bytes.substr(at, 12 + length);
     at += 12 + length;
   }
+  return kept + bytes.substr(at);  // no IEND: stb_image says what is missing
 }
 
 Coverage readCoverage(const std::string& path) {
-  const std::string file = readTipFile(path);
-  checkPngChunks(path, file);
+  const std::string file = checkedPng(path, readTipFile(path));
   const auto* data = reinterpret_cast<const stbi_uc*>(file.data());
   const int size = static_cast<int>(file.size());
   int w = 0, h = 0, channels = 0;

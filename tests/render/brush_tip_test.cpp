@@ -108,6 +108,12 @@ TEST_CASE("a brush tip that cannot be read is a clear error naming its file", "[
   std::ofstream(folder.file("cut.png"), std::ios::binary) << png.substr(0, idat + 10);
   CHECK_THROWS_WITH(loadBrushTip(folder.file("cut.png"), 128), Catch::Contains("cut.png") && Catch::Contains("beyond the file's end"));
   CHECK(loadBrushTip(folder.file("whole.png"), 16).sizePixels == 16);
+  // An empty IDAT chunk before the data (legal, and no data) reads as the image without it:
+  // stb_image would copy its zero bytes to a null buffer (UBSan, fuzz finding 13).
+  std::string empty = png;
+  empty.insert(idat - 4, std::string("\0\0\0\0IDAT\x35\xaf\x06\x1e", 12));
+  std::ofstream(folder.file("empty_idat.png"), std::ios::binary) << empty;
+  CHECK(loadBrushTip(folder.file("empty_idat.png"), 16).coverage == loadBrushTip(folder.file("whole.png"), 16).coverage);
 }
 
 TEST_CASE("the render scene indexes each painting's tips once and names a missing one", "[render][tip]") {
