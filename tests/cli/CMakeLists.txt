@@ -8,3 +8,6 @@ overcoat_add_test(test_cli_render_flags SOURCES render_flags_test.cpp LIBS overc
 # Ctrl+C during paint and turntable (SIGINT through coreutils' timeout): exit 130, outputs intact.
 overcoat_add_test(test_cli_interrupt SOURCES cli_interrupt_test.cpp LIBS overcoat_geometry LABEL cli)
 add_dependencies(test_cli_interrupt overcoat)
+# The one durable writer under SIGKILL, for each output kind: painting, PNG, .vdb, glTF, video.
+overcoat_add_test(test_cli_durable_outputs SOURCES durable_outputs_test.cpp LIBS overcoat_render overcoat_cache LABEL cli)
+add_dependencies(test_cli_durable_outputs overcoat)
