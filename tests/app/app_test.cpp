@@ -136,6 +136,23 @@ overcoat::Painting loadSaved(const fs::path& path) {
   return overcoat::loadPainting(path.string());
 }
 
+// The exact field of a saved painting's proxy "ball", at its saved transform, sculpts
+// included.
+class BallField {
+ public:
+  explicit BallField(const overcoat::Painting& painting) : document_(painting) {
+    canvas_.sync(document_.state());
+    field_ = canvas_.exactField("ball");
+    REQUIRE(field_ != nullptr);
+  }
+  double operator()(const overcoat::Vec3& p) const { return field_->sample(p).value; }
+
+ private:
+  overcoat::Document document_;
+  overcoat::DocumentCanvas canvas_;
+  const overcoat::ProxyField* field_ = nullptr;
+};
+
 }  // namespace
 
 TEST_CASE("a scripted stroke over the proxy is embedded, saved and drawn", "[app]") {
@@ -151,18 +168,14 @@ TEST_CASE("a scripted stroke over the proxy is embedded, saved and drawn", "[app
   REQUIRE(painting.strokes.size() >= 1);
   // On the level-0 surface of the sphere proxy: the exact field of the saved painting's
   // proxy, not the unit sphere the icosphere approximates.
-  overcoat::Document document(painting);
-  overcoat::DocumentCanvas canvas;
-  canvas.sync(document.state());
-  const overcoat::ProxyField* field = canvas.exactField("ball");
-  REQUIRE(field != nullptr);
+  const BallField field(painting);
   double worst = 0.0;
   for (const overcoat::PaintingStroke& s : painting.strokes) {
     CHECK(s.proxy == "ball");
     REQUIRE(s.pointsWorld.size() >= 2);
     for (const overcoat::Vec3& p : s.pointsWorld) {
-      worst = std::max(worst, std::abs(field->sample(p).value));
-      CHECK(std::abs(field->sample(p).value) < 2e-3);  // the embed tests' bound (measured: 1.5e-3)
+      worst = std::max(worst, std::abs(field(p)));
+      CHECK(std::abs(field(p)) < 2e-3);  // the embed tests' bound (measured: 1.5e-3)
       CHECK(std::abs(p.norm() - 1.0) < 0.01);            // the icosphere's faces sag at most 0.0049 in
       CHECK(p.z() > 0.5);                                // its front, facing the camera
     }
@@ -254,15 +267,6 @@ void moveAndReembed(json& e) {
   e.push_back(wait(60));
 }
 
-// The exact field of a saved painting's proxy "ball", at its saved transform.
-double ballField(const overcoat::Painting& painting, const overcoat::Vec3& p) {
-  overcoat::Document document(painting);
-  overcoat::DocumentCanvas canvas;
-  canvas.sync(document.state());
-  const overcoat::ProxyField* field = canvas.exactField("ball");
-  REQUIRE(field != nullptr);
-  return field->sample(p).value;
-}
 
 TEST_CASE("Apply + re-embed moves the proxy and its strokes, Ctrl+Z takes both back", "[app]") {
   AppRun app("reembed");
@@ -295,6 +299,7 @@ TEST_CASE("Apply + re-embed moves the proxy and its strokes, Ctrl+Z takes both b
   CHECK((shift - overcoat::Vec3(0.3, 0, 0)).norm() < 1e-6);
   CHECK(undone.input.proxies[0].worldFromMesh == painted.input.proxies[0].worldFromMesh);
   CHECK(painted.input.proxies[0].worldFromMesh == overcoat::Mat4::Identity());
+  const BallField paintedField(painted), movedField(reembedded);
 
   for (std::size_t i = 0; i < painted.strokes.size(); ++i) {
     const auto& before = painted.strokes[i].pointsWorld;
@@ -302,8 +307,8 @@ TEST_CASE("Apply + re-embed moves the proxy and its strokes, Ctrl+Z takes both b
     REQUIRE(after.size() >= 2);
     double offOld = 0.0;
     for (const overcoat::Vec3& p : after) {
-      CHECK(std::abs(ballField(reembedded, p)) < 2e-3);  // on the moved proxy's surface
-      offOld = std::max(offOld, std::abs(ballField(painted, p)));
+      CHECK(std::abs(movedField(p)) < 2e-3);  // on the moved proxy's surface
+      offOld = std::max(offOld, std::abs(paintedField(p)));
     }
     CHECK(offOld > 0.05);  // and no longer on the old one
     // Undo gives back the strokes as they were painted.
@@ -360,14 +365,10 @@ TEST_CASE("Cancel in the menu bar stops a re-embed: the proxy and its strokes st
   CHECK(saved.input.proxies[0].worldFromMesh == overcoat::Mat4::Identity());
   // On the sculpted sphere where it was: within what the depth smoothness allows on its bumps
   // (6.5e-3 here), not on the sphere moved by 0.3 (beyond 0.05: the Apply + re-embed test).
-  overcoat::Document document(saved);
-  overcoat::DocumentCanvas canvas;
-  canvas.sync(document.state());
-  const overcoat::ProxyField* field = canvas.exactField("ball");
-  REQUIRE(field != nullptr);
+  const BallField field(saved);
   double worst = 0.0;
   for (const overcoat::PaintingStroke& stroke : saved.strokes)
-    for (const overcoat::Vec3& p : stroke.pointsWorld) worst = std::max(worst, std::abs(field->sample(p).value));
+    for (const overcoat::Vec3& p : stroke.pointsWorld) worst = std::max(worst, std::abs(field(p)));
   CHECK(worst < 0.02);
 }
 

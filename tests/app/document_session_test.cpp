@@ -50,6 +50,47 @@ struct Session {
   bool hasMessage(const std::string& part) const { return test::hasMessage(messages, part); }
 };
 
+// Waits for the worker to start the job queued behind the one running (a sculpt's carry).
+void pumpUntilCancellable(DocumentSession& session) {
+  for (;;) {
+    session.pump();
+    if (!session.busy() || session.jobCancellable()) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+// Waits for the running job to say how far it is: it is past its first step, so a Cancel
+// now reaches it while it works (and TSan sees the two threads at once).
+void waitForProgress(const DocumentSession& session) {
+  while (session.jobCancellable() && session.jobPercent() < 0) std::this_thread::yield();
+}
+
+// A sculpt stroke across the sphere's front at y (pixels), height 0.1.
+ScriptAction sculptAcross(double yPixels, double radiusWorld) {
+  ScriptAction sculpt;
+  sculpt.type = ActionType::Sculpt;
+  for (int i = 0; i < 5; ++i) {
+    sculpt.sPixels.push_back(Vec2(270.0 + 25.0 * i, yPixels));
+    sculpt.pressure.push_back(1.0);
+  }
+  sculpt.heightWorld = 0.1;
+  sculpt.radiusWorld = radiusWorld;
+  return sculpt;
+}
+
+// A stroke of `points` points across the sphere's front at y (pixels).
+ScriptAction longStrokeAcross(double yPixels, int points) {
+  ScriptAction a;
+  a.type = ActionType::Stroke;
+  for (int i = 0; i < points; ++i) {
+    a.sPixels.push_back(Vec2(262.0 + 116.0 * i / (points - 1), yPixels));
+    a.pressure.push_back(1.0);
+  }
+  a.brush.widthPixels = 6.0;
+  return a;
+}
+
+
 }  // namespace
 
 TEST_CASE("The session imports a proxy, embeds strokes on its worker and undoes them in order", "[app][session]") {
@@ -134,14 +175,7 @@ TEST_CASE("A sculpt in the session moves the strokes under it, and one undo take
   REQUIRE(s.session.document().state().actions[1].input.pinned);
   CHECK(s.hasMessage("pinned 1 stroke"));
 
-  ScriptAction sculpt;
-  sculpt.type = ActionType::Sculpt;
-  for (int i = 0; i < 5; ++i) {
-    sculpt.sPixels.push_back(Vec2(270.0 + 25.0 * i, 215.0));
-    sculpt.pressure.push_back(1.0);
-  }
-  sculpt.heightWorld = 0.1;
-  sculpt.radiusWorld = 0.45;
+  const ScriptAction sculpt = sculptAcross(215.0, 0.45);
   const std::size_t historyBefore = s.session.document().undoNames().size();
   s.session.paint(sculpt, frontCamera(), settings);
   s.session.finish();
@@ -171,36 +205,6 @@ TEST_CASE("A sculpt in the session moves the strokes under it, and one undo take
   CHECK(s.session.document().state().actions[0].pieces[0].pointsWorld != under);
 }
 
-namespace {
-
-// Waits for the worker to start the job queued behind the one running (a sculpt's carry).
-void pumpUntilCancellable(DocumentSession& session) {
-  for (;;) {
-    session.pump();
-    if (!session.busy() || session.jobCancellable()) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-}
-
-// Waits for the running job to say how far it is: it is past its first step, so a Cancel
-// now reaches it while it works (and TSan sees the two threads at once).
-void waitForProgress(const DocumentSession& session) {
-  while (session.jobCancellable() && session.jobPercent() < 0) std::this_thread::yield();
-}
-
-// A stroke of `points` points across the sphere's front at y (pixels).
-ScriptAction longStrokeAcross(double yPixels, int points) {
-  ScriptAction a;
-  a.type = ActionType::Stroke;
-  for (int i = 0; i < points; ++i) {
-    a.sPixels.push_back(Vec2(262.0 + 116.0 * i / (points - 1), yPixels));
-    a.pressure.push_back(1.0);
-  }
-  a.brush.widthPixels = 6.0;
-  return a;
-}
-
-}  // namespace
 
 TEST_CASE("Cancel stops a re-embed and a sculpt's carry on the worker, and changes nothing half-way", "[app][session]") {
   Session s;
@@ -231,15 +235,7 @@ TEST_CASE("Cancel stops a re-embed and a sculpt's carry on the worker, and chang
   CHECK(s.session.document().undoNames().size() == history);
 
   // A sculpt across all of them: its carry is cancelled; the sculpt stays, the strokes do not move.
-  ScriptAction sculpt;
-  sculpt.type = ActionType::Sculpt;
-  for (int i = 0; i < 5; ++i) {
-    sculpt.sPixels.push_back(Vec2(270.0 + 25.0 * i, 240.0));
-    sculpt.pressure.push_back(1.0);
-  }
-  sculpt.heightWorld = 0.1;
-  sculpt.radiusWorld = 0.8;
-  s.session.paint(sculpt, frontCamera(), settings);
+  s.session.paint(sculptAcross(240.0, 0.8), frontCamera(), settings);
   pumpUntilCancellable(s.session);
   REQUIRE(s.session.jobCancellable());
   waitForProgress(s.session);
