@@ -9,6 +9,7 @@
 #include <string>
 
 #include "overcoat_cli.h"
+#include "paint/painting.h"
 
 using namespace overcoat::test;
 namespace fs = std::filesystem;
@@ -88,4 +89,28 @@ TEST_CASE("Ctrl+C during export-field's band fill exits 130 and leaves the .vdb 
   CHECK(r.err.find("filling the band interrupted") != std::string::npos);
   CHECK(contents(vdb) == "the level set from before\n");
   CHECK(temporaries(fs::path(vdb).parent_path().string()) == 0);
+}
+
+TEST_CASE("Ctrl+C during a glTF export exits 130 and leaves the .glb from before", "[cli][interrupt]") {
+  const TempFolder folder("interrupt-export");
+  // The sphere-tools painting with its strokes repeated: seconds to read and export.
+  const overcoat::Painting base = overcoat::loadPainting(paintSphereTools(folder));
+  overcoat::Painting big = base;
+  big.strokes.clear();
+  for (std::size_t k = 0, seq = 1; k < 4000; ++k)
+    for (overcoat::PaintingStroke s : base.strokes) {
+      s.seq = seq++;
+      big.strokes.push_back(std::move(s));
+    }
+  const std::string painting = folder.file("big.cbor"), glb = folder.file("strokes.glb");
+  overcoat::savePainting(big, painting);
+  std::ofstream(glb) << "the export from before\n";
+  const CommandResult r = interrupted("export " + painting + " --format gltf --with-proxies -o " + glb, 0.5);
+  CHECK(r.exitCode == 130);
+  CHECK((r.err.find("exporting interrupted") != std::string::npos || r.err.find("reading interrupted") != std::string::npos));
+  CHECK(contents(glb) == "the export from before\n");
+  CHECK(temporaries(folder.file("")) == 0);
+  // Not interrupted, the same export writes the whole .glb.
+  REQUIRE(overcoatCli("export " + painting + " --format gltf -o " + glb).exitCode == 0);
+  CHECK(contents(glb).rfind("glTF", 0) == 0);
 }
