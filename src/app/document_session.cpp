@@ -69,7 +69,10 @@ DocumentSession::DocumentSession(MessageLog& messages, std::function<double()> c
   documentChanged();
 }
 
-DocumentSession::~DocumentSession() { job_.wait(); }
+DocumentSession::~DocumentSession() {
+  job_.cancel();  // closing the window does not wait out a long re-embed (uncancellable jobs are short)
+  job_.wait();
+}
 
 void DocumentSession::post(MessageLevel level, const std::string& text) { messages_.post(level, text, clock_()); }
 

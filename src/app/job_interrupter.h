@@ -22,7 +22,7 @@ class JobInterrupter : public Interrupter {
   bool cancelRequested() const { return cancelRequested_.load(); }
   // How far the job says it is, 0..100; -1 before it says, or when its size is not known.
   int percent() const { return percent_.load(); }
-  // From the worker, before each job.
+  // Before each job (BackgroundJob::start, under its lock).
   void reset() {
     cancelRequested_.store(false);
     percent_.store(-1);

@@ -25,11 +25,13 @@ CommandInterrupter::~CommandInterrupter() { ::sigaction(SIGINT, &previous_, null
 
 void CommandInterrupter::start(const char* name) {
   bar_ = std::make_unique<ProgressBar>(name, 100, quiet_);
+  unknownSteps_ = 0;
   bar_->showTimeLeft();
 }
 
 bool CommandInterrupter::wasInterrupted(int percent) {
   if (bar_ && percent >= 0) bar_->update(static_cast<std::size_t>(percent));
+  if (bar_ && percent < 0) bar_->updateSteps(++unknownSteps_);  // a band fill's waves
   return interruptRequested != 0;
 }
 

@@ -29,6 +29,7 @@ class CommandInterrupter : public Interrupter {
  private:
   bool quiet_;
   std::unique_ptr<ProgressBar> bar_;
+  std::size_t unknownSteps_ = 0;  // asks without a percent since start()
   struct sigaction previous_ {};
 };
 

@@ -21,9 +21,9 @@ std::string nameOf(const JsonReader& r) {
 Camera parseCamera(const JsonReader& r) {
   r.allowOnly({"name", "eye", "target", "up", "projection", "fov_y_deg", "ortho_height", "width", "height"});
   Camera c;
-  c.eye = r.member("eye").vec3();
-  c.target = r.member("target").vec3();
-  if (auto up = r.optionalMember("up")) c.up = up->vec3();
+  c.eye = r.member("eye").vec3In(-kMaxCoordinate, kMaxCoordinate);
+  c.target = r.member("target").vec3In(-kMaxCoordinate, kMaxCoordinate);
+  if (auto up = r.optionalMember("up")) c.up = up->vec3In(-kMaxCoordinate, kMaxCoordinate);
   const std::string projection = r.member("projection").choice({"perspective", "orthographic"});
   c.projection = projection == "perspective" ? Projection::Perspective : Projection::Orthographic;
   // The other projection's parameter may be given too (and is kept), but the active one
@@ -43,7 +43,7 @@ Camera parseCamera(const JsonReader& r) {
 }
 
 Mat4 parseTransform(const JsonReader& r) {
-  const std::vector<double> v = r.numbers(16);
+  const std::vector<double> v = r.numbersIn(16, -kMaxCoordinate, kMaxCoordinate);
   Mat4 m;
   for (int col = 0; col < 4; ++col)
     for (int row = 0; row < 4; ++row) m(row, col) = v[static_cast<std::size_t>(col * 4 + row)];

@@ -24,11 +24,7 @@ nlohmann::json vec3Array(const std::vector<Vec3>& v) {
 std::vector<Vec3> readVec3Array(const JsonReader& r, std::size_t n) {
   r.arraySize(n, n);
   std::vector<Vec3> out(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const JsonReader p = r.element(i);
-    p.arraySize(3, 3);
-    for (int k = 0; k < 3; ++k) out[i][k] = p.element(k).numberIn(-kMaxCoordinate, kMaxCoordinate);
-  }
+  for (std::size_t i = 0; i < n; ++i) out[i] = r.element(i).vec3In(-kMaxCoordinate, kMaxCoordinate);
   return out;
 }
 
@@ -491,7 +487,7 @@ class PaintingReader {
     screen.arraySize(count, count);
     s.sPixels.reserve(count);
     for (std::size_t k = 0; k < count; ++k) {
-      const std::vector<double> xy = screen.element(k).numbers(2);
+      const std::vector<double> xy = screen.element(k).numbersIn(2, -kMaxCoordinate, kMaxCoordinate);
       s.sPixels.emplace_back(xy[0], xy[1]);
     }
     return s;

@@ -92,12 +92,15 @@ std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const Docu
   const InterruptScope interrupt(interrupter, "moving the strokes");
   std::mutex asking;  // the interrupter is asked from one thread at a time
   std::size_t done = 0;
+  // Before each stroke (a stop asked meanwhile starts no more) and after it (its percent).
+  const auto ask = [&](std::size_t finished) {
+    std::lock_guard lock(asking);
+    done += finished;
+    interrupt.step(done, strokeActions.size());
+  };
   tbb::parallel_for(std::size_t{0}, strokeActions.size(), [&](std::size_t k) {
     try {
-      {
-        std::lock_guard lock(asking);
-        interrupt.step(done++, strokeActions.size());
-      }
+      ask(0);
       const DocumentAction& before = state.actions[strokeActions[k]];
       ActionEmbedding again = embedAction(canvas, state, before.input);
       CarriedStroke& c = carried[k];
@@ -105,6 +108,7 @@ std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const Docu
       c.moved = strokeDisplacement(before.pieces, again.action.pieces);
       c.embedded = std::move(again.action);
       c.reports = std::move(again.reports);
+      ask(1);
     } catch (...) {
       failures[k] = std::current_exception();
     }

@@ -37,7 +37,7 @@ struct CarriedStroke {
 // Only reads the canvas and the state (it may run on a worker, as embedAction). Throws
 // ArgumentError naming the first stroke action that is not a stroke or cannot be embedded,
 // and InterruptedError when `interrupter` (may be null; asked from one thread at a time,
-// after each stroke) says stop.
+// before and after each stroke) says stop: the strokes under way finish, no more start.
 std::vector<CarriedStroke> carryStrokes(const DocumentCanvas& canvas, const DocumentState& state,
                                         const std::vector<std::size_t>& strokeActions, Interrupter* interrupter = nullptr);
 

@@ -42,8 +42,22 @@ struct PaintingObject {
   std::unique_ptr<Document> document;
   std::optional<nlohmann::json> report;
   std::string folder = ".";  // where relative proxy files are written from (its file's folder)
-  mutable std::mutex mutex;  // one call at a time: a Document is not thread-safe
+  mutable std::mutex mutex;  // one call at a time: a Document is not thread-safe (lockPainting)
 };
+
+// Locks `p` for one call. A re-embed holds the lock and takes the GIL between its steps
+// (Ctrl+C: python_interrupter.h), so no thread may wait for the lock while it holds the GIL:
+// the GIL is released for the wait when held.
+inline std::unique_lock<std::mutex> lockPainting(const PaintingObject& p) {
+  std::unique_lock lock(p.mutex, std::defer_lock);
+  if (PyGILState_Check()) {
+    pybind11::gil_scoped_release release;
+    lock.lock();
+  } else {
+    lock.lock();
+  }
+  return lock;
+}
 
 void bindMesh(pybind11::module_& m);
 void bindFields(pybind11::module_& m);

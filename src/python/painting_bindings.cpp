@@ -73,7 +73,7 @@ py::dict sculptDict(const PaintingSculpt& s) {
 // The painting's strokes or sculpts (`member`) as dicts, read under the painting's lock.
 template <typename Member, typename Convert>
 py::list paintingList(const PaintingObject& p, Member member, Convert convert) {
-  std::lock_guard lock(p.mutex);
+  const auto lock = lockPainting(p);
   const Painting painting = p.document->painting();
   py::list out;
   for (const auto& item : painting.*member) out.append(convert(item));
@@ -124,7 +124,7 @@ py::dict reembed(PaintingObject& p, std::optional<std::string> proxy, std::optio
   nlohmann::json outcome;
   PythonInterrupter interrupter;  // Ctrl+C stops the re-embed; the painting stays as it was
   interrupter.run([&] {
-    std::lock_guard lock(p.mutex);
+    const auto lock = lockPainting(p);
     const std::string name = p.document->path().empty() ? "painting" : p.document->path();
     outcome = cli::reembedOutcomeJson(cli::reembedPainting(*p.document, change, name, &interrupter), p.document->path());
   });
@@ -159,14 +159,14 @@ pressure (N,), screen_pixels (N, 2).)doc")
       .def_property_readonly(
           "embedding",
           [](const PaintingObject& p) {
-            std::lock_guard lock(p.mutex);
+            const auto lock = lockPainting(p);
             return p.document->state().embedding;
           },
           "\"exact\" or \"cached\": the field the strokes were embedded on.")
       .def_property_readonly(
           "cameras",
           [](const PaintingObject& p) {
-            std::lock_guard lock(p.mutex);
+            const auto lock = lockPainting(p);
             std::vector<std::string> names;
             for (const ScriptCamera& c : p.document->state().cameras) names.push_back(c.name);
             return names;
@@ -175,7 +175,7 @@ pressure (N,), screen_pixels (N, 2).)doc")
       .def_property_readonly(
           "proxies",
           [](const PaintingObject& p) {
-            std::lock_guard lock(p.mutex);
+            const auto lock = lockPainting(p);
             py::list out;
             for (const ScriptProxy& s : p.document->state().proxies)
               out.append(py::dict(py::arg("name") = s.name, py::arg("file") = s.file, py::arg("path") = s.path,
@@ -186,7 +186,7 @@ pressure (N,), screen_pixels (N, 2).)doc")
       .def(
           "to_json",
           [](const PaintingObject& p) {
-            std::lock_guard lock(p.mutex);
+            const auto lock = lockPainting(p);
             return toPython(paintingToJson(p.document->painting(), p.folder));
           },
           "The painting as the dict its file holds (proxy files relative to its folder).")
@@ -194,7 +194,7 @@ pressure (N,), screen_pixels (N, 2).)doc")
           "save",
           [](PaintingObject& p, const std::filesystem::path& path) {
             py::gil_scoped_release release;
-            std::lock_guard lock(p.mutex);
+            const auto lock = lockPainting(p);
             saveDocument(*p.document, path.string());
             p.folder = folderOf(path.string());
           },
@@ -209,11 +209,11 @@ stroke again from its 2D input. Returns the dict `overcoat reembed --json` print
 change, an unknown proxy or a bad transform.)doc")
       .def("__len__",
            [](const PaintingObject& p) {
-             std::lock_guard lock(p.mutex);
+             const auto lock = lockPainting(p);
              return p.document->painting().strokes.size();
            })
       .def("__repr__", [](const PaintingObject& p) {
-        std::lock_guard lock(p.mutex);
+        const auto lock = lockPainting(p);
         const Painting painting = p.document->painting();
         return "<overcoat.Painting: " + std::to_string(painting.strokes.size()) + " strokes, " +
                std::to_string(painting.sculpts.size()) + " sculpts, " + painting.embedding + ">";

@@ -56,7 +56,7 @@ py::array_t<std::uint8_t> render(const PaintingObject& painting, std::optional<s
     py::gil_scoped_release release;
     RenderScene scene;
     {
-      std::lock_guard lock(painting.mutex);
+      const auto lock = lockPainting(painting);
       const Painting content = painting.document->painting();
       scene = renderSceneFromPainting(content, painting.document->path());
       if (flags.options.showProxies) attachPaintingProxies(scene, content);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -62,7 +63,13 @@ std::string checkedPng(const std::string& path, const std::string& bytes) {
   std::size_t at = 8;
   while (at + 8 <= bytes.size()) {
     const std::uint32_t length = byteAt(at) << 24 | byteAt(at + 1) << 16 | byteAt(at + 2) << 8 | byteAt(at + 3);
-    const std::string type = bytes.substr(at + 4, 4);
+    std::string type;  // as text: a fuzzed file's type bytes need not be printable
+    for (std::size_t k = at + 4; k < at + 8; ++k) {
+      const unsigned char c = static_cast<unsigned char>(bytes[k]);
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      type += c >= 0x20 && c < 0x7f ? std::string(1, static_cast<char>(c)) : std::string(hex);
+    }
     if (12ull + length > bytes.size() - at)
       throw FormatError(path, "byte " + std::to_string(at),
                         "the PNG chunk '" + type + "' claims " + std::to_string(length) + " bytes, beyond the file's end");

@@ -153,6 +153,18 @@ Eigen::Vector3d JsonReader::vec3() const {
   return {element(0).number(), element(1).number(), element(2).number()};
 }
 
+Eigen::Vector3d JsonReader::vec3In(double lo, double hi) const {
+  arraySize(3, 3);
+  return {element(0).numberIn(lo, hi), element(1).numberIn(lo, hi), element(2).numberIn(lo, hi)};
+}
+
+std::vector<double> JsonReader::numbersIn(std::size_t n, double lo, double hi) const {
+  arraySize(n, n);
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = element(i).numberIn(lo, hi);
+  return out;
+}
+
 std::vector<double> JsonReader::numbers(std::size_t n) const {
   arraySize(n, n);
   std::vector<double> out(n);

@@ -53,8 +53,12 @@ class JsonReader {
   bool boolean() const;
   // [x, y, z] of finite numbers.
   Eigen::Vector3d vec3() const;
+  // The same, each number in [lo, hi].
+  Eigen::Vector3d vec3In(double lo, double hi) const;
   // An array of exactly n finite numbers.
   std::vector<double> numbers(std::size_t n) const;
+  // The same, each number in [lo, hi].
+  std::vector<double> numbersIn(std::size_t n, double lo, double hi) const;
 
  private:
   // A member (key points at the key the parent's object holds) or an element.

@@ -48,6 +48,17 @@ class ProgressBar {
     std::fflush(stderr);
   }
 
+  // For work whose size is not known: `steps` done so far, as a count instead of a bar.
+  void updateSteps(std::size_t steps) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < delay_ || now - lastDraw_ < std::chrono::milliseconds(100)) return;
+    lastDraw_ = now;
+    drawn_ = true;
+    std::fprintf(stderr, "\r%s: %zu steps", label_.c_str(), steps);
+    std::fflush(stderr);
+  }
+
   // Clears the line (once); called by the destructor too.
   void finish() {
     if (drawn_) std::fprintf(stderr, "\r%s\r", std::string(label_.size() + kWidth + 50, ' ').c_str());
