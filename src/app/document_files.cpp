@@ -42,28 +42,18 @@ void DocumentFiles::newDocument() {
 void DocumentFiles::open(const std::string& path) {
   session_.enqueue([this, path] {
     auto loaded = std::make_shared<std::optional<LoadedDocument>>();
-    auto error = std::make_shared<std::string>();
-    auto cancelled = std::make_shared<bool>(false);
     const CanvasOptions options = session_.canvas().options();
     session_.startCancellableJob(
         "opening " + path,
-        [path, loaded, error, cancelled, options](Interrupter& interrupter) {
-          try {
-            *loaded = loadAnyDocument(path, options, &interrupter);
-          } catch (const InterruptedError&) {
-            *cancelled = true;
-          } catch (const std::exception& e) {
-            *error = e.what();
-          }
-        },
-        [this, path, loaded, error, cancelled] {
-          if (*cancelled) {
+        [path, loaded, options](Interrupter& interrupter) { *loaded = loadAnyDocument(path, options, &interrupter); },
+        [this, path, loaded](const DocumentSession::JobEnd& end) {
+          if (end.cancelled) {
             session_.post(MessageLevel::Info, "opening " + path + " cancelled; the painting open before stays open");
             return;
           }
           if (!loaded->has_value()) {
             // The document open before stays open.
-            session_.post(MessageLevel::Error, "cannot open " + path + ": " + *error);
+            session_.post(MessageLevel::Error, "cannot open " + path + ": " + end.error);
             return;
           }
           const bool script = (*loaded)->fromInputScript;
@@ -107,27 +97,19 @@ void DocumentFiles::exportTo(DocumentExport what, const std::string& path) {
         // It holds the session, not these files: the session outlives its worker, the files
         // may not (the app destroys them first).
         const std::string proxy = session_.selectedProxy();
-        auto error = std::make_shared<std::string>();
-        auto cancelled = std::make_shared<bool>(false);
         DocumentSession& session = session_;
         session_.startCancellableJob(
             "filling the band and writing " + path,
-            [&session, proxy, path, error, cancelled](Interrupter& interrupter) {
-              try {
-                exportFieldVdb(session.canvas(), proxy, path, &interrupter);
-              } catch (const InterruptedError&) {
-                *cancelled = true;
-              } catch (const std::exception& e) {
-                *error = e.what();
-              }
+            [&session, proxy, path](Interrupter& interrupter) {
+              exportFieldVdb(session.canvas(), proxy, path, &interrupter);
             },
-            [this, path, error, cancelled] {
-              if (*cancelled)
+            [this, path](const DocumentSession::JobEnd& end) {
+              if (end.cancelled)
                 session_.post(MessageLevel::Info, "field export cancelled; nothing was written to " + path);
-              else if (error->empty())
+              else if (end.error.empty())
                 session_.post(MessageLevel::Info, "exported the canvas surface to " + path);
               else
-                session_.post(MessageLevel::Error, "field export failed: " + *error);
+                session_.post(MessageLevel::Error, "field export failed: " + end.error);
             });
         return;
       }

@@ -82,16 +82,27 @@ void DocumentSession::enqueue(std::function<void()> task) {
 }
 
 void DocumentSession::startJob(std::string label, std::function<void()> work, std::function<void()> done) {
-  startCancellableJob(std::move(label), [work = std::move(work)](Interrupter&) { work(); }, std::move(done));
+  jobLabel_ = std::move(label);
+  jobDone_ = std::move(done);
   jobCancellable_ = false;
+  job_.start([work = std::move(work)](Interrupter&) { work(); });
 }
 
 void DocumentSession::startCancellableJob(std::string label, std::function<void(Interrupter&)> work,
-                                          std::function<void()> done) {
+                                          std::function<void(const JobEnd&)> done) {
+  auto end = std::make_shared<JobEnd>();  // written by the worker, read in pump() after it
   jobLabel_ = std::move(label);
-  jobDone_ = std::move(done);
+  jobDone_ = [done = std::move(done), end] { done(*end); };
   jobCancellable_ = true;
-  job_.start(std::move(work));
+  job_.start([work = std::move(work), end](Interrupter& interrupter) {
+    try {
+      work(interrupter);
+    } catch (const InterruptedError&) {
+      end->cancelled = true;
+    } catch (const std::exception& e) {
+      end->error = e.what();
+    }
+  });
 }
 
 void DocumentSession::cancelJob() {
@@ -237,28 +248,20 @@ void DocumentSession::carryStrokes() {
   view.actions.resize(state.actions.size());
   for (std::size_t a : reached) view.actions[a] = state.actions[a];
   auto carried = std::make_shared<std::vector<CarriedStroke>>();
-  auto error = std::make_shared<std::string>();
-  auto cancelled = std::make_shared<bool>(false);
   const std::uint64_t sculpted = document_.revision();
   startCancellableJob(
       "moving " + std::to_string(reached.size()) + (reached.size() == 1 ? " stroke" : " strokes") + " with the sculpt",
-      [this, view = std::move(view), reached = std::move(reached), carried, error, cancelled](Interrupter& interrupter) {
-        try {
-          *carried = overcoat::carryStrokes(*canvas_, view, reached, &interrupter);
-        } catch (const InterruptedError&) {
-          *cancelled = true;
-        } catch (const std::exception& e) {
-          *error = e.what();
-        }
+      [this, view = std::move(view), reached = std::move(reached), carried](Interrupter& interrupter) {
+        *carried = overcoat::carryStrokes(*canvas_, view, reached, &interrupter);
       },
-      [this, carried, error, cancelled, sculpted] {
-        if (*cancelled) {
+      [this, carried, sculpted](const JobEnd& end) {
+        if (end.cancelled) {
           post(MessageLevel::Warning,
                "cancelled: the sculpt stays, the strokes under it were not moved (Ctrl+Z takes the sculpt back)");
           return;
         }
-        if (!error->empty()) {
-          post(MessageLevel::Error, "the strokes under the sculpt were not moved: " + *error);
+        if (!end.error.empty()) {
+          post(MessageLevel::Error, "the strokes under the sculpt were not moved: " + end.error);
           return;
         }
         // Nothing else can have changed the document meanwhile (tasks wait for the worker),
@@ -366,28 +369,20 @@ void DocumentSession::reembedWithProxies(std::vector<ScriptProxy> proxies, const
     DocumentState state = document_.state();
     state.proxies = proxies;
     auto actions = std::make_shared<std::vector<DocumentAction>>();
-    auto error = std::make_shared<std::string>();
-    auto cancelled = std::make_shared<bool>(false);
     const CanvasOptions options = canvas_->options();
     const std::string file = document_.path().empty() ? "untitled" : document_.path();
     startCancellableJob(
         "re-embedding every stroke",
-        [state = std::move(state), actions, error, cancelled, options, file](Interrupter& interrupter) {
-          try {
-            *actions = reembedActions(state, file, options, &interrupter);
-          } catch (const InterruptedError&) {
-            *cancelled = true;
-          } catch (const std::exception& e) {
-            *error = e.what();
-          }
+        [state = std::move(state), actions, options, file](Interrupter& interrupter) {
+          *actions = reembedActions(state, file, options, &interrupter);
         },
-        [this, proxies, actions, error, cancelled, name] {
-          if (*cancelled) {
+        [this, proxies, actions, name](const JobEnd& end) {
+          if (end.cancelled) {
             post(MessageLevel::Info, name + ": cancelled, nothing changed");
             return;
           }
-          if (!error->empty()) {
-            post(MessageLevel::Error, "re-embedding failed, nothing changed: " + *error);
+          if (!end.error.empty()) {
+            post(MessageLevel::Error, "re-embedding failed, nothing changed: " + end.error);
             return;
           }
           execute(replaceCanvasCommand(name, proxies, std::move(*actions)));

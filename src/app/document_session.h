@@ -49,8 +49,13 @@ class DocumentSession {
   // what it is doing ("embedding the stroke").
   void startJob(std::string label, std::function<void()> work, std::function<void()> done);
   // The same for long work the artist may stop (the Cancel button, cancelJob()): `work`
-  // passes the interrupter on and, when it stops, lets `done` know (InterruptedError).
-  void startCancellableJob(std::string label, std::function<void(Interrupter&)> work, std::function<void()> done);
+  // passes the interrupter on and may throw; `done` hears how it ended.
+  struct JobEnd {
+    bool cancelled = false;  // it threw InterruptedError: Cancel stopped it
+    std::string error;       // what it threw otherwise ("" when it finished)
+  };
+  void startCancellableJob(std::string label, std::function<void(Interrupter&)> work,
+                           std::function<void(const JobEnd&)> done);
   // Whether the running job can be cancelled; asks it to stop; its progress 0..100 or -1.
   bool jobCancellable() const { return jobCancellable_ && !job_.idle(); }
   void cancelJob();

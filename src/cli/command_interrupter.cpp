@@ -30,8 +30,12 @@ void CommandInterrupter::start(const char* name) {
 }
 
 bool CommandInterrupter::wasInterrupted(int percent) {
-  if (bar_ && percent >= 0) bar_->update(static_cast<std::size_t>(percent));
-  if (bar_ && percent < 0) bar_->updateSteps(++unknownSteps_);  // a band fill's waves
+  if (bar_) {
+    if (percent >= 0)
+      bar_->update(static_cast<std::size_t>(percent));
+    else
+      bar_->updateSteps(++unknownSteps_);  // a band fill's waves
+  }
   return interruptRequested != 0;
 }
 

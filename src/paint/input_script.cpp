@@ -11,7 +11,6 @@
 namespace overcoat {
 namespace {
 
-
 std::string nameOf(const JsonReader& r) {
   const std::string s = r.string();
   if (s.empty()) r.fail("a name must not be empty");
@@ -148,10 +147,9 @@ ScriptAction parseScriptAction(const JsonReader& r, const InputScript& script, c
       a.tool.level = r.member("level").numberIn(-kMaxCoordinate, kMaxCoordinate);
     } else {
       r.allowOnly({"type", "camera", "proxy", "tool", "levels", "jitter", "brush", "pinned", "points"});
-      const JsonReader levels = r.member("levels");
-      levels.arraySize(2, 2);
-      a.tool.level = levels.element(0).numberIn(-kMaxCoordinate, kMaxCoordinate);
-      a.tool.endLevel = levels.element(1).numberIn(-kMaxCoordinate, kMaxCoordinate);
+      const std::vector<double> levels = r.member("levels").numbersIn(2, -kMaxCoordinate, kMaxCoordinate);
+      a.tool.level = levels[0];
+      a.tool.endLevel = levels[1];
     }
     if (auto jitter = r.optionalMember("jitter")) {
       a.tool.jitter = parseJitter(*jitter, seedGiven);

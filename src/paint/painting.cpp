@@ -28,12 +28,6 @@ std::vector<Vec3> readVec3Array(const JsonReader& r, std::size_t n) {
   return out;
 }
 
-std::vector<double> readNumberArray(const JsonReader& r, std::size_t n, double lo, double hi) {
-  r.arraySize(n, n);
-  std::vector<double> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = r.element(i).numberIn(lo, hi);
-  return out;
-}
 
 // Proxy file as written into a painting in `folder`: relative to it where possible.
 std::string relativeTo(const std::string& path, const std::string& folder) {
@@ -65,7 +59,7 @@ Brush readBrush(const JsonReader& r, std::initializer_list<const char*> keys, co
     r.member("tip").fail("brush tip images came with version 3");
   r.allowOnly(keys);
   Brush b;
-  const std::vector<double> color = readNumberArray(r.member("color"), 4, 0.0, 1.0);
+  const std::vector<double> color = r.member("color").numbersIn(4, 0.0, 1.0);
   for (std::size_t k = 0; k < 4; ++k) b.color[k] = color[k];
   b.widthPixels = r.member("width_px").numberIn(0.0, 1e5);
   b.shape = r.member("shape").choice({"round", "soft", "flat", "bristle", "square", "round_hard", "round_soft"});
@@ -460,16 +454,15 @@ class PaintingReader {
     if (s.tool.tool == EmbedTool::LevelSet) {
       s.tool.level = r.member("level").numberIn(-kMaxCoordinate, kMaxCoordinate);
     } else {
-      const JsonReader levels = r.member("levels");
-      levels.arraySize(2, 2);
-      s.tool.level = levels.element(0).numberIn(-kMaxCoordinate, kMaxCoordinate);
-      s.tool.endLevel = levels.element(1).numberIn(-kMaxCoordinate, kMaxCoordinate);
+      const std::vector<double> levels = r.member("levels").numbersIn(2, -kMaxCoordinate, kMaxCoordinate);
+      s.tool.level = levels[0];
+      s.tool.endLevel = levels[1];
     }
     s.tool.jitter = readJitter(r.member("jitter"));
     s.brush = version_ == 1 ? readBrush(r.member("brush"), {"color", "width_px", "shape"}, folder_)
               : version_ == 2 ? readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity"}, folder_)
                               : readBrush(r.member("brush"), {"color", "width_px", "shape", "pressure_to_width", "pressure_to_opacity", "tip"}, folder_);
-    const std::vector<double> topColor = readNumberArray(r.member("color"), 4, 0.0, 1.0);
+    const std::vector<double> topColor = r.member("color").numbersIn(4, 0.0, 1.0);
     for (std::size_t k = 0; k < 4; ++k)
       if (topColor[k] != s.brush.color[k]) r.member("color").fail("does not match brush.color");
     if (r.member("opacity").numberIn(0.0, 1.0) != s.brush.color[3]) r.member("opacity").fail("does not match color[3]");
@@ -481,8 +474,8 @@ class PaintingReader {
     s.rays = readVec3Array(rays, count);
     for (std::size_t k = 0; k < count; ++k)
       if (std::abs(s.rays[k].norm() - 1.0) > 1e-6) rays.element(k).fail("a ray direction must have unit length");
-    s.widthWorld = readNumberArray(r.member("width"), count, 0.0, kMaxCoordinate);
-    s.pressure = readNumberArray(r.member("pressure"), count, 0.0, 1.0);
+    s.widthWorld = r.member("width").numbersIn(count, 0.0, kMaxCoordinate);
+    s.pressure = r.member("pressure").numbersIn(count, 0.0, 1.0);
     const JsonReader screen = r.member("screen_points");
     screen.arraySize(count, count);
     s.sPixels.reserve(count);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "util/error.h"
@@ -148,9 +149,10 @@ bool JsonReader::boolean() const {
   return value_.get<bool>();
 }
 
+// Unbounded, the checks of number(): finite numbers only.
 Eigen::Vector3d JsonReader::vec3() const {
-  arraySize(3, 3);
-  return {element(0).number(), element(1).number(), element(2).number()};
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return vec3In(-inf, inf);
 }
 
 Eigen::Vector3d JsonReader::vec3In(double lo, double hi) const {
@@ -158,17 +160,15 @@ Eigen::Vector3d JsonReader::vec3In(double lo, double hi) const {
   return {element(0).numberIn(lo, hi), element(1).numberIn(lo, hi), element(2).numberIn(lo, hi)};
 }
 
+std::vector<double> JsonReader::numbers(std::size_t n) const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return numbersIn(n, -inf, inf);
+}
+
 std::vector<double> JsonReader::numbersIn(std::size_t n, double lo, double hi) const {
   arraySize(n, n);
   std::vector<double> out(n);
   for (std::size_t i = 0; i < n; ++i) out[i] = element(i).numberIn(lo, hi);
-  return out;
-}
-
-std::vector<double> JsonReader::numbers(std::size_t n) const {
-  arraySize(n, n);
-  std::vector<double> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = element(i).number();
   return out;
 }
 

@@ -32,17 +32,13 @@ class ProgressBar {
   // Reports that `done` of the total steps are complete. Cheap to call often: redraws at
   // most ten times a second.
   void update(std::size_t done) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - start_ < delay_ || now - lastDraw_ < std::chrono::milliseconds(100)) return;
-    lastDraw_ = now;
-    drawn_ = true;
+    if (!dueToDraw()) return;
     const double fraction = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
     const int filled = static_cast<int>(fraction * kWidth);
     std::fprintf(stderr, "\r%s [%s%s] %zu/%zu", label_.c_str(), std::string(filled, '#').c_str(),
                  std::string(kWidth - filled, ' ').c_str(), done, total_);
     if (showTimeLeft_ && done > 0 && done <= total_) {
-      const double elapsedSeconds = std::chrono::duration<double>(now - start_).count();
+      const double elapsedSeconds = std::chrono::duration<double>(lastDraw_ - start_).count();
       std::fprintf(stderr, ", %.0f s left ", elapsedSeconds * static_cast<double>(total_ - done) / static_cast<double>(done));
     }
     std::fflush(stderr);
@@ -50,11 +46,7 @@ class ProgressBar {
 
   // For work whose size is not known: `steps` done so far, as a count instead of a bar.
   void updateSteps(std::size_t steps) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - start_ < delay_ || now - lastDraw_ < std::chrono::milliseconds(100)) return;
-    lastDraw_ = now;
-    drawn_ = true;
+    if (!dueToDraw()) return;
     std::fprintf(stderr, "\r%s: %zu steps", label_.c_str(), steps);
     std::fflush(stderr);
   }
@@ -67,6 +59,16 @@ class ProgressBar {
 
  private:
   static constexpr int kWidth = 30;
+  // Whether to draw now (shown, past the delay, a tenth of a second since the last draw);
+  // if so, the draw is counted as made.
+  bool dueToDraw() {
+    if (!enabled_) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < delay_ || now - lastDraw_ < std::chrono::milliseconds(100)) return false;
+    lastDraw_ = now;
+    drawn_ = true;
+    return true;
+  }
   static std::chrono::milliseconds delayFromEnvironment() {
     const char* text = std::getenv("OVERCOAT_PROGRESS_AFTER_MS");
     char* end = nullptr;

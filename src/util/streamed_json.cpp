@@ -181,9 +181,6 @@ class ChunkedFile {
                                   (at == std::string::npos ? message : message.substr(at + 2)));
 }
 
-// Builds the document from the parser's events, as nlohmann's own DOM parser does, except
-// for the elements of the streamed arrays: each is built on its own and offered to the
-// handler when it closes.
 // Whether `text` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most
 // U+10FFFF).
 bool isUtf8(const std::string& text) {
@@ -249,6 +246,9 @@ class FileSax : public nlohmann::json_sax<Json> {
   const bool cbor_;
 };
 
+// Builds the document from the parser's events, as nlohmann's own DOM parser does, except
+// for the elements of the streamed arrays: each is built on its own and offered to the
+// handler when it closes.
 class StreamingBuilder final : public FileSax {
  public:
   StreamingBuilder(const std::string& path, const ChunkedFile& file, bool cbor, const std::vector<JsonKeyPath>& arrays,

@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -77,6 +78,22 @@ std::unique_ptr<FieldCache> sphereBand(const ProxyField& field, double across) {
   return cache;
 }
 
+// `path` starts as oldCopy's bytes; `write` saves newCopy's content there, over and over in
+// a child, killed 0 to 9 ms after its temporary file appears (every kill lands in a write,
+// whatever the machine's load). The target must always hold the old or the new bytes.
+void checkKilledWrites(const std::string& path, const std::string& oldCopy, const std::string& newCopy,
+                       const std::function<void()>& write) {
+  const std::string oldBytes = test::slurp(oldCopy), newBytes = test::slurp(newCopy);
+  REQUIRE(oldBytes != newBytes);
+  fs::copy_file(oldCopy, path, fs::copy_options::overwrite_existing);
+  const int killedMidWrite = test::killDuringWrites(
+      path, write, [&] { fs::copy_file(oldCopy, path, fs::copy_options::overwrite_existing); },
+      [&](const std::string& bytes) { return bytes == oldBytes || bytes == newBytes; }, 10, 0, 1, {},
+      /*afterTempAppears=*/true);  // a PNG or glTF is made whole before its file is opened
+  INFO("kills that landed mid-write: " << killedMidWrite);
+  CHECK(killedMidWrite > 0);
+}
+
 }  // namespace
 
 TEST_CASE("a painting killed mid-save, as JSON text or CBOR, is the previous file or the new one", "[cli][atomic]") {
@@ -89,15 +106,8 @@ TEST_CASE("a painting killed mid-save, as JSON text or CBOR, is the previous fil
                       newCopy = folder.file(std::string("new_") + name);
     savePainting(before, oldCopy);
     savePainting(after, newCopy);
-    const std::string oldBytes = test::slurp(oldCopy), newBytes = test::slurp(newCopy);
-    REQUIRE(oldBytes.size() > (2u << 20));
-    fs::copy_file(oldCopy, path);
-    const int killedMidWrite = test::killDuringWrites(
-        path, [&] { savePainting(after, path); }, [&] { fs::copy_file(oldCopy, path, fs::copy_options::overwrite_existing); },
-        [&](const std::string& bytes) { return bytes == oldBytes || bytes == newBytes; }, 10, 0, 1, {},
-        /*afterTempAppears=*/true);
-    INFO("kills that landed mid-write: " << killedMidWrite);
-    CHECK(killedMidWrite > 0);
+    REQUIRE(fs::file_size(oldCopy) > (2u << 20));
+    checkKilledWrites(path, oldCopy, newCopy, [&] { savePainting(after, path); });
   }
 }
 
@@ -114,14 +124,7 @@ TEST_CASE("a PNG still killed mid-write is the previous file or the new one", "[
   const std::string path = folder.file("still.png"), oldCopy = folder.file("old.png"), newCopy = folder.file("new.png");
   writePngAtomic(oldCopy, before);
   writePngAtomic(newCopy, after);
-  const std::string oldBytes = test::slurp(oldCopy), newBytes = test::slurp(newCopy);
-  fs::copy_file(oldCopy, path);
-  const int killedMidWrite = test::killDuringWrites(
-      path, [&] { writePngAtomic(path, after); }, [&] { fs::copy_file(oldCopy, path, fs::copy_options::overwrite_existing); },
-      [&](const std::string& bytes) { return bytes == oldBytes || bytes == newBytes; }, 10, 0, 1, {},
-      /*afterTempAppears=*/true);  // stb encodes the whole image before it opens the file
-  INFO("kills that landed mid-write: " << killedMidWrite);
-  CHECK(killedMidWrite > 0);
+  checkKilledWrites(path, oldCopy, newCopy, [&] { writePngAtomic(path, after); });
 }
 
 TEST_CASE("a .vdb level set killed mid-write is the previous file or the new one", "[cli][atomic]") {
@@ -177,16 +180,9 @@ TEST_CASE("a glTF binary killed mid-write is the previous file or the new one", 
               writeFileDurably(file, paintingToGlb(painting, scene, file, options).glb);
               return 0;
             }) == 0);
-  const std::string oldBytes = test::slurp(oldCopy), newBytes = test::slurp(newCopy);
-  REQUIRE(oldBytes.size() > (1u << 20));
-  fs::copy_file(oldCopy, path);
-  const int killedMidWrite = test::killDuringWrites(
-      path, [&] { writeFileDurably(path, newBytes); },
-      [&] { fs::copy_file(oldCopy, path, fs::copy_options::overwrite_existing); },
-      [&](const std::string& bytes) { return bytes == oldBytes || bytes == newBytes; }, 10, 0, 1, {},
-      /*afterTempAppears=*/true);
-  INFO("kills that landed mid-write: " << killedMidWrite);
-  CHECK(killedMidWrite > 0);
+  REQUIRE(fs::file_size(oldCopy) > (1u << 20));
+  const std::string newBytes = test::slurp(newCopy);
+  checkKilledWrites(path, oldCopy, newCopy, [&] { writeFileDurably(path, newBytes); });
 }
 
 TEST_CASE("overcoat turntable killed while its video is encoded leaves the previous video", "[cli][atomic]") {
